@@ -6,7 +6,8 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"
 pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libsundials-dev libnlopt-cxx-dev libnlopt-dev
       libceres-dev libpugixml-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
-      nlohmann-json3-dev libopencv-dev)
+      nlohmann-json3-dev libopencv-dev libnetcdf-dev netcdf-bin libproj-dev libboost-dev
+      clang libclang-rt-14-dev ccache python3-scikit-fmm)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -17,5 +18,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
-cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
 cmake --build "$build" -j"$(nproc)"
