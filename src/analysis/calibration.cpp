@@ -323,7 +323,7 @@ ZigzagOutcome run_zigzag(const std::shared_ptr<const ShipModel>& ship, const Cal
   Scenario s;
   s.name = "calibration zigzag";
   s.autopilot = zigzag_autopilot(t.rudder_deg, t.heading_deg, t.side, spec.zigzag_executes);
-  s.environment = environment_section(std::nullopt, ukc);
+  s.environment = uniform_environment(std::nullopt, ukc, "calibration");
   s.speed = t.speed_kn * units::knot;
   s.dt = spec.dt;
   if (spec.dt) s.output_period = *spec.dt * std::max(1.0, std::round(1.0 / *spec.dt));

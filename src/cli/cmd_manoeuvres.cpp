@@ -85,7 +85,7 @@ ftsim::Scenario scenario(const Common& c, const std::string& autopilot_body, boo
   const std::optional<double> ukc =
       c.o_ukc->count() ? std::optional<double>(finite(c.ukc, "--ukc")) : std::nullopt;
   if (depth && !(*depth > 0)) throw InputError("--depth must be positive");
-  s.environment = ftsim::environment_section(depth, ukc);
+  s.environment = ftsim::uniform_environment(depth, ukc, c.o_depth->count() ? "--depth" : "--ukc");
   s.heading = ftsim::units::deg(finite(c.heading0, "--initial-heading"));
   s.integrator = c.integrator;
   if (c.o_dt->count()) {

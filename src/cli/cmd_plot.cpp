@@ -38,7 +38,7 @@ const ftsim::cli::Registrar reg("plot", [](CLI::App& app) {
     info.height = a->height;
     if (!a->scenario.empty()) {
       const ftsim::Scenario sc = ftsim::load_scenario(a->scenario);
-      info.waterway = ftsim::waterway_outline(sc.environment, sc.base_dir);
+      info.waterway = ftsim::waterway_outline(sc.environment);
     }
     ftsim::plot::plot_run(traj, info, a->png);
   });

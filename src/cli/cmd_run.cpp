@@ -28,7 +28,7 @@ const ftsim::cli::Registrar reg("run", [](CLI::App& app) {
       if (!(args->duration > 0)) throw ftsim::InputError("--duration must be positive");
       sc.duration = args->duration;
     }
-    if (args->out.plot) args->out.waterway = ftsim::waterway_outline(sc.environment, sc.base_dir);
+    if (args->out.plot) args->out.waterway = ftsim::waterway_outline(sc.environment);
     ftsim::cli::finish_run(ftsim::run_scenario(sc), args->out);
   });
 });

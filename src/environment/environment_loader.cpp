@@ -11,17 +11,18 @@ namespace ftsim {
 namespace {
 
 using text::resolve;
-/// The section itself, or the root of the file its file="..." attribute names.
-io::XmlSection section_or_file(const io::XmlSection& s, const std::string& base_dir) {
-  if (auto f = s.attribute("file")) return io::load_xml(resolve(base_dir, *f));
-  return s;
-}
 
-std::string kind(const io::XmlSection& s, const std::string& fallback = "") {
+std::string kind(const io::XmlSection& s) {
   if (auto t = s.attribute("type")) return *t;
   if (s.has("type")) return s.string("type");
-  if (fallback.empty()) throw InputError(s.where(), "<" + s.tag + "> needs a type");
-  return fallback;
+  throw InputError(s.where(), "<" + s.tag + "> needs a type");
+}
+
+/// A file name given as file="..." attribute or as a coeff.
+std::optional<std::string> file_field(const io::XmlSection& s, const std::string& name) {
+  if (auto a = s.attribute(name)) return *a;
+  if (s.has(name)) return s.string(name);
+  return std::nullopt;
 }
 
 TimeSeries read_series(const io::XmlSection& s, const std::string& table,
@@ -30,6 +31,7 @@ TimeSeries read_series(const io::XmlSection& s, const std::string& table,
   if (!tp && s.tables.size() == 1) tp = &s.tables.front();
   if (!tp) throw InputError(s.where(), "<" + s.tag + "> needs a table with columns time, ...");
   const io::XmlTable& t = *tp;
+  t.used = true;
   const std::vector<double> time = t.column("time", "s");
   std::vector<std::vector<double>> values(time.size());
   for (const auto& [name, unit] : cols) {
@@ -39,60 +41,78 @@ TimeSeries read_series(const io::XmlSection& s, const std::string& table,
   return TimeSeries(time, values, t.where());
 }
 
-std::unique_ptr<DepthField> read_bathymetry(const io::XmlSection& sec0,
-                                            const std::string& base_dir) {
-  const std::string type = kind(sec0);
-  if (type == "grid") {
-    const auto file = sec0.attribute("file");
-    if (!file && !sec0.has("file")) throw InputError(sec0.where(), "grid bathymetry needs file=");
-    GridReadOptions o;
-    o.origin_north = sec0.real_or("origin_north", 0.0, "m");
-    o.origin_east = sec0.real_or("origin_east", 0.0, "m");
-    const std::string values = sec0.string_or("values", "depth");
-    if (values != "depth" && values != "elevation")
-      throw InputError(sec0.where(),
-                       "values must be 'depth' or 'elevation', found '" + values + "'");
-    o.elevation = values == "elevation";
-    return load_esri_ascii(resolve(base_dir, file ? *file : sec0.string("file")), o);
+void read_canal(const io::XmlSection& s, CanalSectionSpec& c) {
+  const io::XmlTable& cl = s.require_table("centreline");
+  c.x = cl.column("x", "m");
+  c.y = cl.column("y", "m");
+  if (const io::XmlTable* pr = s.find_table("profile")) {
+    c.profile_e = pr->column("offset", "m");
+    c.profile_bed = pr->column("depth", "m");
+  } else {
+    c.bottom_width = s.real("bottom_width", "m");
+    c.depth = s.real("depth", "m");
+    const double slope = s.real_or("slope", -1.0);
+    c.slope_port = s.has("slope_port") ? s.real("slope_port") : slope;
+    c.slope_starboard = s.has("slope_starboard") ? s.real("slope_starboard") : slope;
+    if (!s.has("slope") && !(s.has("slope_port") && s.has("slope_starboard")))
+      throw InputError(s.where(), "canal section needs slope (or slope_port and slope_starboard)");
   }
-  if (type == "points") {
-    const auto file = sec0.attribute("file");
-    if (!file && !sec0.has("file")) throw InputError(sec0.where(), "points bathymetry needs file=");
-    const double cell = sec0.real("cellsize", "m");
-    const double radius = sec0.real_or("radius", 3.0 * cell, "m");
-    return load_xyz_points(resolve(base_dir, file ? *file : sec0.string("file")), cell, radius);
-  }
-  if (type == "canal") {
-    const io::XmlSection s = section_or_file(sec0, base_dir);
-    CanalSectionSpec c;
-    const io::XmlTable& cl = s.require_table("centreline");
-    c.x = cl.column("x", "m");
-    c.y = cl.column("y", "m");
-    if (const io::XmlTable* pr = s.find_table("profile")) {
-      c.profile_e = pr->column("offset", "m");
-      c.profile_bed = pr->column("depth", "m");
-    } else {
-      c.bottom_width = s.real("bottom_width", "m");
-      c.depth = s.real("depth", "m");
-      const double slope = s.real_or("slope", -1.0);
-      c.slope_port = s.has("slope_port") ? s.real("slope_port") : slope;
-      c.slope_starboard = s.has("slope_starboard") ? s.real("slope_starboard") : slope;
-      if (!s.has("slope") && !(s.has("slope_port") && s.has("slope_starboard")))
-        throw InputError(s.where(),
-                         "canal section needs slope (or slope_port and slope_starboard)");
-    }
-    return std::make_unique<CanalSection>(c, s.where());
-  }
-  throw InputError(sec0.where(),
-                   "unknown bathymetry type '" + type + "' (known: grid, points, canal)");
 }
 
-std::unique_ptr<CurrentField> read_current(const io::XmlSection& s, const std::string& base_dir) {
-  const std::string type = kind(s);
-  if (type == "uniform")
-    return std::make_unique<UniformCurrent>(s.real("speed", "m/s"),
-                                            s.real("direction_to", "rad", "deg"));
-  if (type == "series") {
+BathymetrySpec read_bathymetry(const io::XmlSection& sec, const std::string& base_dir) {
+  BathymetrySpec b;
+  b.type = kind(sec);
+  b.where = sec.where();
+  if (b.type == "grid") {
+    const auto file = file_field(sec, "file");
+    if (!file) throw InputError(sec.where(), "grid bathymetry needs file=");
+    b.file = resolve(base_dir, *file);
+    b.grid.origin_north = sec.real_or("origin_north", 0.0, "m");
+    b.grid.origin_east = sec.real_or("origin_east", 0.0, "m");
+    const std::string values = sec.string_or("values", "depth");
+    if (values != "depth" && values != "elevation")
+      throw InputError(sec.where(),
+                       "values must be 'depth' or 'elevation', found '" + values + "'");
+    b.grid.elevation = values == "elevation";
+  } else if (b.type == "points") {
+    const auto file = file_field(sec, "file");
+    if (!file) throw InputError(sec.where(), "points bathymetry needs file=");
+    b.file = resolve(base_dir, *file);
+    b.cellsize = sec.real("cellsize", "m");
+    b.radius = sec.real_or("radius", 3.0 * b.cellsize, "m");
+  } else if (b.type == "canal") {
+    if (const auto f = sec.attribute("file")) {
+      // The canal section lives in its own file (bathymetry/*.xml): read and check it whole.
+      if (!sec.coeffs.empty() || !sec.tables.empty() || !sec.sections.empty())
+        throw InputError(sec.where(), "<bathymetry file=...> has content of its own");
+      const std::string path = resolve(base_dir, *f);
+      const io::XmlSection file = io::load_xml(path);
+      io::expect_root(file, {"canal_section", "bathymetry"});
+      if (const std::string t = file.attribute("type").value_or(file.string_or("type", "canal"));
+          t != "canal")
+        throw InputError(file.where(), "bathymetry file of type '" + t + "', expected canal");
+      file.attribute("name");
+      read_canal(file, b.canal);
+      io::check_consumed(file);
+      b.where = file.where();
+    } else {
+      read_canal(sec, b.canal);
+    }
+  } else {
+    throw InputError(sec.where(),
+                     "unknown bathymetry type '" + b.type + "' (known: grid, points, canal)");
+  }
+  return b;
+}
+
+CurrentSpec read_current(const io::XmlSection& s, const std::string& base_dir) {
+  CurrentSpec c;
+  c.type = kind(s);
+  c.where = s.where();
+  if (c.type == "uniform") {
+    c.speed = s.real("speed", "m/s");
+    c.direction_to = s.real("direction_to", "rad", "deg");
+  } else if (c.type == "series") {
     // time, speed, direction_to (flowing towards) -> north/east components.
     const io::XmlTable& t = s.require_table("current");
     const auto time = t.column("time", "s");
@@ -101,78 +121,145 @@ std::unique_ptr<CurrentField> read_current(const io::XmlSection& s, const std::s
     std::vector<std::vector<double>> v;
     for (std::size_t k = 0; k < time.size(); ++k)
       v.push_back({speed[k] * std::cos(dir[k]), speed[k] * std::sin(dir[k])});
-    return std::make_unique<SeriesCurrent>(TimeSeries(time, v, t.where()));
+    c.series = TimeSeries(time, v, t.where());
+  } else if (c.type == "grid") {
+    c.grid.origin_north = s.real_or("origin_north", 0.0, "m");
+    c.grid.origin_east = s.real_or("origin_east", 0.0, "m");
+    c.north_file = resolve(base_dir, s.string("north_file"));
+    c.east_file = resolve(base_dir, s.string("east_file"));
+    if (s.find_table("factor")) c.factor = read_series(s, "factor", {{"factor", "-"}});
+  } else {
+    throw InputError(s.where(),
+                     "unknown current type '" + c.type + "' (known: uniform, series, grid)");
   }
-  if (type == "grid") {
-    GridReadOptions o;
-    o.origin_north = s.real_or("origin_north", 0.0, "m");
-    o.origin_east = s.real_or("origin_east", 0.0, "m");
-    auto n = load_esri_ascii(resolve(base_dir, s.string("north_file")), o);
-    auto e = load_esri_ascii(resolve(base_dir, s.string("east_file")), o);
-    TimeSeries factor;
-    if (s.find_table("factor")) factor = read_series(s, "factor", {{"factor", "-"}});
-    return std::make_unique<GridCurrent>(std::move(n), std::move(e), std::move(factor));
-  }
-  throw InputError(s.where(), "unknown current type '" + type + "' (known: uniform, series, grid)");
+  if (c.type == "uniform" && !(c.speed >= 0))
+    throw InputError(s.where(), "current speed must be >= 0");
+  return c;
+}
+
+std::unique_ptr<DepthField> make_depth_field(const BathymetrySpec& b) {
+  if (b.type == "grid") return load_esri_ascii(b.file, b.grid);
+  if (b.type == "points") return load_xyz_points(b.file, b.cellsize, b.radius);
+  return std::make_unique<CanalSection>(b.canal, b.where);
+}
+
+std::unique_ptr<CurrentField> make_current(const CurrentSpec& c) {
+  if (c.type == "uniform") return std::make_unique<UniformCurrent>(c.speed, c.direction_to);
+  if (c.type == "series") return std::make_unique<SeriesCurrent>(c.series);
+  GridReadOptions o = c.grid;
+  auto n = load_esri_ascii(c.north_file, o);
+  auto e = load_esri_ascii(c.east_file, o);
+  return std::make_unique<GridCurrent>(std::move(n), std::move(e), c.factor.value_or(TimeSeries{}));
 }
 
 }  // namespace
 
-std::unique_ptr<Environment> make_environment(const io::XmlSection& sec,
-                                              const std::string& base_dir,
-                                              const Particulars& ship) {
-  auto env = std::make_unique<ConfinedEnvironment>();
+void EnvironmentSpec::set_uniform_depth(std::optional<double> depth_m,
+                                        std::optional<double> ukc_pct, const std::string& what) {
+  if (!depth_m && !ukc_pct) return;
+  if (depth_m && ukc_pct) throw InputError(what + ": give either a water depth or a UKC, not both");
+  if (depth_m && !(std::isfinite(*depth_m) && *depth_m > 0))
+    throw InputError(what + ": water depth must be a positive finite number");
+  if (ukc_pct && !(std::isfinite(*ukc_pct) && *ukc_pct > 0))
+    throw InputError(what + ": UKC must be a positive finite number (percent of the draft)");
+  if (bathymetry)
+    throw InputError(bathymetry->where,
+                     what + " cannot apply: the environment has a <bathymetry type=\"" +
+                         bathymetry->type +
+                         "\"> whose depth varies along the route; a uniform depth would drop "
+                         "it. Change its water_level instead (docs/environment.md)");
+  depth = depth_m;
+  ukc = ukc_pct ? std::optional<double>(*ukc_pct / 100.0) : std::nullopt;
+}
+
+EnvironmentSpec read_environment(const io::XmlSection& sec, const std::string& base_dir) {
+  EnvironmentSpec e;
+  e.where = sec.where();
+  sec.used = true;
   const io::XmlSection* bathy = sec.find_section("bathymetry");
   if (sec.has("depth") && sec.has("ukc"))
     throw InputError(sec.where(), "give either depth or ukc, not both");
   if (bathy && (sec.has("depth") || sec.has("ukc")))
     throw InputError(bathy->where(),
                      "give either a <bathymetry> or a constant depth/ukc, not both");
-  env->water_level = sec.real_or("water_level", 0.0, "m");
+  if (sec.has("depth")) {
+    e.depth = sec.real("depth", "m");
+    if (!(*e.depth > 0)) throw InputError(sec.where(*sec.find("depth")), "depth must be positive");
+  }
+  if (sec.has("ukc")) {
+    e.ukc = sec.real("ukc", "-", "%");
+    if (!(*e.ukc > 0)) throw InputError(sec.where(*sec.find("ukc")), "ukc must be positive");
+  }
+  e.water_level = sec.real_or("water_level", 0.0, "m");
   if (const io::XmlSection* wl = sec.find_section("water_level")) {
     if (sec.has("water_level"))
       throw InputError(wl->where(), "water level given both as a constant and as a series");
-    env->water_level_series = read_series(*wl, "water_level", {{"level", "m"}});
+    e.water_level_series = read_series(*wl, "water_level", {{"level", "m"}});
   }
-  if (bathy) {
-    env->depth = read_bathymetry(*bathy, base_dir);
-  } else {
-    double depth = std::numeric_limits<double>::infinity();
-    if (sec.has("depth")) depth = sec.real("depth", "m");
-    if (sec.has("ukc")) depth = ship.draft * (1.0 + sec.real("ukc", "-", "%"));
-    if (!(depth + env->water_level > ship.draft))
-      throw InputError(sec.where(), "water depth " + std::to_string(depth) +
-                                        " m is not more than the draft " +
-                                        std::to_string(ship.draft) + " m");
-    env->depth = std::make_unique<ConstantDepth>(depth);
+  if (bathy) e.bathymetry = read_bathymetry(*bathy, base_dir);
+  if (sec.has("rho")) {
+    e.rho = sec.real("rho", "kg/m3");
+    if (!(*e.rho > 0)) throw InputError(sec.where(*sec.find("rho")), "rho must be positive");
   }
-  env->rho = sec.real_or("rho", ship.rho, "kg/m3");
-  if (!(env->rho > 0)) throw InputError(sec.where(), "rho must be positive");
   const io::XmlSection* cur = sec.find_section("current");
   if (cur && (sec.has("current_speed") || sec.has("current_direction_to")))
     throw InputError(cur->where(), "give either a <current> section or current_speed, not both");
   if (cur) {
-    env->current = read_current(*cur, base_dir);
+    e.current = read_current(*cur, base_dir);
   } else if (sec.has("current_speed")) {
     // Direction the current flows TOWARDS, clockwise from north.
-    env->current = std::make_unique<UniformCurrent>(
-        sec.real("current_speed", "m/s"), sec.real_or("current_direction_to", 0.0, "rad", "deg"));
+    CurrentSpec c;
+    c.type = "uniform";
+    c.speed = sec.real("current_speed", "m/s");
+    c.direction_to = sec.real_or("current_direction_to", 0.0, "rad", "deg");
+    c.where = sec.where(*sec.find("current_speed"));
+    if (!(c.speed >= 0)) throw InputError(c.where, "current_speed must be >= 0");
+    e.current = c;
+  } else if (sec.has("current_direction_to")) {
+    throw InputError(sec.where(*sec.find("current_direction_to")),
+                     "current_direction_to without current_speed");
   }
-  env->wind_speed = sec.real_or("wind_speed", 0.0, "m/s");
-  env->wind_from = sec.real_or("wind_from", 0.0, "rad", "deg");  // COMING FROM
-  if (!(env->wind_speed >= 0)) throw InputError(sec.where(), "wind_speed must be >= 0");
+  e.wind_speed = sec.real_or("wind_speed", 0.0, "m/s");
+  e.wind_from = sec.real_or("wind_from", 0.0, "rad", "deg");  // COMING FROM
+  if (!(e.wind_speed >= 0)) throw InputError(sec.where(), "wind_speed must be >= 0");
+  io::check_consumed(sec);
+  return e;
+}
+
+std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec,
+                                              const Particulars& ship) {
+  auto env = std::make_unique<ConfinedEnvironment>();
+  env->water_level = spec.water_level;
+  if (spec.water_level_series) env->water_level_series = *spec.water_level_series;
+  if (spec.bathymetry) {
+    env->depth = make_depth_field(*spec.bathymetry);
+  } else {
+    double depth = std::numeric_limits<double>::infinity();
+    if (spec.depth) depth = *spec.depth;
+    if (spec.ukc) depth = ship.draft * (1.0 + *spec.ukc);
+    if (!(depth + env->water_level > ship.draft))
+      throw InputError(spec.where, "water depth " + std::to_string(depth) +
+                                       " m is not more than the draft " +
+                                       std::to_string(ship.draft) + " m");
+    env->depth = std::make_unique<ConstantDepth>(depth);
+  }
+  env->rho = spec.rho.value_or(ship.rho);
+  if (spec.current) env->current = make_current(*spec.current);
+  env->wind_speed = spec.wind_speed;
+  env->wind_from = spec.wind_from;
   return env;
 }
 
-std::vector<std::vector<std::pair<double, double>>> waterway_outline(const io::XmlSection& sec,
-                                                                     const std::string& base_dir) {
+std::unique_ptr<Environment> make_environment(const io::XmlSection& sec,
+                                              const std::string& base_dir,
+                                              const Particulars& ship) {
+  return make_environment(read_environment(sec, base_dir), ship);
+}
+
+std::vector<std::vector<std::pair<double, double>>> waterway_outline(const EnvironmentSpec& spec) {
   std::vector<std::vector<std::pair<double, double>>> out;
-  const io::XmlSection* b = sec.find_section("bathymetry");
-  if (!b || kind(*b) != "canal") return out;
-  const auto field = read_bathymetry(*b, base_dir);
-  const auto* canal = dynamic_cast<const CanalSection*>(field.get());
-  if (!canal) return out;
-  const CanalSectionSpec& c = canal->spec();
+  if (!spec.bathymetry || spec.bathymetry->type != "canal") return out;
+  const CanalSectionSpec& c = spec.bathymetry->canal;
   // Lateral offsets (> 0 starboard) of the bed edges and of the waterline edges.
   std::vector<double> offsets;
   if (c.profile_e.empty()) {

@@ -256,9 +256,19 @@ double to_si(double value, const std::string& unit, const std::string& si_unit,
 }
 
 std::optional<std::size_t> XmlTable::find_col(const std::string& col) const {
+  asked.insert(lower(col));
   for (std::size_t i = 0; i < cols.size(); ++i)
-    if (iequal(cols[i].name, col)) return i;
+    if (iequal(cols[i].name, col)) {
+      cols[i].used = true;
+      used = true;
+      return i;
+    }
   return std::nullopt;
+}
+
+void XmlTable::mark_used() const {
+  used = true;
+  for (const auto& c : cols) c.used = true;
 }
 
 SourceLocation XmlTable::where() const {
@@ -296,23 +306,44 @@ std::vector<double> XmlTable::column(const std::string& col, const std::string& 
 }
 
 std::optional<std::string> XmlSection::attribute(const std::string& name) const {
-  for (const auto& [k, v] : attributes)
-    if (iequal(k, name)) return v;
+  asked.insert(lower(name));
+  attribute_used.resize(attributes.size(), false);
+  for (std::size_t i = 0; i < attributes.size(); ++i)
+    if (iequal(attributes[i].first, name)) {
+      attribute_used[i] = true;
+      return attributes[i].second;
+    }
   return std::nullopt;
 }
 
 const XmlCoeff* XmlSection::find(const std::string& name) const {
+  asked.insert(lower(name));
   const XmlCoeff* found = nullptr;
   for (const auto& c : coeffs)
-    if (iequal(c.name, name)) found = &c;  // last one wins? No: duplicates are rejected below.
+    if (iequal(c.name, name)) {
+      c.used = true;
+      if (!found) found = &c;  // duplicates are rejected by require()
+    }
   return found;
 }
 
+void XmlSection::accept(const std::string& name) const { find(name); }
+
+void XmlSection::mark_used() const {
+  used = true;
+  attribute_used.assign(attributes.size(), true);
+  for (const auto& c : coeffs) c.used = true;
+  for (const auto& t : tables) t.mark_used();
+  for (const auto& sub : sections) sub.mark_used();
+}
+
 const XmlCoeff& XmlSection::require(const std::string& name) const {
+  asked.insert(lower(name));
   int count = 0;
   const XmlCoeff* found = nullptr;
   for (const auto& c : coeffs)
     if (iequal(c.name, name)) {
+      c.used = true;
       ++count;
       if (!found) found = &c;
     }
@@ -353,10 +384,18 @@ std::string XmlSection::string_or(const std::string& name, const std::string& fa
 }
 
 const XmlTable* XmlSection::find_table(const std::string& name) const {
+  asked.insert(lower(name));
   for (const auto& t : tables)
-    if (!t.name.empty() && iequal(t.name, name)) return &t;
+    if (!t.name.empty() && iequal(t.name, name)) {
+      t.used = true;
+      return &t;
+    }
   for (const auto& t : tables)
-    if (t.find_col(name)) return &t;
+    for (const auto& c : t.cols)
+      if (iequal(c.name, name)) {
+        t.used = true;
+        return &t;
+      }
   return nullptr;
 }
 
@@ -367,8 +406,12 @@ const XmlTable& XmlSection::require_table(const std::string& name) const {
 }
 
 const XmlSection* XmlSection::find_section(const std::string& t) const {
+  asked.insert(lower(t));
   for (const auto& s : sections)
-    if (iequal(s.tag, t)) return &s;
+    if (iequal(s.tag, t)) {
+      s.used = true;
+      return &s;
+    }
   return nullptr;
 }
 
@@ -379,10 +422,115 @@ const XmlSection& XmlSection::require_section(const std::string& t) const {
 }
 
 std::vector<const XmlSection*> XmlSection::sections_named(const std::string& t) const {
+  asked.insert(lower(t));
   std::vector<const XmlSection*> out;
   for (const auto& s : sections)
-    if (iequal(s.tag, t)) out.push_back(&s);
+    if (iequal(s.tag, t)) {
+      s.used = true;
+      out.push_back(&s);
+    }
   return out;
+}
+
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string suggestion(const std::string& name, const std::set<std::string>& candidates) {
+  const std::string n = nearest_name(name, candidates);
+  return n.empty() ? std::string() : " (did you mean '" + n + "'?)";
+}
+
+std::string known_list(const std::set<std::string>& names) {
+  if (names.empty() || names.size() > 40) return "";
+  std::string s;
+  for (const auto& k : names) s += (s.empty() ? "" : ", ") + k;
+  return "; known here: " + s;
+}
+
+/// Free-text fields every section may carry (they document, they do not configure).
+bool is_documentation(const std::string& name) {
+  const std::string n = lower(name);
+  return n == "provenance" || n == "description" || n == "note" || n == "source";
+}
+
+void check_section(const XmlSection& s) {
+  s.attribute_used.resize(s.attributes.size(), false);
+  for (std::size_t i = 0; i < s.attributes.size(); ++i)
+    if (!s.attribute_used[i]) {
+      const auto& a = s.attributes[i].first;
+      if (lower(a).rfind("xmlns", 0) == 0 || lower(a).rfind("xsi:", 0) == 0) continue;
+      throw InputError(s.where(),
+                       "unknown attribute '" + a + "' of <" + s.tag + ">" + suggestion(a, s.asked));
+    }
+  for (const auto& c : s.coeffs)
+    if (!c.used && !is_documentation(c.name))
+      throw InputError(s.where(c), "unknown field '" + c.name + "' in <" + s.tag + ">" +
+                                       suggestion(c.name, s.asked) + known_list(s.asked));
+  for (const auto& t : s.tables) {
+    if (!t.used) {
+      const std::string label =
+          t.name.empty() ? (t.cols.empty() ? "" : t.cols.front().name) : t.name;
+      throw InputError(t.where(), "unknown table '" + label + "' in <" + s.tag + ">" +
+                                      suggestion(label, s.asked) + known_list(s.asked));
+    }
+    for (const auto& c : t.cols)
+      if (!c.used)
+        throw InputError({t.file, c.line, "col '" + c.name + "'"},
+                         "unknown column '" + c.name + "' in " + t.where().element + " of <" +
+                             s.tag + ">" + suggestion(c.name, t.asked) + known_list(t.asked));
+  }
+  for (const auto& sub : s.sections) {
+    if (!sub.used)
+      throw InputError(sub.where(), "unknown section <" + sub.tag + "> in <" + s.tag + ">" +
+                                        suggestion(sub.tag, s.asked) + known_list(s.asked));
+    check_section(sub);
+  }
+}
+
+}  // namespace
+
+std::string nearest_name(const std::string& name, const std::set<std::string>& candidates) {
+  const std::string n = lower(name);
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(n, lower(c));
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  const std::size_t limit = std::max<std::size_t>(2, n.size() / 3);
+  if (best.empty() || best_d == 0 || best_d > limit) return "";
+  return best;
+}
+
+void check_consumed(const XmlSection& root) {
+  root.used = true;
+  check_section(root);
+}
+
+void expect_root(const XmlSection& root, const std::vector<std::string>& tags) {
+  for (const auto& t : tags)
+    if (iequal(root.tag, t)) return;
+  std::string want;
+  for (const auto& t : tags) want += (want.empty() ? "<" : " or <") + t + ">";
+  std::set<std::string> cand(tags.begin(), tags.end());
+  throw InputError(root.where(), "wrong root element <" + root.tag + ">: expected " + want +
+                                     suggestion(root.tag, cand));
 }
 
 XmlSection parse_xml(const std::string& text, const std::string& name) {

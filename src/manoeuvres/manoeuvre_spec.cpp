@@ -12,6 +12,21 @@ namespace ftsim::manoeuvres {
 
 namespace {
 
+/// A thruster / rudder row's number column (if the table has one) must be the row's position:
+/// the rows are applied in order to propeller / rudder 1, 2, ...
+void check_row_number(const io::XmlTable& t, std::size_t r,
+                      std::initializer_list<const char*> names) {
+  for (const char* n : names)
+    if (t.find_col(n)) {
+      const long nr = t.integer(r, n);
+      if (nr != static_cast<long>(r + 1))
+        throw InputError(t.where(r), std::string(n) + " " + std::to_string(nr) + " in row " +
+                                         std::to_string(r + 1) +
+                                         ": rows must be numbered 1, 2, ... in order");
+      return;
+    }
+}
+
 using text::lower;
 using text::upper;
 // Thesis autopilot fields that belong to the other autopilot types (COURSECONTROL, TRACKCONTROL,
@@ -76,8 +91,12 @@ CommonSpec read_common(const io::XmlSection& f, const ShipModel* ship) {
 
   // thesis 10.2.2.2: thruster rows "nr; toeren; ..." (toeren in omw/s).
   if (const auto* t = f.find_table("toeren")) {
-    for (std::size_t r = 0; r < t->rows(); ++r)
+    for (std::size_t r = 0; r < t->rows(); ++r) {
+      check_row_number(*t, r, {"nr", "nr_thruster", "nr_schroef", "nr_thr"});
       s.rps.push_back(t->number(r, "toeren", "1/s", "rps"));
+      for (const char* kind : {"type", "soort", "kind"})
+        if (t->find_col(kind)) t->integer(r, kind);  // thruster type code: main propeller only
+    }
     if (f.has("AANTAL_THRUSTERS") &&
         f.integer("AANTAL_THRUSTERS") != static_cast<long>(s.rps.size()))
       throw InputError(t->where(),
@@ -90,6 +109,7 @@ CommonSpec read_common(const io::XmlSection& f, const ShipModel* ship) {
   // thesis 10.2.2.3: rudder rows "nr_roer; roerstand; status", roerstand positive to PORT.
   if (const auto* t = f.find_table("roerstand")) {
     for (std::size_t r = 0; r < t->rows(); ++r) {
+      check_row_number(*t, r, {"nr_roer", "nr"});
       s.initial_rudder.push_back(-t->number(r, "roerstand", "rad", "deg"));  // port+ -> stb+
       const long st = t->find_col("status") ? t->integer(r, "status") : 2;
       if (st < 0 || st > 2)

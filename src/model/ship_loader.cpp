@@ -93,17 +93,58 @@ PropellerSpec read_propeller(const io::XmlSection& s) {
   return p;
 }
 
+/// <engine>: the telegraph table (position; rpm_full [; rpm_model; fraction]) and its names.
+std::vector<TelegraphPosition> read_engine(const io::XmlSection& s, double scale) {
+  std::vector<TelegraphPosition> out;
+  const io::XmlTable& t = s.require_table("telegraph");
+  std::vector<std::string> names;
+  if (s.has("telegraph_names")) {
+    // "1 full, 2 harbour full, ..." -> the words after each number
+    const std::string all = s.string("telegraph_names");
+    std::size_t b = 0;
+    while (b <= all.size()) {
+      std::size_t e = all.find(',', b);
+      if (e == std::string::npos) e = all.size();
+      std::string item = all.substr(b, e - b);
+      const auto k = item.find_first_not_of(" 0123456789");
+      names.push_back(k == std::string::npos ? "" : item.substr(k));
+      b = e + 1;
+    }
+  }
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    TelegraphPosition p;
+    p.position = static_cast<int>(t.integer(r, "position"));
+    // rpm_full is the full-scale rate; a model-scale ship file runs at sqrt(scale) times it.
+    p.rps = t.number(r, "rpm_full", "1/s", "rpm") * std::sqrt(scale);
+    if (t.find_col("rpm_model")) {
+      const double model = t.number(r, "rpm_model", "1/s", "rpm");
+      (void)model;  // documented in the file; the full-scale rate is authoritative
+    }
+    p.fraction = t.find_col("fraction") ? t.number(r, "fraction", "-") : 0.0;
+    if (p.position >= 1 && static_cast<std::size_t>(p.position) <= names.size())
+      p.name = names[static_cast<std::size_t>(p.position - 1)];
+    if (!(p.rps > 0)) throw InputError(t.where(r), "telegraph rpm_full must be positive");
+    out.push_back(p);
+  }
+  if (out.empty()) throw InputError(t.where(), "telegraph table has no rows");
+  return out;
+}
+
 }  // namespace
 
 std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
   fs::path file(path);
   if (fs::is_directory(file)) file /= "ship.xml";
+  if (!fs::is_regular_file(file)) throw InputError({file.string(), 0, ""}, "ship file not found");
   const io::XmlSection root = io::load_xml(file.string());
+  io::expect_root(root, {"ship"});
   auto model = std::make_shared<ShipModel>();
   model->source_dir = file.parent_path().string();
   model->provenance = root.string_or("provenance", "");
   model->particulars = read_particulars(root.require_section("particulars"));
   model->particulars.name = root.attribute("name").value_or(file.parent_path().filename().string());
+  if (const auto* e = root.find_section("engine"))
+    model->telegraph = read_engine(*e, model->particulars.scale);
   for (const auto* s : root.sections_named("rudder")) model->rudders.push_back(read_rudder(*s));
   for (const auto* s : root.sections_named("propeller"))
     model->propellers.push_back(read_propeller(*s));
@@ -118,16 +159,28 @@ std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
     if (!type) throw InputError(s->where(), "component without type attribute");
     const auto& factory = ComponentRegistry::instance().get(*type, "component type", s->where());
     if (const auto ext = s->attribute("file")) {
+      if (!s->coeffs.empty() || !s->tables.empty() || !s->sections.empty())
+        throw InputError(s->where(), "component with file=\"" + *ext +
+                                         "\" has content of its own: put it in the file");
       io::XmlSection sub = io::load_xml((file.parent_path() / *ext).string());
+      io::expect_root(sub, {"component"});
+      if (const auto sub_type = sub.attribute("type"); sub_type && *sub_type != *type)
+        throw InputError(sub.where(), "component file has type '" + *sub_type +
+                                          "', the ship file references it as '" + *type + "'");
       // The referencing element's attributes (e.g. propeller="1") apply to the loaded section.
       for (const auto& a : s->attributes)
         if (!sub.attribute(a.first)) sub.attributes.push_back(a);
+      sub.attribute("type");
+      sub.attribute("file");
       model->add_component(factory(sub, *model));
+      io::check_consumed(sub);
+      s->mark_used();  // its attributes were handed to the file's section and checked there
     } else {
       model->add_component(factory(*s, *model));
     }
   }
   if (model->components().empty()) throw InputError(root.where(), "ship has no force components");
+  io::check_consumed(root);
   return model;
 }
 

@@ -40,7 +40,7 @@ std::vector<BatchCase> make_batch(const std::vector<std::string>& files,
         }
         if (u) {
           if (!(*u > 0) || !std::isfinite(*u)) throw InputError("batch: ukc must be positive");
-          c.scenario.environment = environment_section(std::nullopt, *u);
+          c.scenario.environment.set_uniform_depth(std::nullopt, *u, "batch --ukc");
           id << "_ukc" << *u;
         }
         c.id = id.str();

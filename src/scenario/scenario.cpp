@@ -23,33 +23,23 @@ namespace {
 
 using text::lower;
 using text::resolve;
-const std::set<std::string> kScenarioFields = {
-    "name", "description", "ship", "autopilot",      "speed",         "rps",        "rpm",     "x0",
-    "y0",   "heading",     "dt",   "control_period", "output_period", "integrator", "duration"};
 
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
   if (!fs::is_regular_file(path)) throw InputError({path, 0, ""}, "scenario file not found");
   const io::XmlSection x = io::load_xml(path);
+  io::expect_root(x, {"scenario"});
   Scenario s;
   s.file = path;
   s.base_dir = fs::path(path).parent_path().string();
   if (s.base_dir.empty()) s.base_dir = ".";
-  for (const auto& c : x.coeffs)
-    if (!kScenarioFields.count(lower(c.name))) {
-      std::string known;
-      for (const auto& k : kScenarioFields) known += (known.empty() ? "" : ", ") + k;
-      throw InputError(x.where(c),
-                       "unknown scenario field '" + c.name + "' (known: " + known + ")");
-    }
-  for (const auto& sec : x.sections)
-    if (lower(sec.tag) != "environment" && lower(sec.tag) != "autopilot")
-      throw InputError(sec.where(), "unknown section <" + sec.tag +
-                                        "> in a scenario (expected <environment> or <autopilot>)");
-  for (const auto& t : x.tables) throw InputError(t.where(), "unexpected table in a scenario file");
+  x.find("description");  // free text, accepted
 
-  s.name = x.string_or("name", fs::path(path).stem().string());
+  const auto name_attr = x.attribute("name");
+  if (name_attr && x.has("name"))
+    throw InputError(x.where(*x.find("name")), "name given both as attribute and as a field");
+  s.name = name_attr ? *name_attr : x.string_or("name", fs::path(path).stem().string());
   const auto& ship = x.require("ship");
   s.ship = resolve(s.base_dir, ship.value);
   if (!fs::exists(s.ship))
@@ -64,20 +54,20 @@ Scenario load_scenario(const std::string& path) {
     if (!fs::is_regular_file(s.autopilot_file))
       throw InputError(x.where(*ap), "autopilot file '" + s.autopilot_file + "' does not exist");
     s.autopilot = io::load_xml(s.autopilot_file);
+    io::expect_root(s.autopilot, {"autopilot"});
   } else if (ap_sec) {
     s.autopilot = *ap_sec;
     s.autopilot_file = path;
+    ap_sec->mark_used();  // checked when the pilot is made from it (run_scenario)
   } else {
     throw InputError(x.where(), "missing required field 'autopilot' (file) or <autopilot> section");
   }
   s.autopilot.require("type_auto");
 
   if (const auto* env = x.find_section("environment")) {
-    s.environment = *env;
+    s.environment = read_environment(*env, s.base_dir);
   } else {
-    s.environment.tag = "environment";
-    s.environment.file = path;
-    s.environment.line = x.line;
+    s.environment.where = x.where();
   }
 
   s.speed = x.real("speed", "m/s");
@@ -102,26 +92,16 @@ Scenario load_scenario(const std::string& path) {
   for (const auto& n : integrator_names()) known = known || n == s.integrator;
   if (!known)
     throw InputError(x.where(x.require("integrator")), "unknown integrator '" + s.integrator + "'");
+  io::check_consumed(x);
   return s;
 }
 
-io::XmlSection environment_section(std::optional<double> depth, std::optional<double> ukc_pct) {
-  if (depth && ukc_pct) throw InputError("give either a water depth or a UKC, not both");
-  std::string xml = "<environment>";
-  char buf[128];
-  if (depth) {
-    if (!std::isfinite(*depth)) throw InputError("water depth must be a finite number");
-    std::snprintf(buf, sizeof buf, "<coeff name=\"depth\" unit=\"m\" value=\"%.17g\"/>", *depth);
-    xml += buf;
-  }
-  if (ukc_pct) {
-    if (!std::isfinite(*ukc_pct)) throw InputError("UKC must be a finite number");
-    if (!(*ukc_pct > 0)) throw InputError("UKC must be positive (percent of the draft)");
-    std::snprintf(buf, sizeof buf, "<coeff name=\"ukc\" unit=\"%%\" value=\"%.17g\"/>", *ukc_pct);
-    xml += buf;
-  }
-  xml += "</environment>";
-  return io::parse_xml(xml, "<command line>");
+EnvironmentSpec uniform_environment(std::optional<double> depth, std::optional<double> ukc_pct,
+                                    const std::string& what) {
+  EnvironmentSpec e;
+  e.where = {what, 0, ""};
+  e.set_uniform_depth(depth, ukc_pct, what);
+  return e;
 }
 
 namespace {
@@ -182,7 +162,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   if (s.rps && !std::isfinite(*s.rps)) throw InputError("propeller rate must be a finite number");
   if (!std::isfinite(s.heading) || !std::isfinite(s.x0) || !std::isfinite(s.y0))
     throw InputError("initial position and heading must be finite numbers");
-  const auto env = make_environment(s.environment, s.base_dir, m.particulars);
+  const auto env = make_environment(s.environment, m.particulars);
 
   SimConfig& cfg = o.config;
   // Default step: the largest step <= default_dt(ship) that divides 1 s, so the default output
@@ -210,8 +190,12 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   ctx.approach_speed = s.speed;
   ctx.approach_rps = o.approach.rps;
   ctx.initial_heading = s.heading;
-  auto pilot = make_pilot(s.autopilot, ctx);
-  o.manoeuvre = manoeuvres::manoeuvre_type(s.autopilot);
+  // A private copy of the autopilot section: the pilot's readers mark what they read, and
+  // whatever is left is an unknown field (the scenario may be shared by several runs).
+  const io::XmlSection autopilot = s.autopilot;
+  auto pilot = make_pilot(autopilot, ctx);
+  o.manoeuvre = manoeuvres::manoeuvre_type(autopilot);
+  io::check_consumed(autopilot);
 
   Simulation sim(m, *env, cfg);
   o.result = sim.run(o.approach.init, *pilot);

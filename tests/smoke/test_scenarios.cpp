@@ -41,7 +41,7 @@ Scenario cli_like(const std::string& autopilot_body, double speed_kn) {
   Scenario s;
   s.ship = "config/ships/kvlcc2_mmg";
   s.autopilot = io::parse_xml("<autopilot>" + autopilot_body + "</autopilot>", "test");
-  s.environment = environment_section(std::nullopt, std::nullopt);
+  s.environment = uniform_environment(std::nullopt, std::nullopt);
   s.speed = units::kn(speed_kn);
   return s;
 }

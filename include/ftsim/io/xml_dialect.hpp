@@ -12,8 +12,14 @@
 // self-closing or open/close, comments anywhere. Any other element is a *section* that holds
 // coeffs, tables and sections of its own (e.g. <propeller id="1"> in a ship file).
 // Values are converted to SI when read: the caller says which SI unit it expects.
+//
+// Readers consume, then check: every accessor marks what it returned as used and remembers the
+// name it was asked for. check_consumed() then turns whatever is left (a misspelt coeff, an
+// unknown section, table column or attribute) into an InputError naming file:line, the field and
+// the nearest name the reader knows ("did you mean 'kzz'?"). expect_root() checks the root tag.
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,11 +30,13 @@ namespace ftsim::io {
 struct XmlCoeff {
   std::string name, unit, type, value, comment;
   int line = 0;
+  mutable bool used = false;
 };
 
 struct XmlColumn {
   std::string name, unit, type, comment;
   int line = 0;
+  mutable bool used = false;
 };
 
 class XmlSection;
@@ -42,8 +50,12 @@ class XmlTable {
   std::vector<int> row_lines;
   int line = 0;
   std::string file;
+  mutable bool used = false;
+  mutable std::set<std::string> asked;  // column names readers looked for (lower case)
 
   std::size_t rows() const { return cells.size(); }
+  /// Mark the table and all its columns as read (for readers that take every column).
+  void mark_used() const;
   /// Index of a column by name (case-insensitive), or nullopt.
   std::optional<std::size_t> find_col(const std::string& col) const;
   /// A whole column converted to si_unit (see XmlSection::real for the unit rules).
@@ -67,6 +79,14 @@ class XmlSection {
   std::vector<XmlSection> sections;
   int line = 0;
   std::string file;
+  mutable bool used = false;
+  mutable std::vector<bool> attribute_used;  // parallel to attributes (sized lazily)
+  mutable std::set<std::string> asked;       // names readers looked for here (lower case)
+
+  /// Mark this section and everything in it as read (readers that copy a section whole).
+  void mark_used() const;
+  /// Mark one coeff as read without reading it (a field that is accepted but has no effect).
+  void accept(const std::string& name) const;
 
   /// Attribute of the section element itself (case-insensitive name).
   std::optional<std::string> attribute(const std::string& name) const;
@@ -97,6 +117,19 @@ class XmlSection {
   SourceLocation where() const { return {file, line, "<" + tag + ">"}; }
   SourceLocation where(const XmlCoeff& c) const { return {file, c.line, "coeff '" + c.name + "'"}; }
 };
+
+/// Every coeff, attribute, table, column and section below `root` that no reader used is an
+/// InputError (free-text provenance / description / note / source coeffs excepted):
+/// "unknown field 'kzzz' in <particulars> (did you mean 'kzz'?)". Call it once the
+/// reader (and every factory it fed) is done with the file.
+void check_consumed(const XmlSection& root);
+
+/// The root element must be one of `tags` (case-insensitive); InputError naming the file otherwise.
+void expect_root(const XmlSection& root, const std::vector<std::string>& tags);
+
+/// The nearest of `candidates` to `name` (case-insensitive edit distance), if close enough to be
+/// a plausible misspelling; empty otherwise.
+std::string nearest_name(const std::string& name, const std::set<std::string>& candidates);
 
 /// Parse a file / a string in the dialect. Malformed XML, rows that do not match their columns,
 /// unknown value types, values that do not parse as their declared type: InputError.

@@ -51,6 +51,15 @@ struct PropellerSpec {
   bool right_handed = true;    // seen from aft, turning clockwise going ahead
 };
 
+/// One engine telegraph position (ship file <engine><table name="telegraph">): the rate the
+/// engine order gives at the ship's own scale (the thesis's PMTC picks among these, 7.2.1).
+struct TelegraphPosition {
+  int position = 0;     // 1 = full ahead, ... (file order)
+  std::string name;     // e.g. "half", from telegraph_names when given
+  double rps = 0;       // 1/s at the scale of this ship file
+  double fraction = 0;  // of full ahead
+};
+
 /// Instantaneous actuator values (the states, not the commands).
 struct Actuators {
   std::vector<double> rudder;  // rad, positive = starboard helm (turns the ship to starboard)
@@ -101,8 +110,9 @@ class ShipModel {
   Particulars particulars;
   std::vector<RudderSpec> rudders;
   std::vector<PropellerSpec> propellers;
-  std::string source_dir;  // folder the model was loaded from
-  std::string provenance;  // where the data come from (cited in the ship file)
+  std::vector<TelegraphPosition> telegraph;  // empty when the ship file has no <engine> table
+  std::string source_dir;                    // folder the model was loaded from
+  std::string provenance;                    // where the data come from (cited in the ship file)
 
   void add_component(std::unique_ptr<ForceComponent> c);
   const std::vector<std::unique_ptr<ForceComponent>>& components() const { return components_; }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "ftsim/environment/environment_spec.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_model.hpp"
 #include "ftsim/sim/simulation.hpp"
@@ -21,10 +22,10 @@ struct Scenario {
   std::string ship;          // ship folder (absolute, or relative to the working directory)
   io::XmlSection autopilot;  // the autopilot file's root section
   std::string autopilot_file;
-  io::XmlSection environment;  // passed to make_environment (empty section = deep open water)
-  std::string base_dir = ".";  // relative paths inside the environment resolve here
-  double speed = 0;            // approach speed through the water (m/s)
-  std::optional<double> rps;   // approach propeller rate (1/s); nullopt = self-propulsion
+  EnvironmentSpec environment;           // default: deep open water
+  std::string base_dir = ".";            // folder of the scenario file
+  double speed = 0;                      // approach speed through the water (m/s)
+  std::optional<double> rps;             // approach propeller rate (1/s); nullopt = self-propulsion
   double x0 = 0, y0 = 0, heading = 0;    // m, m, rad
   std::optional<double> dt;              // s; nullopt = default_dt(ship)
   std::optional<double> control_period;  // s; nullopt = dt
@@ -37,9 +38,10 @@ struct Scenario {
 /// validated (unknown fields, NaN, negative speeds, missing files: InputError).
 Scenario load_scenario(const std::string& path);
 
-/// An <environment> section for a uniform depth: depth in m, or ukc in % of the draft
-/// (depth = T (1 + ukc/100)), or neither (deep water).
-io::XmlSection environment_section(std::optional<double> depth, std::optional<double> ukc_pct);
+/// A uniform-depth environment: depth in m, or ukc in % of the draft (depth = T (1 + ukc/100)),
+/// or neither (deep water). `what` names the source in messages (e.g. "--ukc").
+EnvironmentSpec uniform_environment(std::optional<double> depth, std::optional<double> ukc_pct,
+                                    const std::string& what = "command line");
 
 struct RunOutput {
   RunResult result;

@@ -147,7 +147,10 @@ void read_speed(const io::XmlSection& f, AutopilotConfig& cfg) {
   if (const io::XmlTable* t = table_with(f, "auto_positie")) {
     if (!t->find_col("auto_snelheid"))
       throw InputError(t->where(), "table with 'auto_positie' has no column 'auto_snelheid'");
+    const bool has_nr = t->find_col("nr").has_value();
     for (std::size_t r = 0; r < t->rows(); ++r) {
+      if (has_nr && t->integer(r, "nr") != static_cast<long>(r + 1))
+        throw InputError(t->where(r), "column 'nr' must number the rows 1, 2, ... in order");
       SpeedPoint p{t->number(r, "auto_positie", "m", "m"),
                    t->number(r, "auto_snelheid", "m/s", "m/s")};
       if (p.speed < 0) throw InputError(t->where(r), "column 'auto_snelheid' must be >= 0");
@@ -159,7 +162,13 @@ void read_speed(const io::XmlSection& f, AutopilotConfig& cfg) {
     throw InputError(table_with(f, "auto_snelheid")->where(),
                      "table with 'auto_snelheid' has no column 'auto_positie'");
   }
-  if (!sp.enabled) return;
+  if (!sp.enabled) {
+    // Known fields of a switched-off speed controller: accepted, they have no effect.
+    for (const char* n :
+         {"Psnelheid", "Isnelheid", "Zelfpropulsie", "Vtrigger", "Nlimiter", "Nlimiterlow"})
+      f.accept(n);
+    return;
+  }
   // With the speed controller on, its fields are required (thesis 10.2.4).
   if (sp.table.empty())
     throw InputError(f.where(*f.find("SpeedControl")),

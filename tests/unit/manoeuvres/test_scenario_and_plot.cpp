@@ -68,7 +68,8 @@ TEST(ScenarioFile, RelativePathsResolveAgainstTheScenarioFolder) {
   ASSERT_TRUE(s.rps);
   EXPECT_NEAR(*s.rps, 100.0 / 60.0, 1e-12);
   EXPECT_EQ(s.integrator, "cvode");
-  EXPECT_TRUE(s.environment.has("ukc"));
+  ASSERT_TRUE(s.environment.ukc);
+  EXPECT_NEAR(*s.environment.ukc, 0.20, 1e-12);
 }
 
 TEST(ScenarioFile, BadFieldsAreNamed) {
@@ -105,13 +106,13 @@ TEST(ScenarioFile, BadFieldsAreNamed) {
       std::string::npos);
 }
 
-TEST(ScenarioFile, EnvironmentSectionFromOptions) {
-  EXPECT_TRUE(environment_section(std::nullopt, std::nullopt).coeffs.empty());
-  EXPECT_NEAR(environment_section(30.0, std::nullopt).real("depth", "m"), 30.0, 1e-12);
-  EXPECT_NEAR(environment_section(std::nullopt, 50.0).real("ukc", "-", "%"), 0.5, 1e-12);
-  EXPECT_THROW(environment_section(30.0, 20.0), InputError);
-  EXPECT_THROW(environment_section(std::nan(""), std::nullopt), InputError);
-  EXPECT_THROW(environment_section(std::nullopt, -5.0), InputError);
+TEST(ScenarioFile, UniformEnvironmentFromOptions) {
+  EXPECT_FALSE(uniform_environment(std::nullopt, std::nullopt).depth);
+  EXPECT_NEAR(*uniform_environment(30.0, std::nullopt).depth, 30.0, 1e-12);
+  EXPECT_NEAR(*uniform_environment(std::nullopt, 50.0).ukc, 0.5, 1e-12);
+  EXPECT_THROW(uniform_environment(30.0, 20.0), InputError);
+  EXPECT_THROW(uniform_environment(std::nan(""), std::nullopt), InputError);
+  EXPECT_THROW(uniform_environment(std::nullopt, -5.0), InputError);
 }
 
 // A circle of radius 500 m: the PNG has the requested size, the track is drawn (blue pixels in

@@ -1,0 +1,55 @@
+#pragma once
+// The environment of a run as a typed spec, read once from a scenario's <environment> section
+// (docs/environment.md) or built in code (the manoeuvre commands, calibration, sweeps). Sweeps
+// change one field of it and nothing else; make_environment() builds the Environment from it.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ftsim/core/error.hpp"
+#include "ftsim/environment/depth_field.hpp"
+#include "ftsim/environment/series.hpp"
+
+namespace ftsim {
+
+/// <bathymetry type="grid|points|canal">; file names already resolved.
+struct BathymetrySpec {
+  std::string type;  // grid, points, canal
+  std::string file;  // grid / points
+  GridReadOptions grid;
+  double cellsize = 0, radius = 0;  // points
+  CanalSectionSpec canal;           // canal
+  SourceLocation where;
+};
+
+/// <current type="uniform|series|grid">, or the uniform current_speed / current_direction_to.
+struct CurrentSpec {
+  std::string type;                        // uniform, series, grid
+  double speed = 0, direction_to = 0;      // uniform: m/s, rad (flowing TOWARDS, from north)
+  TimeSeries series;                       // series: time -> (north, east) m/s
+  std::string north_file, east_file;       // grid
+  GridReadOptions grid;                    // grid
+  std::optional<TimeSeries> factor;        // grid: time -> factor
+  SourceLocation where;
+};
+
+struct EnvironmentSpec {
+  /// Uniform water: depth (m) or ukc (fraction of the draft: h = T (1 + ukc)); neither = deep.
+  std::optional<double> depth;
+  std::optional<double> ukc;
+  std::optional<BathymetrySpec> bathymetry;  // exclusive with depth / ukc
+  double water_level = 0;                    // m above the chart datum
+  std::optional<TimeSeries> water_level_series;
+  std::optional<CurrentSpec> current;
+  double wind_speed = 0, wind_from = 0;  // m/s, rad (COMING FROM, from north)
+  std::optional<double> rho;             // kg/m3; nullopt = the ship's design density
+  SourceLocation where;                  // the <environment> section (or "command line")
+
+  /// A uniform depth (m) or a uniform UKC (% of the draft), replacing only those fields. A spec
+  /// with a bathymetry cannot take either (InputError naming `what`, e.g. "--ukc"): its depth
+  /// varies in space, and a uniform depth would silently drop the waterway.
+  void set_uniform_depth(std::optional<double> depth_m, std::optional<double> ukc_pct,
+                         const std::string& what);
+};
+
+}  // namespace ftsim
