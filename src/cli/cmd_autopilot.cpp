@@ -47,12 +47,14 @@ const ftsim::cli::Registrar kCheck("check-autopilot", [](CLI::App& app) {
   s->callback([a] {
     using namespace ftsim;
     const auto file = io::load_xml(a->autopilot);
+    io::expect_root(file, {"autopilot"});
     const auto ship = load_ship(a->ship);
     const auto cfg = autopilot::read_autopilot_config(file);
     PilotContext ctx;
     ctx.model = ship.get();
     ctx.approach_rps = 1.0;
-    make_pilot(file, ctx);  // builds controller, filter, speed controller, track
+    make_pilot(file, ctx);     // builds controller, filter, speed controller, track
+    io::check_consumed(file);  // a field no reader knows is a misspelling, not an option
     std::cout << a->autopilot << ": type_auto " << cfg.type_auto << ", ControllerType "
               << static_cast<int>(cfg.controller) << ", Strategy "
               << static_cast<int>(cfg.strategy);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "command.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/plot/run_plot.hpp"
 
@@ -21,6 +22,15 @@ void finish_run(const RunOutput& run, const OutputOptions& opt) {
     auto info = plot::info_from_summary((fs::path(opt.out_dir) / "summary.json").string());
     info.waterway = opt.waterway;
     plot::plot_run(run.result.trajectory, info, (fs::path(opt.out_dir) / "plot.png").string());
+  }
+  for (const auto& w : run.result.warnings) std::cerr << "ftsim: warning: " << w << "\n";
+  if (!run.result.failure.empty()) {
+    // The run went wrong: its outputs are written (status "failed" in summary.json) but it
+    // reports no KPIs and the command exits 4.
+    std::cerr << "ftsim: run failed: " << run.result.failure << "\n";
+    exit_code() = 4;
+    if (opt.json) std::cout << run.summary.dump(2) << "\n";
+    return;
   }
   if (opt.json) {
     std::cout << run.summary.dump(2) << "\n";

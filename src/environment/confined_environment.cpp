@@ -23,9 +23,10 @@ EnvironmentSample ConfinedEnvironment::sample(double t, const Vec6& eta, const V
   const double px[3] = {x, x + half_l * c, x - half_l * c};  // midship, bow, stern
   const double py[3] = {y, y + half_l * sn, y - half_l * sn};
   double d[3];
-  bool inside = true;
+  bool inside = true, station_inside[3];
   for (int k = 0; k < 3; ++k) {
     const BedQuery q = depth->bed(px[k], py[k]);
+    station_inside[k] = q.inside;
     inside = inside && q.inside;
     d[k] = q.depth + wl;
   }
@@ -53,6 +54,9 @@ EnvironmentSample ConfinedEnvironment::sample(double t, const Vec6& eta, const V
     rel = std::remainder(rel, 2.0 * std::numbers::pi);
     b.heading_rel = axis ? rel : 0.0;
     for (int k = 0; k < 3; ++k) {
+      // A station beyond the field's edge sees no bank there (the edge of the data is not a
+      // bank): the run reports outside_domain instead.
+      if (!station_inside[k]) continue;
       const LateralBanks lb = depth->banks(px[k], py[k], lat_heading, bed_threshold, step, range);
       b.dist_port = std::min(b.dist_port, lb.line_port);
       b.dist_starboard = std::min(b.dist_starboard, lb.line_starboard);

@@ -52,6 +52,9 @@ void side_banks(const F& f, double bed_threshold, double step, double range, dou
 // ---------------------------------------------------------------------------------------------
 // Generic lateral profile and bank search by point queries.
 
+/// Depth assumed beyond the edge of a field's data (see lateral_profile).
+constexpr double kBeyondData = std::numeric_limits<double>::infinity();
+
 void DepthField::lateral_profile(double x, double y, double heading,
                                  const std::vector<double>& offsets, std::vector<double>& port,
                                  std::vector<double>& starboard) const {
@@ -62,8 +65,10 @@ void DepthField::lateral_profile(double x, double y, double heading,
     const double o = offsets[k];
     const BedQuery s = bed(x + o * sx, y + o * sy);
     const BedQuery p = bed(x - o * sx, y - o * sy);
-    starboard[k] = s.inside ? s.depth : kLand;
-    port[k] = p.inside ? p.depth : kLand;
+    // Beyond the field's edge nothing is known: open water there, not a bank (leaving the field
+    // is the run's outside_domain event). NODATA inside a grid is land.
+    starboard[k] = s.inside ? s.depth : kBeyondData;
+    port[k] = p.inside ? p.depth : kBeyondData;
   }
 }
 
@@ -75,7 +80,7 @@ LateralBanks DepthField::banks(double x, double y, double heading, double bed_th
     const double sgn = side == 0 ? 1.0 : -1.0;  // 0 = starboard, 1 = port
     auto depth_at = [&](double o) {
       const BedQuery q = bed(x + sgn * o * sx, y + sgn * o * sy);
-      return q.inside ? q.depth : kLand;
+      return q.inside ? q.depth : kBeyondData;
     };
     if (side == 0)
       side_banks(depth_at, bed_threshold, step, range, b.line_starboard, b.toe_starboard,

@@ -256,7 +256,7 @@ double to_si(double value, const std::string& unit, const std::string& si_unit,
 }
 
 std::optional<std::size_t> XmlTable::find_col(const std::string& col) const {
-  asked.insert(lower(col));
+  asked.insert((col));
   for (std::size_t i = 0; i < cols.size(); ++i)
     if (iequal(cols[i].name, col)) {
       cols[i].used = true;
@@ -306,7 +306,7 @@ std::vector<double> XmlTable::column(const std::string& col, const std::string& 
 }
 
 std::optional<std::string> XmlSection::attribute(const std::string& name) const {
-  asked.insert(lower(name));
+  asked.insert((name));
   attribute_used.resize(attributes.size(), false);
   for (std::size_t i = 0; i < attributes.size(); ++i)
     if (iequal(attributes[i].first, name)) {
@@ -317,7 +317,7 @@ std::optional<std::string> XmlSection::attribute(const std::string& name) const 
 }
 
 const XmlCoeff* XmlSection::find(const std::string& name) const {
-  asked.insert(lower(name));
+  asked.insert((name));
   const XmlCoeff* found = nullptr;
   for (const auto& c : coeffs)
     if (iequal(c.name, name)) {
@@ -338,7 +338,7 @@ void XmlSection::mark_used() const {
 }
 
 const XmlCoeff& XmlSection::require(const std::string& name) const {
-  asked.insert(lower(name));
+  asked.insert((name));
   int count = 0;
   const XmlCoeff* found = nullptr;
   for (const auto& c : coeffs)
@@ -347,7 +347,19 @@ const XmlCoeff& XmlSection::require(const std::string& name) const {
       ++count;
       if (!found) found = &c;
     }
-  if (!found) throw InputError(where(), "missing required field '" + name + "' in <" + tag + ">");
+  if (!found) {
+    // A misspelling of the missing field is the likeliest cause: name it.
+    std::set<std::string> present;
+    for (const auto& c : coeffs)
+      if (!c.used) present.insert(c.name);
+    const std::string near = nearest_name(name, present);
+    if (!near.empty())
+      throw InputError(where(*std::find_if(coeffs.begin(), coeffs.end(),
+                                           [&](const XmlCoeff& c) { return c.name == near; })),
+                       "unknown field '" + near + "' in <" + tag + "> (did you mean '" + name +
+                           "'?); the required field '" + name + "' is missing");
+    throw InputError(where(), "missing required field '" + name + "' in <" + tag + ">");
+  }
   if (count > 1) throw InputError(where(*found), "field given " + std::to_string(count) + " times");
   return *found;
 }
@@ -384,7 +396,7 @@ std::string XmlSection::string_or(const std::string& name, const std::string& fa
 }
 
 const XmlTable* XmlSection::find_table(const std::string& name) const {
-  asked.insert(lower(name));
+  asked.insert((name));
   for (const auto& t : tables)
     if (!t.name.empty() && iequal(t.name, name)) {
       t.used = true;
@@ -406,7 +418,7 @@ const XmlTable& XmlSection::require_table(const std::string& name) const {
 }
 
 const XmlSection* XmlSection::find_section(const std::string& t) const {
-  asked.insert(lower(t));
+  asked.insert((t));
   for (const auto& s : sections)
     if (iequal(s.tag, t)) {
       s.used = true;
@@ -422,7 +434,7 @@ const XmlSection& XmlSection::require_section(const std::string& t) const {
 }
 
 std::vector<const XmlSection*> XmlSection::sections_named(const std::string& t) const {
-  asked.insert(lower(t));
+  asked.insert((t));
   std::vector<const XmlSection*> out;
   for (const auto& s : sections)
     if (iequal(s.tag, t)) {
@@ -513,8 +525,10 @@ std::string nearest_name(const std::string& name, const std::set<std::string>& c
       best = c;
     }
   }
-  const std::size_t limit = std::max<std::size_t>(2, n.size() / 3);
-  if (best.empty() || best_d == 0 || best_d > limit) return "";
+  // Plausible misspellings only: one edit for short names, a third of the letters for long ones,
+  // and never a whole name replaced ('y' is no misspelling of 'x').
+  const std::size_t limit = n.size() < 4 ? 1 : std::max<std::size_t>(2, n.size() / 3);
+  if (best.empty() || best_d == 0 || best_d > limit || best_d >= n.size()) return "";
   return best;
 }
 

@@ -1,10 +1,27 @@
 #include "ftsim/model/ship_model.hpp"
 
+#include <algorithm>
+
 namespace ftsim {
 
 void ShipModel::add_component(std::unique_ptr<ForceComponent> c) {
   c->bind(*this);
-  components_.push_back(std::move(c));
+  // Dependency order whatever the file order: a producer (propeller) goes before the first
+  // consumer (rudder) already in the list; everything else keeps the file's order.
+  auto at = components_.end();
+  if (c->stage() == 0)
+    for (auto it = components_.begin(); it != components_.end(); ++it)
+      if ((*it)->stage() == 2) {
+        at = it;
+        break;
+      }
+  components_.insert(at, std::move(c));
+}
+
+double ShipModel::max_t_over_h() const {
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& c : components_) m = std::min(m, c->max_t_over_h());
+  return m;
 }
 
 const ForceComponent* ShipModel::find_component(std::string_view name) const {

@@ -1,5 +1,6 @@
 #include "ftsim/model/tabular_hull.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ftsim/core/units.hpp"
@@ -49,6 +50,13 @@ void TabularHull::add_mass(const ForceInput& in, Mat6& M) const {
   M(kHeave, kPitch) -= a(11) * k4;
   M(kPitch, kHeave) -= a(12) * k4;
   M(kPitch, kPitch) -= a(13) * k5;
+}
+
+double TabularHull::max_t_over_h() const {
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& dof : tables)
+    for (const auto& t : dof) m = std::min(m, t.max_t_over_h());
+  return m;
 }
 
 Vec6 TabularHull::forces(const ForceInput& in, ForceScratch&) const {

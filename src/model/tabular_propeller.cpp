@@ -1,5 +1,6 @@
 #include "ftsim/model/tabular_propeller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ftsim/core/units.hpp"
@@ -21,6 +22,10 @@ double TabularPropeller::thrust(double u_p, double n, double th, double rho, dou
   if (eps) *eps = e;
   const double vr2 = u_p * u_p + vt * vt;
   return ct_star(e, th) * 0.5 * rho * vr2 * 0.25 * units::pi * D * D;
+}
+
+double TabularPropeller::max_t_over_h() const {
+  return std::min({ct_star.max_t_over_h(), thrust_deduction.max_t_over_h(), wake.max_t_over_h()});
 }
 
 Vec6 TabularPropeller::forces(const ForceInput& in, ForceScratch& scratch) const {

@@ -15,6 +15,8 @@ void TabularRudder::bind(const ShipModel& m) {
   diameter_ = propeller >= 0 ? m.propellers.at(static_cast<std::size_t>(propeller)).diameter : 0.0;
 }
 
+double TabularRudder::max_t_over_h() const { return c_n.max_t_over_h(); }
+
 Vec6 TabularRudder::forces(const ForceInput& in, ForceScratch& scratch) const {
   const auto& env = *in.env;
   const double th = std::isfinite(env.depth) && env.depth > 0 ? draft_ / env.depth : 0.0;

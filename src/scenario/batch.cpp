@@ -25,23 +25,37 @@ std::vector<BatchCase> make_batch(const std::vector<std::string>& files,
   const std::vector<std::optional<double>> uk =
       ukcs.empty() ? std::vector<std::optional<double>>{std::nullopt}
                    : std::vector<std::optional<double>>(ukcs.begin(), ukcs.end());
+  for (const auto& s : sp)
+    if (s && (!(*s > 0) || !std::isfinite(*s))) throw InputError("batch: speeds must be positive");
+  for (const auto& u : uk)
+    if (u && (!(*u > 0) || !std::isfinite(*u))) throw InputError("batch: ukc must be positive");
   for (const auto& f : files) {
-    const Scenario base = load_scenario(f);
+    Scenario base;
+    std::string load_error;
+    try {
+      base = load_scenario(f);
+    } catch (const std::exception& e) {
+      load_error = e.what();
+      base.name = std::filesystem::path(f).stem().string();
+    }
     for (const auto& s : sp)
       for (const auto& u : uk) {
         BatchCase c;
         c.scenario = base;
+        c.load_error = load_error;
         std::ostringstream id;
         id << base.name;
         if (s) {
-          if (!(*s > 0) || !std::isfinite(*s)) throw InputError("batch: speeds must be positive");
           c.scenario.speed = *s;
           id << "_" << std::round(units::to_kn(*s) * 100) / 100 << "kn";
         }
         if (u) {
-          if (!(*u > 0) || !std::isfinite(*u)) throw InputError("batch: ukc must be positive");
-          c.scenario.environment.set_uniform_depth(std::nullopt, *u, "batch --ukc");
           id << "_ukc" << *u;
+          if (c.load_error.empty()) try {
+              c.scenario.environment.set_uniform_depth(std::nullopt, *u, "batch --ukc");
+            } catch (const std::exception& e) {
+              c.load_error = e.what();
+            }
         }
         c.id = id.str();
         out.push_back(std::move(c));
@@ -63,6 +77,7 @@ std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs
   std::map<std::string, std::shared_ptr<const ShipModel>> ships;
   std::map<std::string, std::string> ship_errors;
   for (const auto& c : cases) {
+    if (!c.load_error.empty()) continue;
     if (ships.count(c.scenario.ship) || ship_errors.count(c.scenario.ship)) continue;
     try {
       ships[c.scenario.ship] = load_ship(c.scenario.ship);
@@ -77,11 +92,16 @@ std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs
       const BatchCase& c = cases[i];
       BatchResult& r = results[i];
       r.id = c.id;
+      const std::filesystem::path case_dir = std::filesystem::path(out_dir) / c.id;
       try {
+        // A folder left by an earlier batch must not stand beside this batch's table.
+        if (!out_dir.empty()) std::filesystem::remove_all(case_dir);
+        if (!c.load_error.empty()) throw InputError(c.load_error);
         auto it = ships.find(c.scenario.ship);
         if (it == ships.end()) throw InputError(ship_errors.at(c.scenario.ship));
         const RunOutput out = run_scenario(c.scenario, it->second);
-        if (!out_dir.empty()) write_run(out, (std::filesystem::path(out_dir) / c.id).string());
+        if (!out_dir.empty()) write_run(out, case_dir.string());
+        if (!out.result.failure.empty()) throw SimulationError(out.result.failure);
         r.ok = true;
         r.end_reason = out.result.end_reason;
         r.sailed_time = out.result.sailed_time;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
@@ -23,6 +24,8 @@ namespace {
 
 using text::lower;
 using text::resolve;
+constexpr double kMaxAngleDeg = 1e6;      // larger "angles" are unit or typing errors
+constexpr double kMaxCoordinate = 1.0e7;  // m: no waterway is 10,000 km from its origin
 
 }  // namespace
 
@@ -132,6 +135,9 @@ nlohmann::json build_summary(const Scenario& s, const RunOutput& o) {
   j["dt_s"] = o.config.dt;
   j["control_period_s"] = o.config.dt * o.config.control_every;
   j["output_period_s"] = o.config.dt * o.config.output_every;
+  j["status"] = o.result.failure.empty() ? "ok" : "failed";
+  if (!o.result.failure.empty()) j["failure"] = o.result.failure;
+  j["warnings"] = o.result.warnings;
   j["end_reason"] = o.result.end_reason;
   j["sailed_time_s"] = o.result.sailed_time;
   j["ticks"] = o.result.ticks;
@@ -141,7 +147,8 @@ nlohmann::json build_summary(const Scenario& s, const RunOutput& o) {
   double max_rudder = 35.0;
   for (const auto& r : o.ship->rudders)
     max_rudder = std::min(max_rudder, units::to_deg(r.max_angle));
-  j["imo_criteria"] = manoeuvres::imo_criteria(o.manoeuvre, o.kpis, p.lpp, s.speed, max_rudder);
+  if (o.result.failure.empty())
+    j["imo_criteria"] = manoeuvres::imo_criteria(o.manoeuvre, o.kpis, p.lpp, s.speed, max_rudder);
   json ev = json::array();
   for (const auto& e : o.result.events)
     ev.push_back(
@@ -162,6 +169,26 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   if (s.rps && !std::isfinite(*s.rps)) throw InputError("propeller rate must be a finite number");
   if (!std::isfinite(s.heading) || !std::isfinite(s.x0) || !std::isfinite(s.y0))
     throw InputError("initial position and heading must be finite numbers");
+  // Guards at the edge (docs/bad_inputs.md).
+  if (std::abs(s.heading) > units::deg(kMaxAngleDeg))
+    throw InputError("initial heading " + std::to_string(units::to_deg(s.heading)) +
+                     " deg is not an angle (|heading| <= " + std::to_string(kMaxAngleDeg) +
+                     " deg)");
+  const double heading = units::wrap_2pi(s.heading);
+  if (std::abs(s.x0) > kMaxCoordinate || std::abs(s.y0) > kMaxCoordinate)
+    throw InputError("initial position (" + std::to_string(s.x0) + ", " + std::to_string(s.y0) +
+                     ") m is beyond any waterway (|x|, |y| <= 1e7 m in the local frame)");
+  if (s.rps) {
+    for (const auto& p : m.propellers)
+      if (std::abs(*s.rps) > p.max_rps)
+        throw InputError("propeller rate " + std::to_string(*s.rps * 60) +
+                         " rpm is above the ship's max_rps of propeller " + std::to_string(p.id) +
+                         " (" + std::to_string(p.max_rps * 60) + " rpm)");
+  }
+  const std::string type = manoeuvres::manoeuvre_type(s.autopilot);
+  if (!(s.speed > 0) && type != "ACCELERATION")
+    throw InputError("approach speed 0: a " + type +
+                     " needs headway (only ACCELERATION may start from rest)");
   const auto env = make_environment(s.environment, m.particulars);
 
   SimConfig& cfg = o.config;
@@ -179,9 +206,19 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   if (!(cfg.t_max > 0) || !std::isfinite(cfg.t_max)) throw InputError("duration must be positive");
   cfg.integrator = s.integrator;
 
-  o.approach = steady_approach(m, *env, s.speed, s.rps, s.heading, s.x0, s.y0);
+  o.approach = steady_approach(m, *env, s.speed, s.rps, heading, s.x0, s.y0);
   o.depth =
       env->sample(0.0, o.approach.init.state.eta, o.approach.init.state.nu, m.particulars).depth;
+  // The ship's tables cover T/h in [0, max]: a start beyond is a clamped extrapolation.
+  const double t_over_h = m.particulars.draft / o.depth;
+  // (1e-3: the tables' T/h column names are rounded, e.g. "T/h=0.8333" for h/T = 1.2)
+  if (std::isfinite(o.depth) && t_over_h > m.max_t_over_h() * (1 + 1e-3))
+    throw InputError("water depth " + std::to_string(o.depth) + " m (T/h " +
+                     std::to_string(t_over_h) + ", UKC " +
+                     std::to_string(100.0 * (o.depth / m.particulars.draft - 1.0)) +
+                     " %) is shallower than the ship's tables cover (T/h <= " +
+                     std::to_string(m.max_t_over_h()) +
+                     ", UKC >= " + std::to_string(100.0 * (1.0 / m.max_t_over_h() - 1.0)) + " %)");
 
   PilotContext ctx;
   ctx.model = o.ship.get();
@@ -189,7 +226,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
       s.autopilot_file.empty() ? s.base_dir : fs::path(s.autopilot_file).parent_path().string();
   ctx.approach_speed = s.speed;
   ctx.approach_rps = o.approach.rps;
-  ctx.initial_heading = s.heading;
+  ctx.initial_heading = heading;
   // A private copy of the autopilot section: the pilot's readers mark what they read, and
   // whatever is left is an unknown field (the scenario may be shared by several runs).
   const io::XmlSection autopilot = s.autopilot;
@@ -199,7 +236,9 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
 
   Simulation sim(m, *env, cfg);
   o.result = sim.run(o.approach.init, *pilot);
-  o.kpis = manoeuvres::extract_kpis(o.result.trajectory, s.autopilot);
+  // A run that went wrong reports no KPIs (its numbers would look like results).
+  o.kpis = o.result.failure.empty() ? manoeuvres::extract_kpis(o.result.trajectory, s.autopilot)
+                                    : nlohmann::json::object();
   o.summary = build_summary(s, o);
   return o;
 }
@@ -207,18 +246,16 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
 void write_run(const RunOutput& out, const std::string& dir) {
   io::write_trajectory_csv((fs::path(dir) / "trajectory.csv").string(), out.result.trajectory);
   io::write_file_atomic((fs::path(dir) / "summary.json").string(), out.summary.dump(2) + "\n");
-  std::string ev = "t [s],kind,detail,x [m],y [m]\n";
-  char buf[64];
+  std::ostringstream ev;
+  ev << "t [s],kind,detail,x [m],y [m]\n";
+  ev.precision(17);  // round-trip, whatever the magnitude (no fixed-size buffer)
   for (const auto& e : out.result.events) {
     std::string detail = e.detail;
     for (char& c : detail)
       if (c == ',' || c == '\n') c = ';';  // keep the CSV one line per event, no quoting needed
-    std::snprintf(buf, sizeof buf, "%.6f,", e.t);
-    ev += buf + e.kind + "," + detail;
-    std::snprintf(buf, sizeof buf, ",%.3f,%.3f\n", e.x, e.y);
-    ev += buf;
+    ev << e.t << "," << e.kind << "," << detail << "," << e.x << "," << e.y << "\n";
   }
-  io::write_file_atomic((fs::path(dir) / "events.csv").string(), ev);
+  io::write_file_atomic((fs::path(dir) / "events.csv").string(), ev.str());
 }
 
 }  // namespace ftsim

@@ -14,11 +14,22 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
   const Vec6 eta = x.head<6>();
   const Vec6 nu = x.tail<6>();
   const double phi = eta[kRoll], theta = eta[kPitch], psi = eta[kYaw];
-  const Mat3 R = rotation_body_to_earth(phi, theta, psi);
+  // rotation_body_to_earth and euler_rate_transform (core/types.cpp), the same expressions with
+  // the sines and cosines taken once.
+  const double cf = std::cos(phi), sf = std::sin(phi);
+  const double ct = std::cos(theta), st = std::sin(theta), tt = std::tan(theta);
+  const double cp = std::cos(psi), sp = std::sin(psi);
+  Mat3 R, T;
+  R << cp * ct, -sp * cf + cp * st * sf, sp * sf + cp * cf * st,  //
+      sp * ct, cp * cf + sf * st * sp, -cp * sf + st * sp * cf,   //
+      -st, ct * sf, ct * cf;
+  T << 1, sf * tt, cf * tt,  //
+      0, cf, -sf,            //
+      0, sf / ct, cf / ct;
 
   // Kinematics over ground, thesis (3.32).
   xdot.head<3>() = R * nu.head<3>();
-  xdot.segment<3>(3) = euler_rate_transform(phi, theta) * nu.tail<3>();
+  xdot.segment<3>(3) = T * nu.tail<3>();
 
   const EnvironmentSample env = env_.sample(t, eta, nu, model_.particulars);
 
@@ -38,7 +49,7 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
   in.act = &act;
   in.env = &env;
 
-  thread_local ForceScratch scratch;
+  ForceScratch& scratch = scratch_;
   scratch.resize(model_.propellers.size());
 
   Mat6 m_a = Mat6::Zero();
@@ -61,6 +72,7 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
     bd->nu_r = nu_r;
     bd->total = tau;
     bd->nu_dot = nu_dot;
+    bd->added_mass = m_a;
     bd->scratch = scratch;
   }
 }

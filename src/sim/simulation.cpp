@@ -88,8 +88,27 @@ std::vector<Column> base_columns(const ShipModel& m) {
 
 const char* kForceNames[6] = {"X", "Y", "Z", "K", "M", "N"};
 const char* kForceUnits[6] = {"N", "N", "N", "Nm", "Nm", "Nm"};
+const char* kStateNames[12] = {"x", "y", "z", "roll", "pitch", "heading",
+                               "u", "v", "w", "p",    "q",     "r"};
 
 }  // namespace
+
+double rk4_stability_bound(const ShipModel& model, const Mat6& added_mass) {
+  // Without the hydrostatics component the ship has no restoring, hence no fast free modes.
+  if (!model.find_component("hydrostatics")) return std::numeric_limits<double>::infinity();
+  const Particulars& p = model.particulars;
+  const double rho_g = p.rho * ShipModel::units_g();
+  const Mat6 m = model.rigid_body_mass() + added_mass;
+  const double c[3] = {rho_g * p.waterplane_area, rho_g * p.volume * p.gm_t,
+                       rho_g * p.volume * p.gm_l};
+  const int dof[3] = {kHeave, kRoll, kPitch};
+  double omega_max = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double mk = m(dof[k], dof[k]);
+    if (mk > 0 && c[k] > 0) omega_max = std::max(omega_max, std::sqrt(c[k] / mk));
+  }
+  return omega_max > 0 ? 2.0 / omega_max : std::numeric_limits<double>::infinity();
+}
 
 RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
   const ShipModel& m = model_;
@@ -104,6 +123,31 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
   const double dt = cfg_.dt;
   const double draft = m.particulars.draft;
 
+  // Guards before the first step: the run's length and, for the explicit integrator, its step.
+  const double ticks_needed = std::ceil(cfg_.t_max / dt - 1e-9);
+  if (!(ticks_needed <= static_cast<double>(cfg_.max_ticks)))
+    throw InputError("the run would take " + std::to_string(ticks_needed) + " steps (" +
+                     std::to_string(cfg_.t_max) + " s at dt " + std::to_string(dt) +
+                     " s), more than the bound of " + std::to_string(cfg_.max_ticks) +
+                     ": shorten the duration or enlarge the step");
+  if (!(ticks_needed / cfg_.output_every <= static_cast<double>(cfg_.max_rows)))
+    throw InputError("the run would write up to " +
+                     std::to_string(ticks_needed / cfg_.output_every) +
+                     " output rows, more than the bound of " + std::to_string(cfg_.max_rows) +
+                     ": enlarge the output period");
+  if (cfg_.integrator == "rk4") {
+    StateVector xs = pack(init.state);
+    DynamicsBreakdown b0;
+    StateVector xd0;
+    dyn.derivative(0.0, xs, init.actuators, xd0, &b0);
+    const double bound = rk4_stability_bound(m, b0.added_mass);
+    if (dt > bound)
+      throw InputError("dt " + std::to_string(dt) + " s is beyond the RK4 stability bound " +
+                       std::to_string(bound) +
+                       " s of this ship (2 / omega of its fastest heave/roll/pitch mode): use a "
+                       "smaller step or the cvode integrator");
+  }
+
   RunResult res;
   res.trajectory.columns = base_columns(m);
   if (cfg_.record_forces)
@@ -115,6 +159,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
   for (const auto& c : pilot_cols) res.trajectory.columns.push_back(c);
 
   StateVector x = pack(init.state);
+  StateVector x_prev = x;
   Actuators act = init.actuators;
   Commands cmd;
   cmd.rudder = act.rudder;
@@ -184,11 +229,42 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
     const Vec6 eta = x.head<6>();
     for (int i = 0; i < 12; ++i)
       if (!std::isfinite(x[i])) {
-        res.events.push_back({t, "non_finite_state", "state became non-finite", 0, 0});
+        // Name the force term that went non-finite (or blew up) at the last finite state.
+        // bd is at the non-finite state: look at the forces of the last finite one.
+        DynamicsBreakdown last;
+        StateVector xd_last;
+        dyn.derivative(t - dt, x_prev, act, xd_last, &last);
+        std::string term;
+        double largest = 0;
+        for (std::size_t k = 0; k < last.component_forces.size(); ++k) {
+          const Vec6& f = last.component_forces[k];
+          if (!f.allFinite()) {
+            term = std::string(m.components()[k]->name()) + "' is non-finite";
+            break;
+          }
+          if (f.cwiseAbs().maxCoeff() > largest) {
+            largest = f.cwiseAbs().maxCoeff();
+            term = std::string(m.components()[k]->name()) +
+                   "' is the largest, |F| = " + std::to_string(largest);
+          }
+        }
+        std::string detail = std::string("state '") + kStateNames[i] +
+                             "' became non-finite at t = " + std::to_string(t) + " s";
+        detail += " (force term '" + term + " at the last finite state)";
+        res.events.push_back({t, "non_finite_state", detail, 0, 0});
         res.end_reason = "non-finite state";
+        res.failure = detail;
         return true;
       }
     const auto& e = bd.env;
+    if (e.outside_domain) {
+      res.events.push_back({t, "outside_domain", "ship left the waterway / grid", eta[0], eta[1]});
+      if (cfg_.stop_outside_domain) {
+        res.end_reason = "outside domain";
+        return true;
+      }
+      return false;  // no bed outside the domain: not a grounding
+    }
     const double lpp = m.particulars.lpp;
     const double z_bow = eta[kHeave] - 0.5 * lpp * std::sin(eta[kPitch]);
     const double z_stern = eta[kHeave] + 0.5 * lpp * std::sin(eta[kPitch]);
@@ -218,13 +294,6 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
         return true;
       }
     }
-    if (e.outside_domain) {
-      res.events.push_back({t, "outside_domain", "ship left the waterway / grid", eta[0], eta[1]});
-      if (cfg_.stop_outside_domain) {
-        res.end_reason = "outside domain";
-        return true;
-      }
-    }
     return false;
   };
 
@@ -234,6 +303,14 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
   Measurement me = measure(0.0, bd);
   pilot.start(me, cmd);
   bool stop = check_events(0.0, bd);
+  if (!res.events.empty()) {
+    // The start itself is unsafe (aground, in bank contact, outside the domain).
+    const Event& e = res.events.front();
+    const std::string what = "the run starts with " + e.kind + ": " + e.detail;
+    if (!cfg_.allow_unsafe_start && res.failure.empty())
+      throw InputError(what + " (allow_unsafe_start to run it anyway)");
+    res.warnings.push_back(what);
+  }
   record(0.0, bd);
   Actuators a0, a1;
   // Steering dead time (RudderSpec::delay): the gear follows the order given `delay` ago; before
@@ -293,6 +370,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
       for (std::size_t i = 0; i < np; ++i) at.rps[i] = a0.rps[i] + s * (a1.rps[i] - a0.rps[i]);
       dyn.derivative(t, xs, at, xd);
     };
+    x_prev = x;
     integrator->advance(rhs, t0, t0 + dt, x);
     act = a1;
     ++tick;

@@ -37,7 +37,7 @@ class DepthField {
   virtual bool has_banks() const { return true; }
   /// Bed depths at lateral offsets `offsets` (m, > 0) to port and starboard of (x, y) along the
   /// direction perpendicular to `heading` (the axis heading or the ship's). Default: point queries;
-  /// a point outside the field counts as land (depth -inf).
+  /// a point beyond the field's edge counts as open water (no bank; depth +inf).
   virtual void lateral_profile(double x, double y, double heading,
                                const std::vector<double>& offsets, std::vector<double>& port,
                                std::vector<double>& starboard) const;

@@ -24,12 +24,12 @@ struct BathymetrySpec {
 
 /// <current type="uniform|series|grid">, or the uniform current_speed / current_direction_to.
 struct CurrentSpec {
-  std::string type;                        // uniform, series, grid
-  double speed = 0, direction_to = 0;      // uniform: m/s, rad (flowing TOWARDS, from north)
-  TimeSeries series;                       // series: time -> (north, east) m/s
-  std::string north_file, east_file;       // grid
-  GridReadOptions grid;                    // grid
-  std::optional<TimeSeries> factor;        // grid: time -> factor
+  std::string type;                    // uniform, series, grid
+  double speed = 0, direction_to = 0;  // uniform: m/s, rad (flowing TOWARDS, from north)
+  TimeSeries series;                   // series: time -> (north, east) m/s
+  std::string north_file, east_file;   // grid
+  GridReadOptions grid;                // grid
+  std::optional<TimeSeries> factor;    // grid: time -> factor
   SourceLocation where;
 };
 

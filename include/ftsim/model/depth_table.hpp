@@ -9,6 +9,7 @@
 //
 // The first column is the argument (an angle over the four quadrants -> periodic axis, or any
 // other quantity); every further column is named "T/h=<value>" with increasing values.
+#include <limits>
 #include <string>
 
 #include "ftsim/io/xml_dialect.hpp"
@@ -31,6 +32,12 @@ class DepthTable {
     return table_.empty() ? 0.0 : table_(arg, t_over_h);
   }
   bool empty() const { return table_.empty(); }
+  /// The largest T/h the table gives (infinity for an empty table: it covers every depth).
+  double max_t_over_h() const {
+    return table_.empty() || table_.y_axis().breakpoints.empty()
+               ? std::numeric_limits<double>::infinity()
+               : table_.y_axis().breakpoints.back();
+  }
   const math::Table2D& table() const { return table_; }
 
  private:

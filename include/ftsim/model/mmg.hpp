@@ -81,6 +81,7 @@ class MmgPropeller : public ForceComponent {
   MmgPropeller(MmgPropellerCoefficients c, const ShipModel& m, std::size_t index);
   std::string_view name() const override { return name_; }
   Vec6 forces(const ForceInput& in, ForceScratch& scratch) const override;
+  int stage() const override { return 0; }
   /// Effective wake 1 - w_P for the geometric inflow angle beta_P (Y&Y eq. 16).
   double one_minus_wake(double beta_p) const;
   /// Open-water thrust (N) at rate n (1/s) and axial inflow u_p (m/s); four-quadrant fallback.
@@ -101,6 +102,7 @@ class MmgRudder : public ForceComponent {
   MmgRudder(MmgRudderCoefficients c, const ShipModel& m, std::size_t rudder, std::size_t propeller);
   std::string_view name() const override { return name_; }
   Vec6 forces(const ForceInput& in, ForceScratch& scratch) const override;
+  int stage() const override { return 2; }
   /// Normal force F_N (N) and the effective inflow (u_R, v_R) for a given state; exposed for tests.
   struct Inflow {
     double u_r = 0, v_r = 0, alpha_r = 0, f_n = 0;

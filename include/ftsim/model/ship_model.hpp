@@ -2,6 +2,7 @@
 // The ship model: constant after load, shared read-only by every run and thread (model constant,
 // state separate). It is the particulars, the actuator layout, and a list of force components
 // (hull, propellers, rudders, hydrostatics, squat, banks, wind, ...), each with one job.
+#include <limits>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -103,6 +104,12 @@ class ForceComponent {
   virtual Vec6 forces(const ForceInput& in, ForceScratch& scratch) const = 0;
   /// Called once when the component is added to a model (e.g. to take the particulars).
   virtual void bind(const ShipModel&) {}
+  /// The deepest-water-to-shallowest range its tables cover ends at this T/h (infinity = no
+  /// depth tables). Beyond it the tables are clamped: a start there is refused (run guards).
+  virtual double max_t_over_h() const { return std::numeric_limits<double>::infinity(); }
+  /// Evaluation stage: producers of ForceScratch values (propellers, 0) run before the
+  /// components that read them (rudders, 2); everything else is 1. ShipModel orders by stage.
+  virtual int stage() const { return 1; }
 };
 
 class ShipModel {
@@ -117,6 +124,8 @@ class ShipModel {
   void add_component(std::unique_ptr<ForceComponent> c);
   const std::vector<std::unique_ptr<ForceComponent>>& components() const { return components_; }
   const ForceComponent* find_component(std::string_view name) const;
+  /// The smallest max_t_over_h() of the components: tables cover T/h in [0, this].
+  double max_t_over_h() const;
 
   /// Rigid-body mass matrix about the origin (Fossen 2011, 3.44), with r_g = (xg, 0, zg).
   Mat6 rigid_body_mass() const;

@@ -42,6 +42,7 @@ class TabularHull : public ForceComponent {
   void bind(const ShipModel& m) override;
   void add_mass(const ForceInput& in, Mat6& mass) const override;
   Vec6 forces(const ForceInput& in, ForceScratch& scratch) const override;
+  double max_t_over_h() const override;
 
   /// tables_[dof][angle]; empty tables evaluate to 0.
   std::array<std::array<DepthTable, 3>, 6> tables;

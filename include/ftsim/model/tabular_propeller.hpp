@@ -20,6 +20,8 @@ class TabularPropeller : public ForceComponent {
   std::string_view name() const override { return name_; }
   void bind(const ShipModel& m) override;
   Vec6 forces(const ForceInput& in, ForceScratch& scratch) const override;
+  int stage() const override { return 0; }
+  double max_t_over_h() const override;
 
   int index = 0;                // 0-based propeller index in the model
   DepthTable ct_star;           // C_T*(eps*, T/h), periodic in eps*

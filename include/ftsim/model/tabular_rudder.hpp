@@ -24,6 +24,8 @@ class TabularRudder : public ForceComponent {
   std::string_view name() const override { return name_; }
   void bind(const ShipModel& m) override;
   Vec6 forces(const ForceInput& in, ForceScratch& scratch) const override;
+  int stage() const override { return 2; }
+  double max_t_over_h() const override;
 
   int index = 0;           // rudder index
   int propeller = -1;      // index of the propeller in front of it (-1: none)

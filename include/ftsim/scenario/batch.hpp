@@ -14,6 +14,7 @@ namespace ftsim {
 struct BatchCase {
   std::string id;  // folder name of the case's outputs
   Scenario scenario;
+  std::string load_error;  // the scenario (or its sweep) could not be set up: reported, not run
 };
 
 struct BatchResult {
@@ -27,6 +28,8 @@ struct BatchResult {
 };
 
 /// Cases for every scenario x speed x ukc (an empty sweep list keeps the scenario's own value).
+/// A scenario that does not load, or a sweep that cannot apply to it (--ukc on a bathymetry),
+/// becomes a case carrying its load_error; the other cases are unaffected.
 std::vector<BatchCase> make_batch(const std::vector<std::string>& scenario_files,
                                   const std::vector<double>& speeds_ms,
                                   const std::vector<double>& ukc_pct);

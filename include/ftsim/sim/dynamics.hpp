@@ -29,6 +29,7 @@ struct DynamicsBreakdown {
   std::vector<Vec6> component_forces;  // in model component order
   Vec6 total = Vec6::Zero();
   Vec6 nu_dot = Vec6::Zero();
+  Mat6 added_mass = Mat6::Zero();  // sum of the components' added-mass matrices
   ForceScratch scratch;
 };
 
@@ -47,6 +48,10 @@ class ShipDynamics {
   const ShipModel& model_;
   const Environment& env_;
   Mat6 m_rb_;
+  // Values one component hands to a later one within an evaluation (propeller loading for the
+  // rudders). Owned by this run's dynamics, reset every evaluation; components run in the
+  // model's dependency order (ShipModel::components()).
+  mutable ForceScratch scratch_;
 };
 
 }  // namespace ftsim

@@ -26,7 +26,20 @@ struct SimConfig {
   bool stop_on_bank_contact = true;
   bool stop_outside_domain = true;
   bool record_forces = true;  // named force terms in the output
+  /// Guards (docs/bad_inputs.md): a run longer than max_ticks steps or max_rows output rows is
+  /// refused before it starts; an explicit step (rk4) above the stability bound is refused.
+  long max_ticks = 50'000'000;
+  long max_rows = 5'000'000;
+  /// Starting aground / in bank contact / outside the domain: an InputError unless this is set,
+  /// in which case it is a warning in the result.
+  bool allow_unsafe_start = false;
 };
+
+/// The largest RK4 step that is stable for the ship's fastest free mode (heave, roll or pitch):
+/// RK4 is stable for an undamped oscillator while omega dt < 2.83; ftsim keeps a margin and
+/// refuses dt > 2 / omega_max, omega^2 = C / (M_RB + A) of each mode (restoring C from the
+/// particulars: rho g A_w, rho g V GM_T, rho g V GM_L).
+double rk4_stability_bound(const ShipModel& model, const Mat6& added_mass);
 
 /// Choose the conventional tick for a ship: 0.005 s * sqrt(L_pp / m), so model and full scale
 /// runs are Froude-similar step by step (0.089 s for a 320 m ship, 0.013 s at 1/45.7 scale).
@@ -46,6 +59,10 @@ struct RunResult {
   Trajectory trajectory;
   std::vector<Event> events;
   std::string end_reason;
+  /// Why the run went wrong (non-finite state, ...), empty for a run that ended properly
+  /// (pilot finished, an event, the time limit). A failed run has no KPIs.
+  std::string failure;
+  std::vector<std::string> warnings;  // listed once in summary.json and on stderr
   double sailed_time = 0;
   RigidState final_state;
   Actuators final_actuators;

@@ -61,6 +61,10 @@ void validate_track(const Track& t) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.radius))
       throw InputError(w, "coordinates must be finite numbers");
     if (p.radius < 0) throw InputError(w, "bend radius must be >= 0");
+    // Beyond 1e7 m (10,000 km) from the local origin no waterway exists, and squared segment
+    // lengths of far larger numbers overflow the guidance's arithmetic.
+    if (std::abs(p.x) > 1e7 || std::abs(p.y) > 1e7 || p.radius > 1e7)
+      throw InputError(w, "waypoint beyond any waterway (|x|, |y|, radius <= 1e7 m)");
     if (i > 0) {
       const auto& q = t.points[i - 1];
       const double seg = std::hypot(p.x - q.x, p.y - q.y);
@@ -73,6 +77,7 @@ void validate_track(const Track& t) {
 
 Track parse_track_xml(const std::string& text, const std::string& name) {
   const io::XmlSection root = io::parse_xml(text, name);
+  io::expect_root(root, {"track"});
   Track t;
   t.file = name;
   t.name = root.attribute("name").value_or(root.tag);
@@ -91,6 +96,7 @@ Track parse_track_xml(const std::string& text, const std::string& name) {
     t.points.push_back(p);
   }
   validate_track(t);
+  io::check_consumed(root);
   return t;
 }
 
