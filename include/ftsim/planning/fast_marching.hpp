@@ -34,9 +34,10 @@ std::vector<double> fast_marching(std::size_t rows, std::size_t cols, double h,
 /// Sources for a point at grid coordinates (u, v) (cell (i, j) has its centre at u = i, v = j):
 /// every passable cell within `radius` cells of the point gets the straight-line time
 /// |p - c| h / V(c) (exact for a locally uniform speed), the usual way to start a march from a
-/// point without the first-order error of a one-cell source.
+/// point without the first-order error of a one-cell source (3 cells: the second-order scheme
+/// is then within 1.5 % of the Euclidean distance beyond 5 cells, tests/unit/planning).
 std::vector<FmmSource> point_sources(std::size_t rows, std::size_t cols, double h,
                                      const std::vector<double>& speed, double u, double v,
-                                     double radius = 1.5);
+                                     double radius = 3.0);
 
 }  // namespace ftsim::planning
