@@ -11,7 +11,7 @@
  -->
 <autopilot>
   <coeff name="type_auto" unit="-" type="string" value="TRACKCONTROL"/>
-  <coeff name="vaarlengte" unit="-" type="real" value="4153.5" comment="baanafstand (m): the track length"/>
+  <coeff name="vaarlengte" unit="-" type="real" value="4149.9" comment="baanafstand (m): the length of the planned track"/>
   <coeff name="track" unit="-" type="string" value="../../tracks/towing_tank_atfms_full_scale.xml"/>
   <coeff name="cLookAhead" unit="-" type="real" value="1.0"/>
   <coeff name="WaypointSelect" unit="-" type="real" value="0.25" comment="R_k = 0.25 L for the short tank segments"/>

@@ -22,7 +22,7 @@ namespace {
 namespace pl = ftsim::planning;
 
 struct PlanArgs {
-  std::string map, bathymetry, start, goal, method = "tfms", out, name, extent;
+  std::string map, bathymetry, start, goal, method = "tfms", out, name, extent, safety = "edt";
   double resolution = 0, draft = 0, ukc_min_pct = 0, squat = 0, squat_speed_kn = 0, cb = 0;
   double water_level = 0, time = 0, cell = 0, saturation = 0.8;
   double heading_deg = 0, turning_deg = 30, range = 0, tolerance = -1;
@@ -118,6 +118,10 @@ void run(const PlanArgs& a, const CLI::App& cmd) {
   if (given("--tolerance") && !(a.tolerance > 0))
     throw ftsim::InputError({"", 0, "--tolerance"}, "--tolerance must be positive (m)");
   po.bend_radii = a.bend_radii;
+  if (a.safety != "edt" && a.safety != "fmm")
+    throw ftsim::InputError({"", 0, "--safety"},
+                            "--safety must be edt or fmm, found '" + a.safety + "'");
+  po.safety = a.safety == "fmm" ? pl::SafetyDistance::fmm : pl::SafetyDistance::edt;
   if (po.method == pl::Method::atfms) {
     if (!given("--heading") || !given("--range"))
       throw ftsim::InputError({"", 0, "--heading"},
@@ -151,6 +155,7 @@ void run(const PlanArgs& a, const CLI::App& cmd) {
         << " deg, range " << a.range << " m";
   if (has_bathy)
     how << ", draft " << a.draft << " m, UKC_min " << a.ukc_min_pct << " %";
+  if (r.method != pl::Method::fmm) how << ", safety potential by " << a.safety;
   how << ", FMM order " << a.order << " / " << a.neighbours << " neighbours, Douglas-Peucker "
       << "tolerance " << r.tolerance << " m. Frame: x north, y east (m)";
   const std::string name = a.name.empty() ? pl::method_name(r.method) + "_plan" : a.name;
@@ -209,6 +214,8 @@ const ftsim::cli::Registrar reg("plan", [](CLI::App& app) {
   s->add_option("--heading", a->heading_deg, "ATFMS initial heading (deg from north)");
   s->add_option("--turning-angle", a->turning_deg, "ATFMS turning angle theta_A (deg; 30)");
   s->add_option("--range", a->range, "ATFMS range distance d (m)");
+  s->add_option("--safety", a->safety,
+                "FMS safety potential: edt (exact distance transform, default) or fmm (march)");
   s->add_option("--order", a->order, "fast marching order 1 or 2 (2)");
   s->add_option("--neighbours", a->neighbours, "stencil 4 or 8 (4)");
   s->add_option("--tolerance", a->tolerance, "Douglas-Peucker tolerance (m; default one cell)");

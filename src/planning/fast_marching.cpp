@@ -20,27 +20,44 @@ struct Term {
   double a = 0, b = 0;
 };
 
+/// The march on a grid padded by two cells on every side (the padding is frozen at +inf), so
+/// that the upwind look-ups need no bounds checks.
 class Marcher {
  public:
+  static constexpr long kPad = 2;
+
   Marcher(std::size_t rows, std::size_t cols, double h, const std::vector<double>& speed,
           const FmmOptions& opt)
       : r_(static_cast<long>(rows)),
         c_(static_cast<long>(cols)),
+        w_(static_cast<long>(cols) + 2 * kPad),
         h_(h),
-        v_(speed),
         opt_(opt),
-        t_(rows * cols, kInf),
-        s_(rows * cols, kFar) {}
+        v_((rows + 2 * kPad) * (cols + 2 * kPad), 0.0),
+        t_(v_.size(), kInf),
+        s_(v_.size(), kKnown) {
+    for (long i = 0; i < r_; ++i)
+      for (long j = 0; j < c_; ++j) {
+        const long k = pad(i, j);
+        v_[k] = speed[static_cast<std::size_t>(i * c_ + j)];
+        s_[k] = kFar;
+      }
+    offsets_[0] = -w_, offsets_[1] = w_, offsets_[2] = -1, offsets_[3] = 1;
+    offsets_[4] = -w_ - 1, offsets_[5] = -w_ + 1, offsets_[6] = w_ - 1, offsets_[7] = w_ + 1;
+  }
 
   std::vector<double> run(const std::vector<FmmSource>& sources) {
+    std::vector<long> frozen;
     for (const FmmSource& s : sources) {
-      if (s.index >= t_.size()) throw std::invalid_argument("fast_marching: source off the grid");
+      if (s.index >= static_cast<std::size_t>(r_ * c_))
+        throw std::invalid_argument("fast_marching: source off the grid");
       if (!std::isfinite(s.time)) continue;  // a source may sit on an impassable cell
-      t_[s.index] = std::min(t_[s.index], s.time);
-      s_[s.index] = kKnown;
+      const long k = pad(static_cast<long>(s.index) / c_, static_cast<long>(s.index) % c_);
+      t_[k] = std::min(t_[k], s.time);
+      s_[k] = kKnown;
+      frozen.push_back(k);
     }
-    for (const FmmSource& s : sources)
-      if (s_[s.index] == kKnown) relax_neighbours(static_cast<long>(s.index));
+    for (long k : frozen) relax_neighbours(k);
     while (!heap_.empty()) {
       const auto [t, k] = heap_.top();
       heap_.pop();
@@ -48,32 +65,32 @@ class Marcher {
       s_[k] = kKnown;
       relax_neighbours(k);
     }
-    return std::move(t_);
+    std::vector<double> out(static_cast<std::size_t>(r_ * c_));
+    for (long i = 0; i < r_; ++i)
+      for (long j = 0; j < c_; ++j) out[static_cast<std::size_t>(i * c_ + j)] = t_[pad(i, j)];
+    return out;
   }
 
  private:
-  bool inside(long i, long j) const { return i >= 0 && j >= 0 && i < r_ && j < c_; }
-  double known(long i, long j) const {
-    if (!inside(i, j)) return kInf;
-    const long k = i * c_ + j;
-    return s_[k] == kKnown ? t_[k] : kInf;
-  }
+  long pad(long i, long j) const { return (i + kPad) * w_ + j + kPad; }
+  double known(long k) const { return s_[k] == kKnown ? t_[k] : kInf; }
 
-  /// The upwind term along direction (di, dj) with spacing d: first order T1 = min of the two
-  /// known neighbours; second order (3T - 4T1 + T2) / 2d where the next cell is known, T2 <= T1.
-  bool term(long i, long j, long di, long dj, double d, Term& out) const {
-    const double tm = known(i - di, j - dj), tp = known(i + di, j + dj);
+  /// The upwind term along the direction with index step `d` and spacing `dist`: first order
+  /// T1 = min of the two known neighbours; second order (3T - 4T1 + T2) / 2 dist where the next
+  /// cell on that side is known with T2 <= T1 (Sethian 1999).
+  bool term(long k, long d, double dist, Term& out) const {
+    const double tm = known(k - d), tp = known(k + d);
     const bool minus = tm <= tp;
     const double t1 = minus ? tm : tp;
-    if (!std::isfinite(t1)) return false;
+    if (!(t1 < kInf)) return false;
     if (opt_.order == 2) {
-      const double t2 = minus ? known(i - 2 * di, j - 2 * dj) : known(i + 2 * di, j + 2 * dj);
-      if (std::isfinite(t2) && t2 <= t1) {
-        out = {1.5 / d, (4.0 * t1 - t2) / 3.0};
+      const double t2 = known(minus ? k - 2 * d : k + 2 * d);
+      if (t2 <= t1) {
+        out = {1.5 / dist, (4.0 * t1 - t2) / 3.0};
         return true;
       }
     }
-    out = {1.0 / d, t1};
+    out = {1.0 / dist, t1};
     return true;
   }
 
@@ -96,56 +113,43 @@ class Marcher {
     return t;
   }
 
-  double update(long i, long j) const {
-    const double v = v_[i * c_ + j];
-    const double inv_v = 1.0 / v;
+  double update(long k) const {
+    const double inv_v = 1.0 / v_[k];
     Term terms[2];
     int n = 0;
-    if (term(i, j, 1, 0, h_, terms[n])) ++n;
-    if (term(i, j, 0, 1, h_, terms[n])) ++n;
+    if (term(k, w_, h_, terms[n])) ++n;
+    if (term(k, 1, h_, terms[n])) ++n;
     double t = solve(terms, n, inv_v);
     if (opt_.neighbours == 8) {
       const double hd = h_ * std::sqrt(2.0);
       n = 0;
-      if (term(i, j, 1, 1, hd, terms[n])) ++n;
-      if (term(i, j, 1, -1, hd, terms[n])) ++n;
+      if (term(k, w_ + 1, hd, terms[n])) ++n;
+      if (term(k, w_ - 1, hd, terms[n])) ++n;
       t = std::min(t, solve(terms, n, inv_v));
     }
     return t;
   }
 
-  void relax(long i, long j) {
-    if (!inside(i, j)) return;
-    const long k = i * c_ + j;
-    if (s_[k] == kKnown || !(v_[k] > 0)) return;
-    const double t = update(i, j);
-    if (t < t_[k]) {
-      t_[k] = t;
-      s_[k] = kTrial;
-      heap_.emplace(t, k);
-    }
-  }
-
   void relax_neighbours(long k) {
-    const long i = k / c_, j = k % c_;
-    relax(i - 1, j);
-    relax(i + 1, j);
-    relax(i, j - 1);
-    relax(i, j + 1);
-    if (opt_.neighbours == 8) {
-      relax(i - 1, j - 1);
-      relax(i - 1, j + 1);
-      relax(i + 1, j - 1);
-      relax(i + 1, j + 1);
+    const int n = opt_.neighbours == 8 ? 8 : 4;
+    for (int q = 0; q < n; ++q) {
+      const long m = k + offsets_[q];
+      if (s_[m] == kKnown || !(v_[m] > 0)) continue;
+      const double t = update(m);
+      if (t < t_[m]) {
+        t_[m] = t;
+        s_[m] = kTrial;
+        heap_.emplace(t, m);
+      }
     }
   }
 
-  long r_, c_;
+  long r_, c_, w_;
   double h_;
-  const std::vector<double>& v_;
   FmmOptions opt_;
-  std::vector<double> t_;
+  std::vector<double> v_, t_;
   std::vector<std::uint8_t> s_;
+  long offsets_[8];
   using Entry = std::pair<double, long>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;  // binary heap
 };

@@ -62,7 +62,34 @@ std::string PlanningError::name(Kind k) {
 PlanningError::PlanningError(Kind kind, const std::string& message)
     : InputError(name(kind) + ": " + message), kind_(kind) {}
 
-std::vector<double> obstacle_distance(const GridMap& map, const FmmOptions& opt) {
+namespace {
+cv::Mat free_mask(const GridMap& m) {
+  cv::Mat src(static_cast<int>(m.rows), static_cast<int>(m.cols), CV_8U);
+  for (std::size_t i = 0; i < m.rows; ++i) {
+    auto* row = src.ptr<std::uint8_t>(static_cast<int>(i));
+    for (std::size_t j = 0; j < m.cols; ++j) row[j] = m.free[m.index(i, j)] ? 255 : 0;
+  }
+  return src;
+}
+bool has_obstacle(const GridMap& m) {
+  return std::find(m.free.begin(), m.free.end(), 0) != m.free.end();
+}
+}  // namespace
+
+std::vector<double> obstacle_distance(const GridMap& map, const FmmOptions& opt,
+                                      SafetyDistance how) {
+  if (!has_obstacle(map)) return std::vector<double>(map.size(), kInf);
+  if (how == SafetyDistance::edt) {
+    cv::Mat edt;
+    cv::distanceTransform(free_mask(map), edt, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    std::vector<double> d(map.size());
+    for (std::size_t i = 0; i < map.rows; ++i) {
+      const float* row = edt.ptr<float>(static_cast<int>(i));
+      for (std::size_t j = 0; j < map.cols; ++j)
+        d[map.index(i, j)] = static_cast<double>(row[j]) * map.cell;
+    }
+    return d;
+  }
   std::vector<double> speed(map.size());
   std::vector<FmmSource> src;
   const long R = static_cast<long>(map.rows), C = static_cast<long>(map.cols);
@@ -80,7 +107,6 @@ std::vector<double> obstacle_distance(const GridMap& map, const FmmOptions& opt)
         }
       if (edge) src.push_back({k, 0.0});
     }
-  if (src.empty()) return std::vector<double>(map.size(), kInf);
   std::vector<double> d = fast_marching(map.rows, map.cols, map.cell, speed, src, opt);
   for (std::size_t k = 0; k < d.size(); ++k)
     if (!map.free[k]) d[k] = 0.0;
@@ -281,16 +307,9 @@ double polyline_length(const std::vector<Point>& p) {
 }
 
 double min_clearance(const GridMap& m, const std::vector<Point>& poly) {
-  bool any = false;
-  for (auto f : m.free) any |= f == 0;
-  if (!any) return kInf;
-  cv::Mat src(static_cast<int>(m.rows), static_cast<int>(m.cols), CV_8U);
-  for (std::size_t i = 0; i < m.rows; ++i)
-    for (std::size_t j = 0; j < m.cols; ++j)
-      src.at<std::uint8_t>(static_cast<int>(i), static_cast<int>(j)) =
-          m.free[m.index(i, j)] ? 255 : 0;
+  if (!has_obstacle(m)) return kInf;
   cv::Mat edt;
-  cv::distanceTransform(src, edt, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  cv::distanceTransform(free_mask(m), edt, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   const long R = static_cast<long>(m.rows), C = static_cast<long>(m.cols);
   auto sample = [&](double x, double y) {
     const double u = std::clamp(m.u(x), 0.0, static_cast<double>(R - 1));
@@ -352,7 +371,7 @@ PlanResult plan(const GridMap& map, const Point& start, const Point& goal, const
   PlanResult r;
   r.method = o.method;
   std::vector<double> dist;
-  if (o.method != Method::fmm) dist = obstacle_distance(map, o.fmm);
+  if (o.method != Method::fmm) dist = obstacle_distance(map, o.fmm, o.safety);
   r.speed = method_speed(map, o.method, o.saturation, dist, &r.safety);
   if (o.method == Method::atfms) {
     apply_guidance_range(map, start, o.guidance, r.speed);

@@ -36,8 +36,15 @@ struct GuidanceRange {
   double range = 0;          // d (m), radius of the cone
 };
 
+/// How the FMS safety potential (the distance from the obstacles) is computed: by fast marching
+/// from every obstacle cell with unit speed (thesis Table 4.2, "FMM(M)"), or as OpenCV's exact
+/// Euclidean distance transform of the map (the same quantity without the scheme's ~1 % error,
+/// and some 40 times faster on a large map; the default).
+enum class SafetyDistance { edt, fmm };
+
 struct PlanOptions {
   Method method = Method::tfms;
+  SafetyDistance safety = SafetyDistance::edt;
   double saturation = 0.8;  // TFMS / ATFMS, in [0, 1]
   GuidanceRange guidance;   // ATFMS
   FmmOptions fmm;           // order and stencil of both marches
@@ -78,10 +85,11 @@ struct PlanResult {
   double min_clearance = 0;          // the same along the waypoint track
 };
 
-/// Distance (m) from every cell to the nearest obstacle cell centre, by fast marching from all
-/// obstacle cells with unit speed (the FMS safety potential before scaling); +inf everywhere if
-/// the map has no obstacle.
-std::vector<double> obstacle_distance(const GridMap& map, const FmmOptions& opt);
+/// Distance (m) from every cell centre to the nearest obstacle cell centre (0 on obstacles), the
+/// FMS safety potential before scaling: by fast marching from all obstacle cells with unit speed
+/// or by the exact Euclidean distance transform; +inf everywhere if the map has no obstacle.
+std::vector<double> obstacle_distance(const GridMap& map, const FmmOptions& opt,
+                                      SafetyDistance how = SafetyDistance::fmm);
 
 /// The speed map of a method (before the guidance range) from the map and its obstacle distance.
 std::vector<double> method_speed(const GridMap& map, Method m, double saturation,

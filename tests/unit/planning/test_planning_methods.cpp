@@ -211,3 +211,32 @@ TEST(PlanningMethods, NamedErrors) {
   EXPECT_THROW(parse_method("atfm"), ftsim::InputError);
   EXPECT_EQ(parse_method("ATFMS"), Method::atfms);
 }
+
+// The two ways to the FMS safety potential agree: the fast-marching distance from the obstacle
+// cells and OpenCV's exact Euclidean distance transform. The march starts from the staircase
+// edge of round obstacles, where the second-order scheme underestimates: 7 % at worst beyond
+// 6 cells, 1.5 % on average (one reason the exact transform is the default).
+TEST(PlanningMethods, SafetyPotentialByFastMarchingMatchesTheDistanceTransform) {
+  const GridMap m = disc_map(100, 200, {{{50, 70, 12}}, {{25, 120, 10}}, {{75, 140, 10}}});
+  const auto a = obstacle_distance(m, {}, SafetyDistance::fmm);
+  const auto b = obstacle_distance(m, {}, SafetyDistance::edt);
+  double worst = 0, mean = 0;
+  std::size_t wk = 0, n = 0;
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    if (!m.free[k]) {
+      EXPECT_EQ(a[k], 0.0);
+      EXPECT_EQ(b[k], 0.0);
+    } else if (b[k] > 6.0) {
+      if (std::abs(a[k] - b[k]) / b[k] > worst) wk = k;
+      mean += std::abs(a[k] - b[k]) / b[k];
+      ++n;
+      worst = std::max(worst, std::abs(a[k] - b[k]) / b[k]);
+    }
+  }
+  std::printf("safety potential: max rel. difference FMM vs EDT %.4f at cell (%zu, %zu): %g vs %g\n",
+              worst, wk / m.cols, wk % m.cols, a[wk], b[wk]);
+  mean /= static_cast<double>(n);
+  std::printf("mean rel. difference %.4f\n", mean);
+  EXPECT_LT(worst, 0.08);
+  EXPECT_LT(mean, 0.02);
+}
