@@ -78,13 +78,14 @@ bool has_obstacle(const GridMap& m) {
 
 std::vector<double> obstacle_distance(const GridMap& map, const FmmOptions& opt,
                                       SafetyDistance how) {
-  if (!has_obstacle(map)) return std::vector<double>(map.size(), kInf);
   if (how == SafetyDistance::edt) {
-    cv::Mat edt;
-    cv::distanceTransform(free_mask(map), edt, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    // The map's edge counts as an obstacle: a one-pixel border of obstacle around the mask.
+    cv::Mat padded, edt;
+    cv::copyMakeBorder(free_mask(map), padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::distanceTransform(padded, edt, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
     std::vector<double> d(map.size());
     for (std::size_t i = 0; i < map.rows; ++i) {
-      const float* row = edt.ptr<float>(static_cast<int>(i));
+      const float* row = edt.ptr<float>(static_cast<int>(i) + 1) + 1;
       for (std::size_t j = 0; j < map.cols; ++j)
         d[map.index(i, j)] = static_cast<double>(row[j]) * map.cell;
     }
@@ -97,7 +98,11 @@ std::vector<double> obstacle_distance(const GridMap& map, const FmmOptions& opt,
     for (long j = 0; j < C; ++j) {
       const std::size_t k = static_cast<std::size_t>(i * C + j);
       speed[k] = map.free[k] ? 1.0 : 0.0;
-      if (map.free[k]) continue;
+      if (map.free[k]) {
+        // The map's edge counts as an obstacle one cell beyond the edge cells.
+        if (i == 0 || j == 0 || i == R - 1 || j == C - 1) src.push_back({k, map.cell});
+        continue;
+      }
       // Only obstacle cells on the obstacles' edges start the front (the others are shadowed).
       bool edge = false;
       for (long di = -1; di <= 1 && !edge; ++di)
@@ -239,8 +244,8 @@ std::vector<Point> descend(const GridMap& m, const std::vector<double>& t, const
       nu = static_cast<double>(bi);
       nv = static_cast<double>(bj);
     }
-    u = nu;
-    v = nv;
+    u = std::clamp(nu, 0.0, static_cast<double>(R - 1));  // stay on the map's cell centres
+    v = std::clamp(nv, 0.0, static_cast<double>(C - 1));
     rev.push_back({m.x_of(u), m.y_of(v)});
   }
   rev.push_back(start);

@@ -1,8 +1,8 @@
 #pragma once
 // Path planners of thesis 4.2.3 on a GridMap (docs/path_planning.md):
 //   FMM   (Table 4.1)  speed 1 on water, 0 on obstacles; arrival time from the start;
-//   FMS   (Table 4.2)  safety potential = FMM distance from every obstacle cell, scaled to
-//                      [0, 1], used as the speed (Gomez et al. 2013);
+//   FMS   (Table 4.2)  safety potential = distance from every obstacle cell (and from the map's
+//                      edge), scaled to [0, 1], used as the speed (Gomez et al. 2013);
 //   TFMS  (Table 4.3)  the safety potential saturated, eq. (4.10):
 //                      V_s = rescale(min(scale(V), sat)) = min(D / D_max, sat) / sat,
 //                      sat in [0, 1]; sat = 0 is FMM, sat = 1 is FMS;
@@ -87,7 +87,8 @@ struct PlanResult {
 
 /// Distance (m) from every cell centre to the nearest obstacle cell centre (0 on obstacles), the
 /// FMS safety potential before scaling: by fast marching from all obstacle cells with unit speed
-/// or by the exact Euclidean distance transform; +inf everywhere if the map has no obstacle.
+/// or by the exact Euclidean distance transform. The map's edge counts as an obstacle one cell
+/// beyond the edge cells (a path keeps off the edge of the known world, as off a wall).
 std::vector<double> obstacle_distance(const GridMap& map, const FmmOptions& opt,
                                       SafetyDistance how = SafetyDistance::fmm);
 

@@ -224,7 +224,7 @@ TEST(PlanningMethods, SafetyPotentialByFastMarchingMatchesTheDistanceTransform) 
   std::size_t wk = 0, n = 0;
   for (std::size_t k = 0; k < m.size(); ++k) {
     if (!m.free[k]) {
-      EXPECT_EQ(a[k], 0.0);
+      EXPECT_EQ(a[k], 0.0);  // (the map edge is an obstacle one cell out for both)
       EXPECT_EQ(b[k], 0.0);
     } else if (b[k] > 6.0) {
       if (std::abs(a[k] - b[k]) / b[k] > worst) wk = k;
