@@ -27,7 +27,8 @@ const GridMap& map1000() {
       for (long i = static_cast<long>(cx - rad); i <= static_cast<long>(cx + rad); ++i)
         for (long j = static_cast<long>(cy - rad); j <= static_cast<long>(cy + rad); ++j)
           if (i >= 0 && j >= 0 && i < 1000 && j < 1000 &&
-              std::hypot(static_cast<double>(i) + 0.5 - cx, static_cast<double>(j) + 0.5 - cy) <= rad)
+              std::hypot(static_cast<double>(i) + 0.5 - cx, static_cast<double>(j) + 0.5 - cy) <=
+                  rad)
             g.free[static_cast<std::size_t>(i) * 1000 + static_cast<std::size_t>(j)] = 0;
     }
     g.free[g.index(10, 10)] = g.free[g.index(990, 990)] = 1;
@@ -49,7 +50,11 @@ void BM_FastMarching1000(benchmark::State& state) {
   state.counters["cells/s"] = benchmark::Counter(
       static_cast<double>(state.iterations() * m.size()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_FastMarching1000)->Args({1, 4})->Args({2, 4})->Args({2, 8})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastMarching1000)
+    ->Args({1, 4})
+    ->Args({2, 4})
+    ->Args({2, 8})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_Plan1000(benchmark::State& state) {
   const GridMap& m = map1000();

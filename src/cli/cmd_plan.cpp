@@ -80,7 +80,8 @@ void run(const PlanArgs& a, const CLI::App& cmd) {
       throw ftsim::InputError({"", 0, "--threshold"}, "--threshold must be in 1..255");
     map = pl::load_image_map(a.map, a.resolution, a.threshold);
   } else {
-    if (!given("--draft")) throw ftsim::InputError({"", 0, "--draft"}, "--bathymetry needs --draft");
+    if (!given("--draft"))
+      throw ftsim::InputError({"", 0, "--draft"}, "--bathymetry needs --draft");
     if (given("--resolution"))
       throw ftsim::InputError({"", 0, "--resolution"},
                               "--resolution applies to --map; use --cell for bathymetry");
@@ -192,7 +193,8 @@ void run(const PlanArgs& a, const CLI::App& cmd) {
 
 const ftsim::cli::Registrar reg("plan", [](CLI::App& app) {
   auto a = std::make_shared<PlanArgs>();
-  auto* s = app.add_subcommand("plan", "Plan a track: FMM, FMS, TFMS, ATFMS (docs/path_planning.md)");
+  auto* s =
+      app.add_subcommand("plan", "Plan a track: FMM, FMS, TFMS, ATFMS (docs/path_planning.md)");
   s->add_option("--map", a->map, "grid map image (dark = obstacle, light = water)");
   s->add_option("--resolution", a->resolution, "metres per pixel of --map");
   s->add_option("--threshold", a->threshold, "grey level below which a pixel is an obstacle (128)");
@@ -201,7 +203,8 @@ const ftsim::cli::Registrar reg("plan", [](CLI::App& app) {
   s->add_option("--draft", a->draft, "ship draft T (m) for the navigability rule");
   s->add_option("--ukc-min", a->ukc_min_pct, "minimum under-keel clearance (% of T, default 0)");
   s->add_option("--squat", a->squat, "squat allowance (m) added to the draft");
-  s->add_option("--squat-speed", a->squat_speed_kn, "planning speed (kn): Barrass squat C_B V^2/100");
+  s->add_option("--squat-speed", a->squat_speed_kn,
+                "planning speed (kn): Barrass squat C_B V^2/100");
   s->add_option("--cb", a->cb, "block coefficient for --squat-speed");
   s->add_option("--water-level", a->water_level, "water level above datum (m)");
   s->add_option("--time", a->time, "time (s) of a scenario's water-level series");

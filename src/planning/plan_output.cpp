@@ -104,7 +104,8 @@ void write_plan_png(const GridMap& m, const PlanResult& r, const Point& start, c
       std::vector<cv::Point> w;
       for (const auto& p : r.waypoints) w.emplace_back(px({p.x, p.y}));
       cv::polylines(img, w, false, cv::Scalar(255, 120, 0), 1, cv::LINE_AA);
-      for (const auto& q : w) cv::circle(img, q, std::max(3, static_cast<int>(s)), cv::Scalar(255, 120, 0), 2);
+      for (const auto& q : w)
+        cv::circle(img, q, std::max(3, static_cast<int>(s)), cv::Scalar(255, 120, 0), 2);
     }
     cv::circle(img, px(start), std::max(4, static_cast<int>(1.5 * s)), cv::Scalar(0, 200, 0), -1);
     cv::drawMarker(img, px(goal), cv::Scalar(0, 0, 255), cv::MARKER_TILTED_CROSS,
@@ -134,7 +135,8 @@ void write_plan_png(const GridMap& m, const PlanResult& r, const Point& start, c
     const int y = gap + (k / ncol) * (sz.height + title + gap);
     cv::putText(page, panels[static_cast<std::size_t>(k)].first, {x, y + 18},
                 cv::FONT_HERSHEY_SIMPLEX, tall ? 0.45 : 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    panels[static_cast<std::size_t>(k)].second.copyTo(page(cv::Rect(x, y + title, sz.width, sz.height)));
+    panels[static_cast<std::size_t>(k)].second.copyTo(
+        page(cv::Rect(x, y + title, sz.width, sz.height)));
   }
   // Written under a temporary name and renamed: never half a picture.
   const std::string tmp = path + ".tmp.png";

@@ -108,7 +108,8 @@ std::vector<double> obstacle_distance(const GridMap& map, const FmmOptions& opt,
       for (long di = -1; di <= 1 && !edge; ++di)
         for (long dj = -1; dj <= 1 && !edge; ++dj) {
           const long a = i + di, b = j + dj;
-          edge = a >= 0 && b >= 0 && a < R && b < C && map.free[static_cast<std::size_t>(a * C + b)];
+          edge = a >= 0 && b >= 0 && a < R && b < C &&
+                 map.free[static_cast<std::size_t>(a * C + b)];
         }
       if (edge) src.push_back({k, 0.0});
     }
@@ -221,12 +222,14 @@ std::vector<Point> descend(const GridMap& m, const std::vector<double>& t, const
       }
     const double gn = std::hypot(gu, gv);
     double nu = u, nv = v;
-    const long ci = std::clamp(std::lround(u), 0L, R - 1), cj = std::clamp(std::lround(v), 0L, C - 1);
+    const long ci = std::clamp(std::lround(u), 0L, R - 1);
+    const long cj = std::clamp(std::lround(v), 0L, C - 1);
     bool ok = wsum > 0 && gn > 1e-9;
     if (ok) {
       nu = u - step * gu / gn;
       nv = v - step * gv / gn;
-      const long ni = std::clamp(std::lround(nu), 0L, R - 1), nj = std::clamp(std::lround(nv), 0L, C - 1);
+      const long ni = std::clamp(std::lround(nu), 0L, R - 1);
+      const long nj = std::clamp(std::lround(nv), 0L, C - 1);
       ok = std::isfinite(t_at(ni, nj)) && t_at(ni, nj) <= t_at(ci, cj) + 1e-9 * (1 + t_at(ci, cj));
       // A step may stay within the same cell: accept as long as it does not climb.
     }
@@ -236,7 +239,8 @@ std::vector<Point> descend(const GridMap& m, const std::vector<double>& t, const
       long bi = ci, bj = cj;
       for (long di = -1; di <= 1; ++di)
         for (long dj = -1; dj <= 1; ++dj)
-          if (t_at(ci + di, cj + dj) < best) best = t_at(ci + di, cj + dj), bi = ci + di, bj = cj + dj;
+          if (t_at(ci + di, cj + dj) < best)
+            best = t_at(ci + di, cj + dj), bi = ci + di, bj = cj + dj;
       if (bi == ci && bj == cj) {
         if (std::hypot(static_cast<double>(ci) - su, static_cast<double>(cj) - sv) <= 2.0) break;
         throw SimulationError("gradient descent stuck in a local minimum of the arrival time");
@@ -307,7 +311,8 @@ void fill_bend_radii(std::vector<Waypoint>& w) {
 
 double polyline_length(const std::vector<Point>& p) {
   double s = 0;
-  for (std::size_t k = 1; k < p.size(); ++k) s += std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
+  for (std::size_t k = 1; k < p.size(); ++k)
+    s += std::hypot(p[k].x - p[k - 1].x, p[k].y - p[k - 1].y);
   return s;
 }
 
@@ -319,7 +324,8 @@ double min_clearance(const GridMap& m, const std::vector<Point>& poly) {
   auto sample = [&](double x, double y) {
     const double u = std::clamp(m.u(x), 0.0, static_cast<double>(R - 1));
     const double v = std::clamp(m.v(y), 0.0, static_cast<double>(C - 1));
-    const long i0 = std::min(static_cast<long>(u), R - 2), j0 = std::min(static_cast<long>(v), C - 2);
+    const long i0 = std::min(static_cast<long>(u), R - 2);
+    const long j0 = std::min(static_cast<long>(v), C - 2);
     const double fu = u - static_cast<double>(i0), fv = v - static_cast<double>(j0);
     auto e = [&](long a, long b) {
       return static_cast<double>(edt.at<float>(static_cast<int>(a), static_cast<int>(b)));

@@ -43,7 +43,8 @@ TEST(PlanningTank, ShippedTrackIsTheAtfmsPlanOfTheTankMap) {
     EXPECT_NEAR(track.points[k].y, r.waypoints[k].y, 1e-3) << k;
   }
   // The autopilot's track length (vaarlengte) is this track's.
-  const auto ap = io::load_xml(kRoot + "/config/autopilots/qflex_track_tank_atfms_adaptive_pid.xml");
+  const auto ap =
+      io::load_xml(kRoot + "/config/autopilots/qflex_track_tank_atfms_adaptive_pid.xml");
   EXPECT_NEAR(ap.real("vaarlengte"), track.length(), 1.0);
   // The track keeps more than the half beam (25 m) plus the thesis's track error (45 % B).
   EXPECT_GT(r.min_clearance, 25.0 + 0.45 * 50.0);

@@ -52,7 +52,8 @@ const std::string kTank =
 
 TEST(CliPlan, AtfmsTankWritesTrackCsvPngAndJson) {
   const fs::path out = tmp("tank");
-  const Result r = run_ftsim(kTank + "--method atfms --heading 0 --turning-angle 30 --range 4 --out " +
+  const Result r = run_ftsim(kTank +
+                             "--method atfms --heading 0 --turning-angle 30 --range 4 --out " +
                          out.string() + " --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);  // stdout is one JSON object
@@ -152,7 +153,8 @@ TEST(CliPlan, BathymetryGridNavigabilityRule) {
   const auto open = nlohmann::json::parse(run_ftsim(base + "--draft 8 --ukc-min 10 --json").out);
   EXPECT_LT(open["length_m"].get<double>(), closed["length_m"].get<double>() - 200);
   // A water level of +1.5 m opens the shoal for T 10 m (9 + 1.5 >= 10).
-  const auto high = nlohmann::json::parse(run_ftsim(base + "--draft 10 --water-level 1.5 --json").out);
+  const auto high =
+      nlohmann::json::parse(run_ftsim(base + "--draft 10 --water-level 1.5 --json").out);
   EXPECT_LT(high["length_m"].get<double>(), closed["length_m"].get<double>() - 200);
   // Squat allowance by Barrass: C_B 0.8 at 10 kn = 0.8 m.
   EXPECT_NEAR(ftsim::planning::barrass_open_water_squat(0.8, 10 * 1852.0 / 3600.0), 0.8, 1e-12);

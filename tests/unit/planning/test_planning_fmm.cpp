@@ -34,7 +34,8 @@ double euclid_error(std::size_t n, double h, double u0, double v0, const FmmOpti
 }  // namespace
 
 // Done-when: on an empty map the second-order arrival times match the Euclidean distance
-// within 2 % beyond 8 cells of the point source (started over 3 cells, point_sources); the first-order ones are visibly worse (the 4-neighbour first-order scheme
+// within 2 % beyond 8 cells of the point source (started over 3 cells, point_sources); the
+// first-order ones are visibly worse (the 4-neighbour first-order scheme
 // overestimates along the diagonals).
 TEST(PlanningFmm, EmptyMapMatchesEuclideanDistance) {
   const double e2 = euclid_error(201, 0.5, 100.0, 100.0, {2, 4});

@@ -3,10 +3,13 @@
 // the side its initial heading prefers (Fig. 4.11), the path extraction and waypoint reduction,
 // and the named planning errors.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "ftsim/planning/planner.hpp"
@@ -16,7 +19,8 @@ using namespace ftsim::planning;
 namespace {
 
 /// An open rectangular map (h = 1 m) with disc obstacles (x, y, r in m).
-GridMap disc_map(std::size_t rows, std::size_t cols, const std::vector<std::array<double, 3>>& discs,
+GridMap disc_map(std::size_t rows, std::size_t cols,
+                 const std::vector<std::array<double, 3>>& discs,
                  double h = 1.0) {
   GridMap m;
   m.rows = rows;
@@ -26,7 +30,8 @@ GridMap disc_map(std::size_t rows, std::size_t cols, const std::vector<std::arra
   for (std::size_t i = 0; i < rows; ++i)
     for (std::size_t j = 0; j < cols; ++j)
       for (const auto& d : discs)
-        if (std::hypot(m.x_of(static_cast<double>(i)) - d[0], m.y_of(static_cast<double>(j)) - d[1]) <= d[2])
+        if (std::hypot(m.x_of(static_cast<double>(i)) - d[0],
+                       m.y_of(static_cast<double>(j)) - d[1]) <= d[2])
           m.free[m.index(i, j)] = 0;
   return m;
 }
@@ -120,7 +125,8 @@ TEST(PlanningMethods, TfmsClearanceGrowsMonotonicallyWithSaturation) {
   EXPECT_NEAR(last, 12.5, 0.5);
 }
 
-// Done-when (thesis Fig. 4.11): the straight route runs east past a disc set 2 m south of it, so TFMS passes north (shorter). With the initial heading 180 deg (south, opposite to the
+// Done-when (thesis Fig. 4.11): the straight route runs east past a disc set 2 m south of it,
+// so TFMS passes north (shorter). With the initial heading 180 deg (south, opposite to the
 // TFMS path's first turn), ATFMS leaves the start inside the guidance cone and passes south; with
 // heading 0 it passes north like TFMS.
 TEST(PlanningMethods, AtfmsPassesOnTheSideTheInitialHeadingPrefers) {
@@ -233,10 +239,55 @@ TEST(PlanningMethods, SafetyPotentialByFastMarchingMatchesTheDistanceTransform) 
       worst = std::max(worst, std::abs(a[k] - b[k]) / b[k]);
     }
   }
-  std::printf("safety potential: max rel. difference FMM vs EDT %.4f at cell (%zu, %zu): %g vs %g\n",
+  std::printf("safety potential: max rel. difference FMM vs EDT %.4f at (%zu, %zu): %g vs %g\n",
               worst, wk / m.cols, wk % m.cols, a[wk], b[wk]);
   mean /= static_cast<double>(n);
   std::printf("mean rel. difference %.4f\n", mean);
   EXPECT_LT(worst, 0.08);
   EXPECT_LT(mean, 0.02);
+}
+
+// Bathymetry sources other than a grid: scattered points (gridded by the environment module) and
+// a scenario whose <environment> holds the bathymetry and a water-level series, taken at --time.
+TEST(PlanningMethods, BathymetryFromPointsAndFromAScenarioWithWaterLevel) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("ftsim_planbathy_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  {
+    std::ofstream f(dir / "pts.xyz");
+    f << "# x y depth: a 200 m x 100 m basin, 12 m deep, a 9 m bar at x = 100 m\n";
+    for (int x = 0; x <= 200; x += 10)
+      for (int y = 0; y <= 100; y += 10) f << x << " " << y << " " << (x == 100 ? 9 : 12) << "\n";
+    std::ofstream g(dir / "grid.asc");
+    g << "ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 10\n10 4 10\n10 10 10\n";
+    std::ofstream s(dir / "scenario.xml");
+    s << "<scenario name=\"t\"><environment><bathymetry type=\"grid\" file=\"grid.asc\"/>"
+         "<water_level><col name=\"time\" unit=\"h\"/><col name=\"level\" unit=\"m\"/>"
+         "<row>0; 0</row><row>6; 3</row></water_level></environment></scenario>";
+  }
+  BathymetryMapOptions o;
+  o.draft = 10;
+  o.cell = 10.0;
+  const GridMap pts = load_bathymetry_map((dir / "pts.xyz").string(), o);
+  EXPECT_EQ(pts.rows, 21u);  // nodes at 0..200 m: cells centred on them
+  EXPECT_EQ(pts.cols, 11u);
+  EXPECT_FALSE(pts.is_free({100, 50}));  // the bar: 9 m < 10 m
+  EXPECT_TRUE(pts.is_free({50, 50}));
+  o.cell.reset();
+  // Grid 2 x 3 cells of 10 m, first row northernmost: the 4 m cell is at (x 15, y 15). Level at
+  // t = 0: 0 m, closed for T 5 m; at t = 6 h: +3 m, 7 m >= 5 m x 1.1.
+  o.draft = 5;
+  o.ukc_min = 0.1;
+  o.time = 0;
+  const GridMap low = load_bathymetry_map((dir / "scenario.xml").string(), o);
+  ASSERT_EQ(low.rows, 2u);
+  ASSERT_EQ(low.cols, 3u);
+  EXPECT_FALSE(low.is_free({15, 15}));
+  EXPECT_TRUE(low.is_free({5, 15}));
+  o.time = 6 * 3600.0;
+  const GridMap high = load_bathymetry_map((dir / "scenario.xml").string(), o);
+  EXPECT_TRUE(high.is_free({15, 15}));
+  o.water_level = 0.0;  // an explicit level overrides the series
+  EXPECT_FALSE(load_bathymetry_map((dir / "scenario.xml").string(), o).is_free({15, 15}));
+  fs::remove_all(dir);
 }
