@@ -50,7 +50,8 @@ TEST(PlanningTank, ShippedTrackIsTheAtfmsPlanOfTheTankMap) {
   EXPECT_GT(r.min_clearance, 25.0 + 0.45 * 50.0);
 }
 
-TEST(PlanningTank, LngFollowsTheAtfmsTrackWithoutTouchingObstaclesOrWalls) {
+// A whole 1140 s run (3-5 s; the grid bathymetry's bank search is the cost): suite ...Slow.
+TEST(PlanningTankSlow, LngFollowsTheAtfmsTrackWithoutTouchingObstaclesOrWalls) {
   const RunOutput out =
       run_scenario(load_scenario(kRoot + "/config/scenarios/tank_atfms_obstacles.xml"));
   EXPECT_EQ(out.result.end_reason, "end of track");

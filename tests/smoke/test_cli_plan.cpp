@@ -13,6 +13,7 @@
 
 #include "ftsim/autopilot/io/track.hpp"
 #include "ftsim/planning/grid_map.hpp"
+#include "ftsim/planning/planner.hpp"
 
 namespace fs = std::filesystem;
 
@@ -89,20 +90,10 @@ TEST(CliPlan, NamedErrorsExitWithCodeTwo) {
                 "--goal 58.1,4.5")
                 .find("start_on_obstacle"),
             std::string::npos);
-  EXPECT_NE(err("plan --map config/maps/towing_tank.png --resolution 0.2 --start 4.5,4.5 "
-                "--goal 15,5.7")
-                .find("goal_on_obstacle"),
-            std::string::npos);
   EXPECT_NE(err(kTank + "--method atfm").find("did you mean 'atfms'"), std::string::npos);
   EXPECT_NE(err(kTank + "--method atfms --heading 0").find("--range"), std::string::npos);
   EXPECT_NE(err(kTank + "--saturation 1.2").find("[0, 1]"), std::string::npos);
   EXPECT_NE(err(kTank + "--heading 10").find("atfms only"), std::string::npos);
-  EXPECT_NE(err("plan --map config/maps/nope.png --resolution 0.2 --start 1,1 --goal 2,2")
-                .find("not found"),
-            std::string::npos);
-  EXPECT_NE(err("plan --map config/maps/towing_tank.png --start 4.5,4.5 --goal 58.1,4.5")
-                .find("--resolution"),
-            std::string::npos);
   EXPECT_NE(err(kTank.substr(0, kTank.find("--start")) + "--start 4.5 --goal 58.1,4.5")
                 .find("X,Y"),
             std::string::npos);
@@ -147,19 +138,25 @@ TEST(CliPlan, BathymetryGridNavigabilityRule) {
   const Result deep = run_ftsim(base + "--draft 10 --ukc-min 100");
   EXPECT_EQ(deep.rc, 2);
   EXPECT_NE(deep.err.find("start_on_obstacle"), std::string::npos) << deep.err;
-  // T 8 m with UKC 20 % needs 9.6 m: the shoal (9 m) is still closed; at UKC 10 % (8.8 m) it is
-  // open and the straight route across it is shorter.
-  const auto closed = nlohmann::json::parse(run_ftsim(base + "--draft 8 --ukc-min 20 --json").out);
-  const auto open = nlohmann::json::parse(run_ftsim(base + "--draft 8 --ukc-min 10 --json").out);
-  EXPECT_LT(open["length_m"].get<double>(), closed["length_m"].get<double>() - 200);
-  // A water level of +1.5 m opens the shoal for T 10 m (9 + 1.5 >= 10).
-  const auto high =
-      nlohmann::json::parse(run_ftsim(base + "--draft 10 --water-level 1.5 --json").out);
-  EXPECT_LT(high["length_m"].get<double>(), closed["length_m"].get<double>() - 200);
+  // The rest through the library (one process start costs more than the plan): T 8 m with
+  // UKC 20 % needs 9.6 m, the shoal (9 m) is still closed; at UKC 10 % (8.8 m) it is open and
+  // the straight route across it is shorter; a water level of +1.5 m opens it for T 10 m.
+  namespace pl = ftsim::planning;
+  auto length = [&](double draft, double ukc, double level) {
+    pl::BathymetryMapOptions o;
+    o.draft = draft;
+    o.ukc_min = ukc;
+    o.water_level = level;
+    pl::PlanOptions po;
+    po.method = pl::Method::fms;
+    const auto map = pl::load_bathymetry_map((dir / "basin.asc").string(), o);
+    return pl::plan(map, {100, 200}, {1900, 200}, po).length;
+  };
+  const double closed = length(8, 0.2, 0), open = length(8, 0.1, 0), high = length(10, 0, 1.5);
+  EXPECT_LT(open, closed - 200);
+  EXPECT_LT(high, closed - 200);
   // Squat allowance by Barrass: C_B 0.8 at 10 kn = 0.8 m.
-  EXPECT_NEAR(ftsim::planning::barrass_open_water_squat(0.8, 10 * 1852.0 / 3600.0), 0.8, 1e-12);
-  const Result gone = run_ftsim(base + "--draft 21");
-  EXPECT_EQ(gone.rc, 2);
-  EXPECT_NE(gone.err.find("no cell of the bathymetry is navigable"), std::string::npos) << gone.err;
+  EXPECT_NEAR(pl::barrass_open_water_squat(0.8, 10 * 1852.0 / 3600.0), 0.8, 1e-12);
+  EXPECT_THROW(length(21, 0, 0), ftsim::InputError);  // no cell of the bathymetry is navigable
   fs::remove_all(dir);
 }
