@@ -4,7 +4,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <utility>
 
@@ -59,9 +58,7 @@ class Marcher {
     }
     for (long k : frozen) relax_neighbours(k);
     while (!heap_.empty()) {
-      const auto [t, k] = heap_.top();
-      heap_.pop();
-      if (s_[k] == kKnown || t > t_[k]) continue;  // stale heap entry (lazy deletion)
+      const long k = pop();
       s_[k] = kKnown;
       relax_neighbours(k);
     }
@@ -138,8 +135,12 @@ class Marcher {
       const double t = update(m);
       if (t < t_[m]) {
         t_[m] = t;
-        s_[m] = kTrial;
-        heap_.emplace(t, m);
+        if (s_[m] == kFar) {
+          s_[m] = kTrial;
+          pos_[m] = static_cast<std::int32_t>(heap_.size());
+          heap_.push_back(m);
+        }
+        sift_up(pos_[m]);  // decrease-key
       }
     }
   }
@@ -150,8 +151,48 @@ class Marcher {
   std::vector<double> v_, t_;
   std::vector<std::uint8_t> s_;
   long offsets_[8];
-  using Entry = std::pair<double, long>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap_;  // binary heap
+
+  // Binary min-heap of the trial cells keyed by their arrival time, with each cell's position in
+  // the heap (pos_) for decrease-key: every cell enters once and leaves once.
+  std::vector<long> heap_;
+  std::vector<std::int32_t> pos_ = std::vector<std::int32_t>(t_.size(), -1);
+
+  void place(std::size_t at, long k) {
+    heap_[at] = k;
+    pos_[k] = static_cast<std::int32_t>(at);
+  }
+  void sift_up(std::size_t at) {
+    const long k = heap_[at];
+    const double t = t_[k];
+    while (at > 0) {
+      const std::size_t parent = (at - 1) / 2;
+      if (!(t < t_[heap_[parent]])) break;
+      place(at, heap_[parent]);
+      at = parent;
+    }
+    place(at, k);
+  }
+  long pop() {
+    const long top = heap_.front();
+    const long last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      std::size_t at = 0;
+      const double t = t_[last];
+      const std::size_t n = heap_.size();
+      for (;;) {
+        std::size_t child = 2 * at + 1;
+        if (child >= n) break;
+        if (child + 1 < n && t_[heap_[child + 1]] < t_[heap_[child]]) ++child;
+        if (!(t_[heap_[child]] < t)) break;
+        place(at, heap_[child]);
+        at = child;
+      }
+      place(at, last);
+    }
+    pos_[top] = -1;
+    return top;
+  }
 };
 
 }  // namespace
