@@ -2,9 +2,9 @@
 // A 2-D fast marching solver of the Eikonal equation |grad T| V = 1 (thesis 4.2.3.1, eqs.
 // 4.1-4.9; Sethian 1996, 1999) on a regular grid of square cells. Upwind differences of first
 // or second order (Sethian 1999, ch. 8), a binary min-heap of trial cells with decrease-key,
-// and a 4-neighbour stencil
-// or the 8-neighbour multi-stencil of Hassouna & Farag (2007): the axis stencil and the diagonal
-// stencil (spacing h sqrt 2) are both solved and the smaller arrival time is kept.
+// and a 4-neighbour stencil or the 8-neighbour multi-stencil of Hassouna & Farag (2007): the
+// axis stencil and the diagonal stencil (spacing h sqrt 2) are both solved and the smaller
+// arrival time is kept.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
