@@ -391,8 +391,20 @@ PlanResult plan(const GridMap& map, const Point& start, const Point& goal, const
                                                    " lies in the part of the guidance range "
                                                    "outside the heading cone");
   }
-  const auto src = point_sources(map.rows, map.cols, map.cell, r.speed, map.u(start.x),
-                                 map.v(start.y));
+  // The start's source disc (3 cells), without the cells hidden from the start behind an
+  // obstacle or a closed cell of the guidance range (the straight line to them must be open).
+  auto src = point_sources(map.rows, map.cols, map.cell, r.speed, map.u(start.x), map.v(start.y));
+  std::erase_if(src, [&](const FmmSource& s) {
+    const double cu = static_cast<double>(s.index / map.cols);
+    const double cv = static_cast<double>(s.index % map.cols);
+    const double su = map.u(start.x), sv = map.v(start.y);
+    for (double f = 0; f <= 1.0; f += 0.05) {
+      const long i = std::lround(su + f * (cu - su)), j = std::lround(sv + f * (cv - sv));
+      if (!(r.speed[map.index(static_cast<std::size_t>(i), static_cast<std::size_t>(j))] > 0))
+        return true;
+    }
+    return false;
+  });
   r.arrival = fast_marching(map.rows, map.cols, map.cell, r.speed, src, o.fmm);
   if (!std::isfinite(r.arrival[map.cell_of(goal)]))
     throw PlanningError(K::unreachable_goal, "goal " + fmt_point(goal) +

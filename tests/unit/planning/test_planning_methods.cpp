@@ -211,6 +211,13 @@ TEST(PlanningMethods, NamedErrors) {
   o.guidance = {0.0, 30 * std::numbers::pi / 180, 20.0};
   EXPECT_EQ(kind({30, 30}, {30, 45}, o), static_cast<int>(K::unreachable_goal));  // 90 deg off
   EXPECT_EQ(kind({30, 30}, {5, 30}, o), -1);  // behind the start, but beyond the range: fine
+  // A one-cell wall ring two cells round the start: the start's 3-cell source disc must not
+  // leak through it.
+  GridMap ring = disc_map(40, 40, {});
+  for (std::size_t i = 18; i <= 22; ++i)
+    for (std::size_t j = 18; j <= 22; ++j)
+      if (i == 18 || i == 22 || j == 18 || j == 22) ring.free[ring.index(i, j)] = 0;
+  EXPECT_THROW(plan(ring, {20.5, 20.5}, {35, 35}, with(Method::fmm)), PlanningError);
   EXPECT_THROW(plan(m, {5, 5}, {30, 30}, with(Method::tfms, 1.5)), ftsim::InputError);
   o.guidance.range = 0;
   EXPECT_THROW(plan(m, {5, 5}, {30, 30}, o), ftsim::InputError);
