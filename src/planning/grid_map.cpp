@@ -13,6 +13,7 @@
 #include "ftsim/core/text.hpp"
 #include "ftsim/environment/confined_environment.hpp"
 #include "ftsim/environment/depth_field.hpp"
+#include "ftsim/environment/environment_spec.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 
@@ -178,20 +179,6 @@ Extent canal_extent(const CanalSection& c) {
   return e;
 }
 
-io::XmlSection bathymetry_section(const std::string& type, const std::string& file,
-                                  std::optional<double> cell) {
-  io::XmlSection b;
-  b.tag = "bathymetry";
-  b.attributes = {{"type", type}, {"file", file}};
-  if (cell) {
-    std::ostringstream v;
-    v.precision(17);
-    v << *cell;
-    b.coeffs.push_back({"cellsize", "m", "real", v.str(), "", 0});
-  }
-  return b;
-}
-
 }  // namespace
 
 GridMap load_bathymetry_map(const std::string& path, const BathymetryMapOptions& opt) {
@@ -206,40 +193,53 @@ GridMap load_bathymetry_map(const std::string& path, const BathymetryMapOptions&
   const std::string base = fs::path(path).parent_path().string();
   const std::string abs = fs::absolute(path).lexically_normal().string();
 
-  // The environment section the reader builds the depth field and the water level from.
-  io::XmlSection env;
-  env.tag = "environment";
-  env.file = path;
-  std::string env_base = base;
+  // The typed environment spec (environment/environment_spec.hpp) the depth field and the
+  // water level are built from: a grid or points file directly; a canal-section file or a
+  // scenario's <environment> through the environment module's (strict) reader.
+  EnvironmentSpec spec;
+  spec.where = {path, 0, "--bathymetry"};
   std::string type, file = abs;
   const std::string text = slurp(path);
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '<') {
-    io::XmlSection root = io::parse_xml(text, path);
+    const io::XmlSection root = io::parse_xml(text, path);
     if (text::lower(root.tag) == "scenario") {
-      env = root.require_section("environment");
-      const io::XmlSection* b = env.find_section("bathymetry");
-      if (!b) throw InputError(env.where(), "the scenario's <environment> has no <bathymetry>");
-      type = b->attribute("type").value_or(b->has("type") ? b->string("type") : "");
-      const auto f = b->attribute("file");
-      file = f ? text::resolve(base, *f) : abs;
+      spec = read_environment(root.require_section("environment"), base);
+      if (!spec.bathymetry)
+        throw InputError({path, 0, "--bathymetry"},
+                         "the scenario's <environment> has no <bathymetry>");
     } else {
-      type = "canal";
-      env.sections.push_back(bathymetry_section("canal", abs, std::nullopt));
+      io::XmlSection env, bathy;
+      env.tag = "environment";
+      env.file = path;
+      bathy.tag = "bathymetry";
+      bathy.file = path;
+      bathy.attributes = {{"type", "canal"}, {"file", abs}};
+      env.sections.push_back(bathy);
+      spec = read_environment(env, base);
     }
-  } else if (ext == ".asc") {
-    type = "grid";
-    env.sections.push_back(bathymetry_section("grid", abs, std::nullopt));
+    type = spec.bathymetry->type;
+    if (!spec.bathymetry->file.empty()) file = spec.bathymetry->file;
   } else {
-    type = "points";
-    if (!opt.cell)
-      throw InputError({path, 0, "--cell"}, "scattered depth points need --cell (the gridding "
-                                            "and planning cell size)");
-    env.sections.push_back(bathymetry_section("points", abs, opt.cell));
+    BathymetrySpec b;
+    b.file = abs;
+    b.where = {path, 0, "--bathymetry"};
+    if (ext == ".asc") {
+      b.type = "grid";
+    } else {
+      b.type = "points";
+      if (!opt.cell)
+        throw InputError({path, 0, "--cell"}, "scattered depth points need --cell (the gridding "
+                                              "and planning cell size)");
+      b.cellsize = *opt.cell;
+      b.radius = 3.0 * *opt.cell;  // the environment reader's default search radius
+    }
+    type = b.type;
+    spec.bathymetry = b;
   }
   Particulars ship;
   ship.draft = opt.draft;
-  auto e = make_environment(env, env_base, ship);
+  auto e = make_environment(spec, ship);
   auto* ce = dynamic_cast<ConfinedEnvironment*>(e.get());
   if (!ce || !ce->depth) throw InputError({path, 0, "--bathymetry"}, "no depth field");
   const double level = opt.water_level ? *opt.water_level : ce->level(opt.time);
@@ -257,6 +257,12 @@ GridMap load_bathymetry_map(const std::string& path, const BathymetryMapOptions&
   } else if (const auto* grid = dynamic_cast<const DepthGrid*>(ce->depth.get())) {
     cell = grid->cell();
     extent = type == "grid" ? esri_extent(file) : points_extent(file);
+    if (type == "grid") {  // a scenario may move the grid into a local frame
+      extent.x_min -= spec.bathymetry->grid.origin_north;
+      extent.x_max -= spec.bathymetry->grid.origin_north;
+      extent.y_min -= spec.bathymetry->grid.origin_east;
+      extent.y_max -= spec.bathymetry->grid.origin_east;
+    }
     if (type == "points") {  // nodes at the points' bounding box: cells centred on the nodes
       extent.x_min -= 0.5 * cell, extent.x_max += 0.5 * cell;
       extent.y_min -= 0.5 * cell, extent.y_max += 0.5 * cell;
