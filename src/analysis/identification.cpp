@@ -10,6 +10,7 @@
 #include "ftsim/analysis/nomoto.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/text.hpp"
+#include "ftsim/io/csv.hpp"
 
 namespace ftsim::analysis {
 
@@ -51,6 +52,47 @@ std::string to_string(IdentMethod m) {
     case IdentMethod::NlssvmBas: return "nlssvm-bas";
   }
   return "?";
+}
+
+SteeringRecord read_steering_record(const std::string& csv, const RecordColumns& c) {
+  const Trajectory tr = io::read_trajectory_csv(csv);
+  auto find = [&](const std::string& want, const char* option) -> std::size_t {
+    const std::string w = text::lower(want);
+    for (std::size_t i = 0; i < tr.columns.size(); ++i) {
+      const auto& col = tr.columns[i];
+      const std::string full = col.unit.empty() ? col.name : col.name + " [" + col.unit + "]";
+      if (text::lower(col.name) == w || text::lower(full) == w) return i;
+    }
+    std::string have;
+    for (const auto& col : tr.columns) have += (have.empty() ? "" : ", ") + col.name;
+    throw InputError({csv, 1, option}, "no column '" + want + "' (the file has: " + have + ")");
+  };
+  auto factor = [&](std::size_t i, const char* option, const std::string& deg_unit,
+                    const std::string& rad_unit, const std::string& deflt) {
+    std::string u = text::lower(tr.columns[i].unit);
+    if (u.empty() || u == "-") u = deflt;
+    if (u == deg_unit) return M_PI / 180.0;
+    if (u == rad_unit || u == "s") return 1.0;
+    throw InputError({csv, 1, option}, "column '" + tr.columns[i].name + "' has unit [" +
+                                           tr.columns[i].unit + "], expected [" + deg_unit +
+                                           "] or [" + rad_unit + "]");
+  };
+  const std::size_t it = find(c.time, "--time"), ir = find(c.yaw_rate, "--yaw-rate"),
+                    id = find(c.rudder, "--rudder");
+  const std::string tu = text::lower(tr.columns[it].unit);
+  if (!tu.empty() && tu != "s" && tu != "-")
+    throw InputError({csv, 1, "--time"}, "time column unit [" + tr.columns[it].unit + "], expected [s]");
+  const double fr = factor(ir, "--yaw-rate", "deg/s", "rad/s", "deg/s");
+  const double fd = factor(id, "--rudder", "deg", "rad", "deg") * (c.rudder_positive_port ? -1 : 1);
+  SteeringRecord rec;
+  for (const auto& row : tr.rows) {
+    const double t = row[it];
+    if (!(t >= c.from && t <= c.to)) continue;
+    rec.t.push_back(t);
+    rec.r.push_back(row[ir] * fr);
+    rec.delta.push_back(row[id] * fd);
+  }
+  return rec;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -224,16 +266,19 @@ std::vector<std::string> param_names(SteeringModel m) {
   return {};
 }
 
-std::vector<double> pack(SteeringModel m, const SteeringParams& p) {
+// The cubic coefficient enters the solver as alpha a^2 (a = the record's yaw-rate amplitude):
+// alpha itself is ~1e4 s^2/rad^2 against K ~ 1e-2 1/s, and the covariance would drop that
+// direction as numerically null.
+std::vector<double> pack(SteeringModel m, const SteeringParams& p, double a2) {
   switch (m) {
     case SteeringModel::Nomoto1: return {p.K, p.T, p.delta0};
-    case SteeringModel::Nonlinear: return {p.K, p.T, p.alpha, p.delta0};
+    case SteeringModel::Nonlinear: return {p.K, p.T, p.alpha * a2, p.delta0};
     case SteeringModel::Nomoto2: return {p.K, p.T1, p.T2, p.T3, p.delta0};
   }
   return {};
 }
 
-SteeringParams unpack(SteeringModel m, const double* x) {
+SteeringParams unpack(SteeringModel m, const double* x, double a2) {
   SteeringParams p;
   p.K = x[0];
   if (m == SteeringModel::Nomoto2) {
@@ -244,7 +289,7 @@ SteeringParams unpack(SteeringModel m, const double* x) {
     p.T = p.T1 + p.T2 - p.T3;
   } else {
     p.T = x[1];
-    if (m == SteeringModel::Nonlinear) p.alpha = x[2];
+    if (m == SteeringModel::Nonlinear) p.alpha = x[2] / a2;
     p.delta0 = x[m == SteeringModel::Nonlinear ? 3 : 2];
   }
   return p;
@@ -253,8 +298,9 @@ SteeringParams unpack(SteeringModel m, const double* x) {
 struct OutputErrorFunctor {
   SteeringModel m;
   const SteeringRecord* rec;
+  double a2;
   bool operator()(double const* const* x, double* res) const {
-    const SteeringParams p = unpack(m, x[0]);
+    const SteeringParams p = unpack(m, x[0], a2);
     if (!(p.T > 0) || (m == SteeringModel::Nomoto2 && !(p.T1 > 0 && p.T2 > 0))) return false;
     const auto sim = simulate_steering(m, p, rec->t, rec->delta, rec->r[0]);
     for (std::size_t i = 0; i < sim.size(); ++i) {
@@ -266,11 +312,12 @@ struct OutputErrorFunctor {
 };
 
 void nonlinear_least_squares(SteeringModel m, const SteeringRecord& rec, SteeringFit& fit) {
-  std::vector<double> x = pack(m, fit.p);
+  const double a2 = fit.amplitude * fit.amplitude;
+  std::vector<double> x = pack(m, fit.p, a2);
   const int np = static_cast<int>(x.size());
   const int n = static_cast<int>(rec.t.size());
   auto* cost = new ceres::DynamicNumericDiffCostFunction<OutputErrorFunctor, ceres::CENTRAL>(
-      new OutputErrorFunctor{m, &rec});
+      new OutputErrorFunctor{m, &rec, a2});
   cost->AddParameterBlock(np);
   cost->SetNumResiduals(n);
   ceres::Problem problem;
@@ -289,7 +336,7 @@ void nonlinear_least_squares(SteeringModel m, const SteeringRecord& rec, Steerin
   ceres::Solve(so, &problem, &sum);
   if (!sum.IsSolutionUsable())
     throw SimulationError("nls identification did not converge: " + sum.BriefReport());
-  fit.p = unpack(m, x.data());
+  fit.p = unpack(m, x.data(), a2);
   if (m == SteeringModel::Nomoto2 && fit.p.T2 > fit.p.T1) std::swap(fit.p.T1, fit.p.T2);
   // Standard errors: covariance of the estimate = s^2 (J^T J)^-1, s^2 = SSR / (n - p).
   ceres::Covariance::Options co;
@@ -305,6 +352,7 @@ void nonlinear_least_squares(SteeringModel m, const SteeringRecord& rec, Steerin
     for (int k = 0; k < np; ++k)
       fit.std_error[names[static_cast<std::size_t>(k)]] =
           std::sqrt(std::max(0.0, s2 * c[static_cast<std::size_t>(k * np + k)]));
+    if (m == SteeringModel::Nonlinear) fit.std_error["alpha"] /= a2;
     if (m == SteeringModel::Nomoto2 && fit.p.T1 != x[1])
       std::swap(fit.std_error["T1"], fit.std_error["T2"]);
   }

@@ -38,6 +38,17 @@ struct SteeringRecord {
   std::vector<double> delta;  // rad, starboard helm > 0
 };
 
+struct RecordColumns {
+  std::string time = "time", yaw_rate = "r", rudder = "rudder1";  // name, or "name [unit]"
+  bool rudder_positive_port = false;  // the file's rudder is positive to port (thesis XML)
+  double from = -1e300, to = 1e300;   // time window (s)
+};
+/// Read time, yaw rate and rudder from a CSV with named columns (ftsim's trajectory.csv or any
+/// CSV whose header cells are "name [unit]" or bare names). Units from the header: s; deg/s or
+/// rad/s; deg or rad (bare names: s, deg/s, deg). InputError naming the missing column with the
+/// columns the file has, or an unknown unit.
+SteeringRecord read_steering_record(const std::string& csv, const RecordColumns& cols = {});
+
 struct SteeringParams {
   double K = 0;                     // 1/s
   double T = 0;                     // s (nomoto1, nonlinear; nomoto2: T1 + T2 - T3)

@@ -12,6 +12,8 @@ struct TunedPid {
 ///   Ki = w_n^3 T / (10 K),  Kd = (2 z w_n T - 1) / K.
 /// Defaults: zeta = 1, w_b = 1/T (5.8). K in 1/s (internal rudder convention), T in s.
 TunedPid fossen_pid(double K, double T, double zeta = 1.0, double wb = 0.0);
+/// (5.10)-(5.12) with the natural frequency w_n given directly (Table 10.2 steps 4-6).
+TunedPid fossen_pid_wn(double K, double T, double zeta, double wn);
 
 /// IMC (thesis 5.20-5.22): Kp = ((8/3) bc + T) / (3 bc^2 K), Ki = 1 / (3 bc^2 K),
 /// Kd = ((8/3) bc T - (8/9) bc^2) / (3 bc^2 K); gamma = bc / 3 (5.23) is not used by ftsim's PID.
