@@ -1,0 +1,118 @@
+// The design-workflow commands on the built binary: a simulated ftsim zigzag of the Q-Flex LNG
+// carrier is identified (yaw-rate RMSE < 10 % of the amplitude), tuned, written into an
+// autopilot file in place, and indexes are ranked; --json prints one object and nothing else.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "../support/cli_runner.hpp"
+#include "ftsim/autopilot/controllers/tuning.hpp"
+
+using namespace ftsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+nlohmann::json json_of(const CliResult& r) {
+  EXPECT_EQ(r.rc, 0) << r.err;
+  return nlohmann::json::parse(r.out);  // the whole stdout must be ONE JSON object
+}
+
+/// One 20/20 zigzag of the calibrated LNG carrier at 8 kn, h/T = 1.2 (shared by the tests).
+const fs::path& lng_zigzag() {
+  static TempDir d("zigzag");
+  static bool done = false;
+  if (!done) {
+    const auto r = run_ftsim("zigzag --ship config/ships/qflex_lng --speed-kn 8 --ukc 20 "
+                             "--rudder 20 --heading 20 --out " + d.str());
+    EXPECT_EQ(r.rc, 0) << r.err;
+    done = true;
+  }
+  static const fs::path csv = d.path / "trajectory.csv";
+  return csv;
+}
+}  // namespace
+
+TEST(DesignCli, IdentifyASimulatedZigzagWithinTenPercentRmse) {
+  for (const char* args : {"--model nomoto1 --method nls", "--model nomoto1 --method ls",
+                           "--model nomoto1 --method nlssvm-bas", "--model nonlinear",
+                           "--model nomoto2"}) {
+    SCOPED_TRACE(args);
+    const auto j = json_of(run_ftsim("identify " + lng_zigzag().string() + " " + args + " --json"));
+    EXPECT_GT(j["K_per_s"].get<double>(), 0.0);  // starboard rudder -> starboard yaw rate
+    EXPECT_LT(j["rmse_deg_s"].get<double>(), 0.10 * j["amplitude_deg_s"].get<double>());
+  }
+  // Thesis Table 10.6 at 8 kn (20 % UKC, full scale): K = 0.0100 1/s, T = 33.8 s.
+  const auto j = json_of(run_ftsim("identify " + lng_zigzag().string() + " --json --scale 1"));
+  EXPECT_NEAR(j["K_per_s"].get<double>(), 0.0100, 0.0015);
+  EXPECT_NEAR(j["T_s"].get<double>(), 33.8, 6.0);
+  EXPECT_TRUE(j["std_error"].contains("K_per_s"));
+  EXPECT_DOUBLE_EQ(j["scale"]["K_per_s"].get<double>(), j["K_per_s"].get<double>());
+}
+
+TEST(DesignCli, TuneImcWithScaleAndAdaptiveGains) {
+  const auto j = json_of(
+      run_ftsim("tune --method imc --K 0.01 --T 33.8 --beta 1.5 --scale 75 --n 0.92 --json"));
+  const auto g = ftsim::autopilot::imc_pid(0.01, 33.8, 1.5 * std::sqrt(75.0));
+  EXPECT_NEAR(j["Kp"].get<double>(), g.kp, 1e-12);
+  EXPECT_NEAR(j["Ki"].get<double>(), g.ki, 1e-12);
+  EXPECT_NEAR(j["Kd"].get<double>(), g.kd, 1e-9);
+  EXPECT_NEAR(j["Kpn"].get<double>(), g.kp, 1e-12);
+  EXPECT_NEAR(j["Kin"].get<double>(), g.ki / 0.92, 1e-12);
+  EXPECT_NEAR(j["Kdn"].get<double>(), g.kd * 0.92, 1e-9);
+  const auto f = json_of(run_ftsim("tune --method fossen --zigzag " + lng_zigzag().string() +
+                                   " --zeta 1 --json"));
+  EXPECT_GT(f["Kp"].get<double>(), 0.0);
+  EXPECT_NEAR(f["omega_b_rad_s"].get<double>(), 1.0 / f["T_s"].get<double>(), 1e-12);
+  EXPECT_NE(run_ftsim("tune --method imc --K 0.01 --T 33.8 --json").rc, 0);  // no --beta
+}
+
+TEST(DesignCli, WriteAutopilotKeepsEveryOtherByte) {
+  TempDir d("write");
+  const fs::path src = "config/autopilots/qflex_track_panama_adaptive_pid_speed.xml";
+  const fs::path dst = d.path / "ap.xml";
+  fs::copy_file(src, dst);
+  const auto j = json_of(run_ftsim("tune --method imc --K 0.01 --T 33.8 --beta 1.5 --scale 75 "
+                                   "--n 0.92 --write-autopilot " + dst.string() + " --json"));
+  std::string expect = slurp_file(src);
+  auto put = [&](const std::string& name, const std::string& old_value, double v) {
+    const auto at = expect.find("name=\"" + name + "\"");
+    ASSERT_NE(at, std::string::npos);
+    const auto vp = expect.find("value=\"" + old_value + "\"", at);
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    expect.replace(vp + 7, old_value.size(), buf);
+  };
+  put("COURSECONTROL_P", "8.80", j["Kpn"].get<double>());
+  put("COURSECONTROL_I", "0.1235", j["Kin"].get<double>());
+  put("COURSECONTROL_D", "117.4", j["Kdn"].get<double>());
+  EXPECT_EQ(slurp_file(dst), expect);
+  // An adaptive-PID file without --n is refused and left untouched.
+  EXPECT_NE(run_ftsim("tune --method imc --K 0.01 --T 33.8 --beta 2 --write-autopilot " +
+                      dst.string()).rc, 0);
+  EXPECT_EQ(slurp_file(dst), expect);
+}
+
+TEST(DesignCli, EvaluateRanksAMetricsFile) {
+  TempDir d("evaluate");
+  {
+    std::ofstream f(d.path / "m.csv");
+    f << "name,mTEI,MTE,mRI,mRTV,mHEI\nPID,0.10,0.30,8.0,0.20,2.0\nIMC,0.05,0.20,10.0,0.10,2.5\n"
+         "FUZ,0.08,0.25,6.0,0.15,3.0\n";
+  }
+  const auto j = json_of(run_ftsim("evaluate --metrics " + (d.path / "m.csv").string() + " --json"));
+  ASSERT_EQ(j["alternatives"].size(), 3u);
+  EXPECT_EQ(j["alternatives"][1]["name"], "IMC");
+  EXPECT_EQ(j["alternatives"][1]["rank"], 1);
+  EXPECT_NEAR(j["alternatives"][1]["grey_relational_degree"].get<double>(), 0.819048, 1e-6);
+  for (const char* k : {"name", "mTEI", "MTE", "mRI", "mRTV", "mHEI", "grey_relational_degree",
+                        "rank"})
+    EXPECT_TRUE(j["alternatives"][0].contains(k)) << k;
+  {
+    std::ofstream f(d.path / "bad.csv");
+    f << "name,mTEI,MTE,mRI,mRTV\nPID,1,2,3,4\n";
+  }
+  const auto bad = run_ftsim("evaluate --metrics " + (d.path / "bad.csv").string());
+  EXPECT_EQ(bad.rc, 2);
+  EXPECT_NE(bad.err.find("header"), std::string::npos);
+}
