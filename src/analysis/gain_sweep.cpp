@@ -15,7 +15,8 @@ namespace ftsim::analysis {
 SweepResult sweep_gains(const SweepRequest& q) {
   namespace fs = std::filesystem;
   if (q.speeds.size() < 2) throw InputError("tune --sweep needs at least two speeds");
-  if (!(q.beta_c > 0)) throw InputError("tune --sweep needs --beta > 0");
+  if (!(q.beta_c > 0) && !(q.beta_ratio > 0))
+    throw InputError("tune --sweep needs --beta > 0 or --beta-ratio > 0");
   if (q.out_dir.empty()) throw InputError("tune --sweep needs --out DIR for the zigzag runs");
   if (!fs::exists(q.ship)) throw InputError("--ship: ship folder '" + q.ship + "' does not exist");
   std::vector<BatchCase> cases;
@@ -58,7 +59,8 @@ SweepResult sweep_gains(const SweepRequest& q) {
     p.n = nlohmann::json::parse(sj).at("rps").get<double>();
     p.fit = identify_steering(read_steering_record((dir / "trajectory.csv").string()),
                               SteeringModel::Nomoto1, q.method);
-    const auto g = autopilot::imc_pid(p.fit.p.K, p.fit.p.T, q.beta_c);
+    p.beta_c = q.beta_ratio > 0 ? q.beta_ratio * p.fit.p.T : q.beta_c;
+    const auto g = autopilot::imc_pid(p.fit.p.K, p.fit.p.T, p.beta_c);
     p.kp = g.kp;
     p.ki = g.ki;
     p.kd = g.kd;

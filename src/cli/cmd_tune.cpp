@@ -35,7 +35,8 @@ struct TuneArgs {
   // sweep
   std::string ship, out;
   std::vector<double> speeds_kn;
-  double depth = 0, ukc = 0, rudder = 20, heading = 20;
+  double depth = 0, ukc = 0, rudder = 20, heading = 20, beta_ratio = 0;
+  CLI::Option* o_ratio = nullptr;
   int jobs = 2;
   CLI::Option *o_K, *o_T, *o_wn, *o_wb, *o_beta, *o_scale, *o_n, *o_zig, *o_depth, *o_ukc;
 };
@@ -179,9 +180,15 @@ nlohmann::json tune_sweep(const TuneArgs& a) {
   q.environment = environment_section(depth, ukc);
   q.rudder_deg = finite(a.rudder, "--zigzag-rudder");
   q.heading_deg = finite(a.heading, "--zigzag-heading");
-  if (!a.o_beta->count()) throw InputError("tune --sweep needs --beta (s)");
-  q.beta_c = finite(a.beta, "--beta");
-  if (a.o_scale->count()) q.beta_c = autopilot::beta_c_full_scale(q.beta_c, finite(a.scale, "--scale"));
+  if (a.o_ratio->count()) {
+    if (a.o_beta->count()) throw InputError("give --beta or --beta-ratio, not both");
+    q.beta_ratio = finite(a.beta_ratio, "--beta-ratio");
+  } else {
+    if (!a.o_beta->count()) throw InputError("tune --sweep needs --beta (s) or --beta-ratio");
+    q.beta_c = finite(a.beta, "--beta");
+    if (a.o_scale->count())
+      q.beta_c = autopilot::beta_c_full_scale(q.beta_c, finite(a.scale, "--scale"));
+  }
   q.method = parse_ident_method(a.ident_method);
   q.out_dir = a.out;
   q.jobs = a.jobs;
@@ -189,7 +196,7 @@ nlohmann::json tune_sweep(const TuneArgs& a) {
   nlohmann::json pts = nlohmann::json::array();
   for (const auto& p : r.points)
     pts.push_back({{"speed_kn", units::to_kn(p.speed)}, {"n_rps", p.n}, {"K_per_s", p.fit.p.K},
-                   {"T_s", p.fit.p.T}, {"rmse_deg_s", units::to_deg(p.fit.rmse)}, {"Kp", p.kp},
+                   {"T_s", p.fit.p.T}, {"beta_c_s", p.beta_c}, {"rmse_deg_s", units::to_deg(p.fit.rmse)}, {"Kp", p.kp},
                    {"Ki", p.ki}, {"Kd", p.kd}, {"Ki_over_n", p.ki / p.n}, {"Kd_times_n", p.kd * p.n}});
   nlohmann::json fit{{"Kpn", r.fit.Kpn},
                      {"Kin", r.fit.Kin},
@@ -199,7 +206,7 @@ nlohmann::json tune_sweep(const TuneArgs& a) {
                      {"Kp_r2", r.fit.kp_line.r2},
                      {"Ki_r2", r.fit.ki_fit.r2},
                      {"Kd_r2", r.fit.kd_fit.r2}};
-  nlohmann::json j{{"method", "imc"}, {"sweep", true}, {"beta_c_s", q.beta_c}, {"speeds", pts},
+  nlohmann::json j{{"method", "imc"}, {"sweep", true}, {"speeds", pts},
                    {"fit", fit}};
   io::write_file_atomic(a.out + "/sweep.json", j.dump(2) + "\n");
   return j;
@@ -207,12 +214,12 @@ nlohmann::json tune_sweep(const TuneArgs& a) {
 
 void print_table(const nlohmann::json& j) {
   if (j.contains("speeds")) {
-    std::printf("%8s %8s %10s %8s %9s %9s %9s %9s %9s\n", "speed kn", "n rps", "K 1/s", "T s",
-                "Kp", "Ki 1/s", "Kd s", "Ki/n", "Kd*n");
+    std::printf("%8s %8s %10s %8s %8s %9s %9s %9s %9s %9s\n", "speed kn", "n rps", "K 1/s",
+                "T s", "beta s", "Kp", "Ki 1/s", "Kd s", "Ki/n", "Kd*n");
     for (const auto& p : j["speeds"])
-      std::printf("%8.2f %8.4f %10.5f %8.2f %9.4f %9.5f %9.3f %9.5f %9.3f\n",
+      std::printf("%8.2f %8.4f %10.5f %8.2f %8.2f %9.4f %9.5f %9.3f %9.5f %9.3f\n",
                   p["speed_kn"].get<double>(), p["n_rps"].get<double>(), p["K_per_s"].get<double>(),
-                  p["T_s"].get<double>(), p["Kp"].get<double>(), p["Ki"].get<double>(),
+                  p["T_s"].get<double>(), p["beta_c_s"].get<double>(), p["Kp"].get<double>(), p["Ki"].get<double>(),
                   p["Kd"].get<double>(), p["Ki_over_n"].get<double>(), p["Kd_times_n"].get<double>());
     const auto& f = j["fit"];
     std::printf("Kp = %.4f n + %.4f (R2 %.3f): Kpn = %.4f\nKi = %.5f n (R2 %.3f)\nKd = %.3f / n "
@@ -250,6 +257,8 @@ const ftsim::cli::Registrar reg("tune", [](CLI::App& app) {
   s->add_option("--speeds-kn", a->speeds_kn, "sweep: approach speeds (kn)")->delimiter(',');
   a->o_depth = s->add_option("--depth", a->depth, "sweep: water depth (m)");
   a->o_ukc = s->add_option("--ukc", a->ukc, "sweep: under-keel clearance (% of draft)");
+  a->o_ratio = s->add_option("--beta-ratio", a->beta_ratio,
+                             "sweep: beta_c = ratio x T at each speed (instead of one --beta)");
   s->add_option("--zigzag-rudder", a->rudder, "sweep: zigzag rudder angle (deg, default 20)");
   s->add_option("--zigzag-heading", a->heading, "sweep: zigzag heading change (deg, default 20)");
   s->add_option("--out,-o", a->out, "sweep: folder for the zigzag runs and sweep.json");

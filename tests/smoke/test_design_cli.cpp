@@ -116,3 +116,21 @@ TEST(DesignCli, EvaluateRanksAMetricsFile) {
   EXPECT_EQ(bad.rc, 2);
   EXPECT_NE(bad.err.find("header"), std::string::npos);
 }
+
+// Gains across speed (Table 5.1, Fig. 5.7): with the closed loop as fast relative to the ship at
+// every speed (beta_c = c T), the IMC gains follow the adaptive law: Kp constant, Ki ~ n,
+// Kd ~ 1/n, because K T and K / n hardly change with speed.
+TEST(DesignCli, TuneSweepShowsWhyTheAdaptivePidWorks) {
+  TempDir d("sweep");
+  const auto j = json_of(run_ftsim("tune --sweep --ship config/ships/qflex_lng --speeds-kn 6,10 "
+                                   "--ukc 20 --beta-ratio 0.43 --out " + d.str() + " --json"));
+  ASSERT_EQ(j["speeds"].size(), 2u);
+  const auto& a = j["speeds"][0];
+  const auto& b = j["speeds"][1];
+  EXPECT_GT(b["n_rps"].get<double>(), 1.5 * a["n_rps"].get<double>());
+  EXPECT_NEAR(b["Kp"].get<double>() / a["Kp"].get<double>(), 1.0, 0.03);
+  EXPECT_NEAR(b["Ki_over_n"].get<double>() / a["Ki_over_n"].get<double>(), 1.0, 0.03);
+  EXPECT_NEAR(b["Kd_times_n"].get<double>() / a["Kd_times_n"].get<double>(), 1.0, 0.03);
+  EXPECT_GT(j["fit"]["Ki_r2"].get<double>(), 0.99);
+  EXPECT_TRUE(fs::exists(d.path / "sweep.json"));
+}

@@ -17,7 +17,9 @@ struct SweepRequest {
   std::vector<double> speeds;      // m/s
   io::XmlSection environment;      // e.g. environment_section(depth, ukc)
   double rudder_deg = 20, heading_deg = 20;  // zigzag a/b
-  double beta_c = 0;               // IMC design parameter at the simulated scale (s)
+  double beta_c = 0;               // IMC design parameter at the simulated scale (s), or
+  double beta_ratio = 0;           // > 0: beta_c = beta_ratio T at each speed (closed loop
+                                   // as fast relative to the ship at every speed)
   IdentMethod method = IdentMethod::NonlinearLeastSquares;
   std::string out_dir;             // zigzag runs go to out_dir/<id>/ (required)
   int jobs = 2;
@@ -27,6 +29,7 @@ struct SweepPoint {
   double speed = 0, n = 0;  // m/s, rps (self-propulsion)
   SteeringFit fit;          // nomoto1
   double kp = 0, ki = 0, kd = 0;
+  double beta_c = 0;  // s, used at this speed
   std::string id;
 };
 
