@@ -2,12 +2,19 @@
 <!-- TRACKCONTROL through the Panama Canal (thesis 7.6, Table 7.5) with the propeller-adaptive PID
      (ControllerType 10) and the PI speed controller (thesis 5.9), FULL SCALE, Q-Flex LNG carrier
      (config/ships/qflex_lng) at 8 kn, h/T = 1.2 (14.4 m canal, 12.0 m draft).
-     Gains: IMC (thesis 5.20-5.22) from the recorded Nomoto model of the LNG carrier at 8 kn,
-     20 % UKC, +20/5 zigzag (Table 6.16, model scale): K = 0.0813 1/s, T = 3.255 s, with
-     beta_c = 2 s (model scale, within the thesis's 1..10 s): Kp = 8.80, Ki = 1.025 1/s,
-     Kd = 14.15 s at the model self-propulsion rate n = 8.300 rps (Table 6.8). The adaptive
-     coefficients Kpn = Kp, Kin = Ki / n, Kdn = Kd n are Froude invariant (Ki ~ 1/sqrt(lambda),
-     n ~ 1/sqrt(lambda), Kd ~ sqrt(lambda)), so they hold at full scale unchanged (thesis 10.3).
+     Gains and cLookAhead from the design chain of docs/design_workflow.md:
+       ftsim zigzag --ship config/ships/qflex_lng --speed-kn 8 --ukc 20 --rudder 20 --heading 20
+       ftsim identify (nomoto1, nls): K = 0.009489 1/s, T = 29.93 s
+       IMC (5.20-5.22), beta_c = 1.5 s model scale -> 12.99 s full scale (10.3), adaptive
+       coefficients at n = 0.9584 rps (Table 10.4): Kpn 13.44, Kin 0.2172 1/s, Kdn 176.9 s
+       ftsim autotune config/scenarios/tank_folding_line.xml config/scenarios/panama_canal.xml
+         --controller 10 --tune-guidance --max-evals 25 (from those gains and cLookAhead 1.0):
+         Kpn 18.39, Kin 0.06746 1/s, Kdn 201.1 s, cLookAhead 0.816; weighted index -23.8 %.
+     Before (the IMC gains of the recorded Table 6.16 model, 8.80 / 0.1235 / 117.4, cLookAhead 1.5)
+     the maximum cross-track error of the transit was 39.3 m; with these it is 11.0 m. Most of
+     that comes from the shorter look-ahead: with cLookAhead 1.5 the LOS guidance leaves the ship
+     ~25 m off the track where the bank suction needs a steady heading offset, whatever the
+     heading gains (docs/design_workflow.md).
      Speed controller: Zelfpropulsie alpha = u / n = 4.116 m/s / 0.9584 rps = 4.295 m (full
      scale, Table 6.8 Froude-scaled); Psnelheid = 1/alpha, Isnelheid = 1/(10 alpha) as in
      l7_track_straight_speed.xml; trigger band 0.05 m/s; rpm limiter [0.8, 1.2] x n_expected. -->
@@ -15,7 +22,7 @@
   <coeff name="type_auto" unit="-" type="string" value="TRACKCONTROL"/>
   <coeff name="vaarlengte" unit="-" type="real" value="27000" comment="baanafstand (m): stop 350 m before WP41, where the canal section ends (track 27350 m)"/>
   <coeff name="track" unit="-" type="string" value="../../tracks/panama_canal.xml"/>
-  <coeff name="cLookAhead" unit="-" type="real" value="1.5"/>
+  <coeff name="cLookAhead" unit="-" type="real" value="0.816023"/>
   <coeff name="WaypointSelect" unit="-" type="real" value="0.5"/>
   <coeff name="AANTAL_THRUSTERS" unit="-" type="integer" value="2" comment="aantal THRUSTERS"/>
   <col name="nr" type="integer" unit="-"/>
@@ -30,9 +37,9 @@
   <row>2; 0; 2</row>
   <coeff name="ControllerType" unit="-" type="integer" value="10"/>
   <coeff name="Strategy" unit="-" type="integer" value="0"/>
-  <coeff name="COURSECONTROL_P" unit="-" type="real" value="8.80" comment="Kpn: Kp = Kpn (5.24)"/>
-  <coeff name="COURSECONTROL_I" unit="1/s" type="real" value="0.1235" comment="Kin: Ki = Kin n (5.25)"/>
-  <coeff name="COURSECONTROL_D" unit="s" type="real" value="117.4" comment="Kdn: Kd = Kdn / n (5.26)"/>
+  <coeff name="COURSECONTROL_P" unit="-" type="real" value="18.3881" comment="Kpn: Kp = Kpn (5.24)"/>
+  <coeff name="COURSECONTROL_I" unit="1/s" type="real" value="0.067462" comment="Kin: Ki = Kin n (5.25)"/>
+  <coeff name="COURSECONTROL_D" unit="s" type="real" value="201.112" comment="Kdn: Kd = Kdn / n (5.26)"/>
   <col name="auto_positie" type="real" unit="m" comment="positie op m waarop snelheid gewenst is"/>
   <col name="auto_snelheid" type="real" unit="kn" comment="gewenste snelheid op positie"/>
   <row>0; 8</row>

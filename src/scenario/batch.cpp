@@ -57,10 +57,30 @@ std::vector<BatchCase> make_batch(const std::vector<std::string>& files,
   return out;
 }
 
+ShipCache load_batch_ships(const std::vector<BatchCase>& cases) {
+  ShipCache ships;
+  std::set<std::string> failed;
+  for (const auto& c : cases) {
+    if (ships.count(c.scenario.ship) || failed.count(c.scenario.ship)) continue;
+    try {
+      ships[c.scenario.ship] = load_ship(c.scenario.ship);
+    } catch (const std::exception&) {
+      failed.insert(c.scenario.ship);  // run_batch reports the error on each case
+    }
+  }
+  return ships;
+}
+
 std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
                                    const std::string& out_dir) {
-  // Load each ship once; every thread shares it read-only.
-  std::map<std::string, std::shared_ptr<const ShipModel>> ships;
+  return run_batch(cases, jobs, out_dir, load_batch_ships(cases));
+}
+
+std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
+                                   const std::string& out_dir, const ShipCache& cache) {
+  // Each ship is shared read-only by every thread; ships missing from the cache are loaded here
+  // (and a ship that does not load fails the cases that need it).
+  ShipCache ships = cache;
   std::map<std::string, std::string> ship_errors;
   for (const auto& c : cases) {
     if (ships.count(c.scenario.ship) || ship_errors.count(c.scenario.ship)) continue;

@@ -41,6 +41,9 @@ TEST(ThesisScenarios, PanamaCanalLngAdaptivePidWithSpeedControl) {
   EXPECT_EQ(count(out.result, "bank_contact"), 0);
   EXPECT_EQ(count(out.result, "grounding"), 0);
   EXPECT_LT(out.kpis["MTE_m"].get<double>(), 0.5 * 218.0 - 0.5 * out.ship->particulars.beam);
+  // With the gains and look-ahead of the design chain (docs/design_workflow.md) the whole transit
+  // stays within the thesis's +-20 m (7.6.2, about 0.4 B).
+  EXPECT_LT(out.kpis["MTE_m"].get<double>(), 20.0);
   const auto& tr = out.result.trajectory;
   const auto speed = tr.series("speed"), ukc = tr.series("ukc"), sink = tr.series("sinkage");
   for (std::size_t i = 0; i < speed.size(); ++i) {

@@ -3,6 +3,8 @@
 // scenarios, optionally swept over approach speeds and under-keel clearances, run on a pool of
 // threads that share each ship model read-only (model constant, state separate). A failed run
 // is reported in the batch table and the batch continues.
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,10 +33,18 @@ std::vector<BatchCase> make_batch(const std::vector<std::string>& scenario_files
                                   const std::vector<double>& speeds_ms,
                                   const std::vector<double>& ukc_pct);
 
+/// The ship models of the cases, each loaded once (keyed by Scenario::ship). A ship that does not
+/// load is left out; run_batch then reports its error on every case that needs it.
+using ShipCache = std::map<std::string, std::shared_ptr<const ShipModel>>;
+ShipCache load_batch_ships(const std::vector<BatchCase>& cases);
+
 /// Run every case on `jobs` threads; each case's outputs go to out_dir/<id>/ (nothing is written
 /// when out_dir is empty). Results in case order.
 std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
                                    const std::string& out_dir);
+/// The same with ships already loaded (repeated batches over the same ships, e.g. autotune).
+std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
+                                   const std::string& out_dir, const ShipCache& ships);
 
 /// The batch table as CSV (id, status, end reason, sailed time, events, KPIs..., error).
 std::string batch_csv(const std::vector<BatchResult>& results);
