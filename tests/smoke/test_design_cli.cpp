@@ -75,17 +75,17 @@ TEST(DesignCli, WriteAutopilotKeepsEveryOtherByte) {
   const auto j = json_of(run_ftsim("tune --method imc --K 0.01 --T 33.8 --beta 1.5 --scale 75 "
                                    "--n 0.92 --write-autopilot " + dst.string() + " --json"));
   std::string expect = slurp_file(src);
-  auto put = [&](const std::string& name, const std::string& old_value, double v) {
+  auto put = [&](const std::string& name, double v) {
     const auto at = expect.find("name=\"" + name + "\"");
     ASSERT_NE(at, std::string::npos);
-    const auto vp = expect.find("value=\"" + old_value + "\"", at);
+    const auto vp = expect.find("value=\"", at) + 7;
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.6g", v);
-    expect.replace(vp + 7, old_value.size(), buf);
+    expect.replace(vp, expect.find('"', vp) - vp, buf);
   };
-  put("COURSECONTROL_P", "8.80", j["Kpn"].get<double>());
-  put("COURSECONTROL_I", "0.1235", j["Kin"].get<double>());
-  put("COURSECONTROL_D", "117.4", j["Kdn"].get<double>());
+  put("COURSECONTROL_P", j["Kpn"].get<double>());
+  put("COURSECONTROL_I", j["Kin"].get<double>());
+  put("COURSECONTROL_D", j["Kdn"].get<double>());
   EXPECT_EQ(slurp_file(dst), expect);
   // An adaptive-PID file without --n is refused and left untouched.
   EXPECT_NE(run_ftsim("tune --method imc --K 0.01 --T 33.8 --beta 2 --write-autopilot " +

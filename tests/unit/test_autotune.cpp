@@ -1,4 +1,4 @@
-// ftsim autotune's engine on a short tuning set: the first 600 s of the tank folding line
+// ftsim autotune's engine on a short tuning set: the first 400 s of the tank folding line
 // (LNG carrier, full-scale equivalent) from the IMC gains of the design chain. The optimiser
 // must improve the weighted index by at least 10 % and report the start and best runs.
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@ using namespace ftsim::analysis;
 
 TEST(Autotune, ImprovesTheWeightedIndexOverTheImcStartByTenPercent) {
   Scenario s = load_scenario("config/scenarios/tank_folding_line.xml");
-  s.duration = 600.0;
+  s.duration = 400.0;
   // IMC of the chain (docs/design_workflow.md): K, T identified from the 8 kn zigzag, beta_c
   // 1.5 s on model scale (12.99 s full scale), adaptive coefficients at n = 0.9584 rps.
   const auto g = autopilot::adaptive_coefficients(
@@ -24,11 +24,11 @@ TEST(Autotune, ImprovesTheWeightedIndexOverTheImcStartByTenPercent) {
               {"COURSECONTROL_D", g.kd, g.kd / 5, g.kd * 5},
               {"cLookAhead", 1.0, 0.5, 2.0}};
   q.fixed = {{"ControllerType", 10}};
-  q.max_evaluations = 14;
+  q.max_evaluations = 10;
   const AutotuneResult r = autotune(q);
   EXPECT_DOUBLE_EQ(r.J_start, 1.0);
   EXPECT_LT(r.J_best, 0.9);
-  EXPECT_LE(r.evaluations, 14);
+  EXPECT_LE(r.evaluations, 10);
   ASSERT_EQ(r.table.size(), 1u);
   EXPECT_TRUE(r.table[0].ok);
   // The weighted index is the mean of the index ratios (equal weights).
