@@ -177,7 +177,7 @@ nlohmann::json tune_sweep(const TuneArgs& a) {
       a.o_depth->count() ? std::optional<double>(finite(a.depth, "--depth")) : std::nullopt;
   const std::optional<double> ukc =
       a.o_ukc->count() ? std::optional<double>(finite(a.ukc, "--ukc")) : std::nullopt;
-  q.environment = environment_section(depth, ukc);
+  q.environment = uniform_environment(depth, ukc, "--depth/--ukc");
   q.rudder_deg = finite(a.rudder, "--zigzag-rudder");
   q.heading_deg = finite(a.heading, "--zigzag-heading");
   if (a.o_ratio->count()) {

@@ -8,14 +8,14 @@
 
 #include "ftsim/analysis/gain_schedule.hpp"
 #include "ftsim/analysis/identification.hpp"
-#include "ftsim/io/xml_dialect.hpp"
+#include "ftsim/environment/environment_spec.hpp"
 
 namespace ftsim::analysis {
 
 struct SweepRequest {
   std::string ship;                // ship folder
   std::vector<double> speeds;      // m/s
-  io::XmlSection environment;      // e.g. environment_section(depth, ukc)
+  EnvironmentSpec environment;     // e.g. uniform_environment(depth, ukc)
   double rudder_deg = 20, heading_deg = 20;  // zigzag a/b
   double beta_c = 0;               // IMC design parameter at the simulated scale (s), or
   double beta_ratio = 0;           // > 0: beta_c = beta_ratio T at each speed (closed loop
