@@ -134,3 +134,35 @@ TEST(DesignCli, TuneSweepShowsWhyTheAdaptivePidWorks) {
   EXPECT_GT(j["fit"]["Ki_r2"].get<double>(), 0.99);
   EXPECT_TRUE(fs::exists(d.path / "sweep.json"));
 }
+
+// (5.58)-(5.59) from two ftsim accel runs: alpha = the through-origin slope of the final (n, u)
+// points, Psnelheid = 1/alpha, Isnelheid = 1/(10 alpha), written into the speed fields in place.
+TEST(DesignCli, TuneSpeedFromAccelerationRuns) {
+  TempDir d("speed");
+  for (const char* n : {"0.7", "1.2"}) {
+    const auto r = run_ftsim("accel --ship config/ships/qflex_lng --speed-kn 8 --ukc 20 --rps " +
+                             std::string(n) + " --out " + (d.path / n).string());
+    ASSERT_EQ(r.rc, 0) << r.err;
+  }
+  const fs::path ap = d.path / "ap.xml";
+  fs::copy_file("config/autopilots/qflex_track_panama_adaptive_pid_speed.xml", ap);
+  const auto j = json_of(run_ftsim("tune --method speed --acceleration " +
+                                   (d.path / "0.7" / "trajectory.csv").string() + " " +
+                                   (d.path / "1.2" / "trajectory.csv").string() +
+                                   " --write-autopilot " + ap.string() + " --json"));
+  double snu = 0, snn = 0;
+  for (const auto& p : j["points"]) {
+    snu += p["n_rps"].get<double>() * p["u_m_s"].get<double>();
+    snn += p["n_rps"].get<double>() * p["n_rps"].get<double>();
+  }
+  const double alpha = snu / snn;
+  EXPECT_NEAR(j["alpha_m"].get<double>(), alpha, 1e-12);
+  EXPECT_NEAR(alpha, 4.29, 0.1);  // the shipped Panama file's 4.295 m (Table 6.8)
+  EXPECT_NEAR(j["Kpu"].get<double>(), 1 / alpha, 1e-12);
+  EXPECT_NEAR(j["Kiu"].get<double>(), 1 / (10 * alpha), 1e-12);
+  const std::string text = slurp_file(ap);
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "value=\"%.6g\"", 1 / alpha);
+  EXPECT_NE(text.find(std::string("name=\"Psnelheid\" unit=\"-\" type=\"real\" ") + buf),
+            std::string::npos);
+}
