@@ -1,7 +1,25 @@
 #!/usr/bin/env bash
-# Set up, build, and run the whole test suite.
+# Set up, build, and run the whole test suite; then the same suite under AddressSanitizer +
+# UndefinedBehaviorSanitizer (clang, build-asan/, the *Slow suites left out) and a short run of
+# every libFuzzer target (tools/fuzz.sh). FTSIM_SANITIZERS=0 skips the last two steps.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 "$here/tools/setup.sh"
 cd "$here/build"
 ctest --output-on-failure -j"$(nproc)" --timeout 900
+
+if [ "${FTSIM_SANITIZERS:-1}" = 1 ]; then
+  asan="$here/build-asan"
+  launcher=()
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  cmake -S "$here" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g0" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DFTSIM_SANITIZE=ON -DFTSIM_FUZZ=ON -DFTSIM_WERROR=OFF "${launcher[@]}" >/dev/null
+  cmake --build "$asan" -j"$(nproc)"
+  cd "$asan"
+  echo "== the test suite under ASan + UBSan"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --output-on-failure -j"$(nproc)" --timeout 1800 -E 'Slow'
+  echo "== fuzz smoke"
+  "$here/tools/fuzz.sh" "$asan" "${FTSIM_FUZZ_SECONDS:-20}"
+fi
