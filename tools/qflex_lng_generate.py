@@ -8,7 +8,7 @@ per depth (tools/qflex_lng_tabulate.sh), and `ftsim calibrate` adjusts it to the
 Every number below is either a particular of the ship (data/lng_particulars.csv, thesis Tables
 6.3, 6.4, 6.7) or comes from a cited empirical method; none is tuned here (tuning is the
 calibration's job, config/calibration/qflex_lng.xml). Sources:
- [P]    /work/shared/data/lng_particulars.csv (thesis Tables 6.3/6.4/6.7), model 1/75, fresh water.
+ [P]    ../shared/data/lng_particulars.csv (thesis Tables 6.3/6.4/6.7), model 1/75, fresh water.
  [K90]  Kijima K, Nakiri Y, Tsutsui Y, Matsunaga M (1990) Prediction method of ship manoeuvrability
         in deep and shallow waters. MARSIM & ICSM 90, Tokyo: linear derivatives
         Y'_beta = pi/2 k + 1.4 C_B B/L, Y'_r = m' + m'_x - 1.5 C_B B/L, N'_beta = k,

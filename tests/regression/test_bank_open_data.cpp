@@ -1,5 +1,5 @@
 // Bank interaction and squat against the Lataire, Vantorre & Eloot (2009) open data (model
-// scale, /work/shared/data/bank_open_data). Tolerances are the errors measured when the model
+// scale, ../shared/data/bank_open_data from the project root). Tolerances are the errors measured when the model
 // was built (docs/bank_model.md) plus a small margin; they are not tuned to pass.
 #include <gtest/gtest.h>
 
@@ -10,12 +10,13 @@
 using namespace ftsim;
 
 namespace {
-const char* kDir = "/work/shared/data/bank_open_data";
+// Relative to the project root (the tests' working directory). Missing data is a failure.
+const char* kDir = "../shared/data/bank_open_data";
 bool have_data() { return std::filesystem::exists(std::string(kDir) + "/csv/subset2_tests.csv"); }
 }  // namespace
 
 TEST(BankOpenData, ReadsTheTenTestsAndTheSevenBanks) {
-  if (!have_data()) GTEST_SKIP() << "open data not available";
+  ASSERT_TRUE(have_data()) << "the open ship-bank data set is missing from " << kDir;
   const auto d = bankdata::load(kDir);
   EXPECT_EQ(d.tests.size(), 10u);
   EXPECT_EQ(d.banks.size(), 7u);
@@ -23,7 +24,7 @@ TEST(BankOpenData, ReadsTheTenTestsAndTheSevenBanks) {
 }
 
 TEST(BankOpenData, TankGeometryMatchesTheReadme) {
-  if (!have_data()) GTEST_SKIP() << "open data not available";
+  ASSERT_TRUE(have_data()) << "the open ship-bank data set is missing from " << kDir;
   const auto d = bankdata::load(kDir);
   // Test D: "the local depth under the centreline is about 0.196 m" (bank V, 1:8, y0 = 1.34 m).
   const auto& t = d.tests[3];
@@ -36,8 +37,9 @@ TEST(BankOpenData, TankGeometryMatchesTheReadme) {
 }
 
 TEST(BankOpenData, SignsOfSwayForceAndYawMomentRightInEveryTest) {
-  if (!have_data()) GTEST_SKIP() << "open data not available";
-  const auto s = bankdata::check(bankdata::load(kDir));
+  ASSERT_TRUE(have_data()) << "the open ship-bank data set is missing from " << kDir;
+  const auto d = bankdata::load(kDir);  // the check's rows point into it: keep it alive
+  const auto s = bankdata::check(d);
   for (const auto& r : s.rows) {
     EXPECT_EQ(r.p.y > 0, r.t->y_meas > 0) << "Y sign, test " << r.test;
     EXPECT_EQ(r.p.n > 0, r.t->n_meas > 0) << "N sign, test " << r.test;
@@ -52,8 +54,9 @@ TEST(BankOpenData, SignsOfSwayForceAndYawMomentRightInEveryTest) {
 }
 
 TEST(BankOpenData, ErrorsWithinTheMeasuredTolerances) {
-  if (!have_data()) GTEST_SKIP() << "open data not available";
-  const auto s = bankdata::check(bankdata::load(kDir));
+  ASSERT_TRUE(have_data()) << "the open ship-bank data set is missing from " << kDir;
+  const auto d = bankdata::load(kDir);  // the check's rows point into it: keep it alive
+  const auto s = bankdata::check(d);
   // Measured: Y rms 1.89 N in sample / 3.04 N leave-one-out (rms of the measured Y 4.06 N);
   // N rms 1.87 / 3.14 N m (rms measured 8.02 N m).
   EXPECT_LT(s.rms_y, 2.0);
@@ -70,8 +73,9 @@ TEST(BankOpenData, ErrorsWithinTheMeasuredTolerances) {
 }
 
 TEST(BankOpenData, Subset1SinkageGrowsWithSpeedLikeTheMeasurements) {
-  if (!have_data()) GTEST_SKIP() << "open data not available";
-  const auto s = bankdata::check(bankdata::load(kDir));
+  ASSERT_TRUE(have_data()) << "the open ship-bank data set is missing from " << kDir;
+  const auto d = bankdata::load(kDir);  // the check's rows point into it: keep it alive
+  const auto s = bankdata::check(d);
   for (std::size_t i = 0; i < s.subset1.size(); ++i)
     for (std::size_t j = 0; j < s.subset1.size(); ++j) {
       const auto& [a, sa] = s.subset1[i];
