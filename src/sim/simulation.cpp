@@ -6,6 +6,7 @@
 
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
+#include "ftsim/sim/actuators.hpp"
 
 namespace ftsim {
 
@@ -45,12 +46,6 @@ Simulation::Simulation(const ShipModel& model, const Environment& env, SimConfig
 }
 
 namespace {
-
-/// Move an actuator value towards its order at a limited rate over one tick.
-double slew(double value, double order, double max_rate, double dt) {
-  const double step = max_rate * dt;
-  return value + std::clamp(order - value, -step, step);
-}
 
 std::vector<Column> base_columns(const ShipModel& m) {
   std::vector<Column> c = {{"time", "s"},
@@ -166,6 +161,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
   cmd.rps = act.rps;
   cmd.rudder_status.assign(nr, 2);
 
+  ActuatorLayer actuators(m, init.actuators);
   auto measure = [&](double t, DynamicsBreakdown& bd) {
     StateVector xd;
     dyn.derivative(t, x, act, xd, &bd);
@@ -175,6 +171,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
     me.nu = x.tail<6>();
     me.nu_r = bd.nu_r;
     me.act = act;
+    me.rudder_limit = actuators.rudder_limits();
     me.env = bd.env;
     me.model = &m;
     return me;
@@ -313,9 +310,6 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
   }
   record(0.0, bd);
   Actuators a0, a1;
-  // Steering dead time (RudderSpec::delay): the gear follows the order given `delay` ago; before
-  // the first order is that old it holds the initial rudder angle.
-  std::vector<std::deque<std::pair<double, double>>> rudder_orders(nr);
   while (!stop) {
     const double t0 = static_cast<double>(tick) * dt;
     if (tick % cfg_.control_every == 0 && tick > 0) {
@@ -339,29 +333,9 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
     }
     if (cmd.rudder.size() != nr || cmd.rps.size() != np)
       throw SimulationError("pilot gave orders for a different number of rudders/propellers");
-    // Actuator motion over this tick (rate limited; steering status 0/1/2 of thesis 10.2.2.3).
+    // Actuator motion over this tick (sim/actuators.hpp: clamp, status, dead time, rates).
     a0 = act;
-    a1 = act;
-    for (std::size_t i = 0; i < nr; ++i) {
-      const auto& rs = m.rudders[i];
-      const int status = i < cmd.rudder_status.size() ? cmd.rudder_status[i] : 2;
-      const double rate = status <= 0 ? 0.0 : (status == 1 ? 0.5 : 1.0) * rs.max_rate;
-      double order = std::clamp(cmd.rudder[i], -rs.max_angle, rs.max_angle);
-      if (rs.delay > 0) {
-        auto& q = rudder_orders[i];
-        q.emplace_back(t0, order);
-        while (q.size() > 1 && q[1].first <= t0 - rs.delay + 1e-9) q.pop_front();
-        order = q.front().first <= t0 - rs.delay + 1e-9
-                    ? q.front().second
-                    : std::clamp(init.actuators.rudder[i], -rs.max_angle, rs.max_angle);
-      }
-      a1.rudder[i] = slew(act.rudder[i], order, rate, dt);
-    }
-    for (std::size_t i = 0; i < np; ++i) {
-      const auto& ps = m.propellers[i];
-      const double order = std::clamp(cmd.rps[i], -ps.max_rps, ps.max_rps);
-      a1.rps[i] = ps.max_rps_rate > 0 ? slew(act.rps[i], order, ps.max_rps_rate, dt) : order;
-    }
+    a1 = actuators.step(t0, dt, cmd.rudder, cmd.rudder_status, cmd.rps);
     Actuators at = a0;
     const Rhs rhs = [&](double t, const StateVector& xs, StateVector& xd) {
       const double s = std::clamp((t - t0) / dt, 0.0, 1.0);

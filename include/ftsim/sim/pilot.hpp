@@ -18,6 +18,10 @@ struct Measurement {
   Vec6 nu = Vec6::Zero();    // over ground, body frame
   Vec6 nu_r = Vec6::Zero();  // through the water, body frame
   Actuators act;             // actual rudder angles / propeller rates
+  /// Per rudder: +1 / -1 when the steering gear falls short of the order on that side (clamp,
+  /// rate, dead time, status), 0 when it follows (sim/actuators.hpp). Controllers stop
+  /// integrating in a limited direction (anti-windup).
+  std::vector<int> rudder_limit;
   EnvironmentSample env;
   const ShipModel* model = nullptr;
 };

@@ -10,8 +10,11 @@ double PidController::step(const PidGains& g, const ControlInput& in) {
   const double trial = integral_ + in.error * in.dt;
   const double u = g.kp * in.error + g.ki * trial - g.kd * in.r;
   const double sat = std::clamp(u, -delta_max_, delta_max_);
-  // Conditional integration: keep the new integral unless saturated in the error's direction.
-  if (!(u != sat && u * in.error > 0)) integral_ = trial;
+  // Conditional integration: keep the new integral unless saturated in the error's direction,
+  // or the steering gear reports it cannot follow in that direction (its limit flag).
+  const bool saturated = u != sat && u * in.error > 0;
+  const bool gear_limited = in.limit != 0 && in.limit * in.error > 0;
+  if (!saturated && !gear_limited) integral_ = trial;
   return std::clamp(g.kp * in.error + g.ki * integral_ - g.kd * in.r, -delta_max_, delta_max_);
 }
 

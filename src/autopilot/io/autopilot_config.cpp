@@ -143,6 +143,8 @@ void read_rudders(const io::XmlSection& f, AutopilotConfig& cfg) {
 void read_speed(const io::XmlSection& f, AutopilotConfig& cfg) {
   auto& sp = cfg.speed;
   const long on = code_field(f, "SpeedControl", 0, {0, 1}, false);
+  // ftsim extension: the steering gear's limit flag stops the heading integrators (default on).
+  cfg.limit_feedback = code_field(f, "LimitFeedback", 1, {0, 1}, false) == 1;
   sp.enabled = on == 1;
   if (const io::XmlTable* t = table_with(f, "auto_positie")) {
     if (!t->find_col("auto_snelheid"))

@@ -98,6 +98,12 @@ void HeadingPilot::update(const Measurement& m, double dt, Commands& cmd) {
   for (double v : m.act.rps) n += std::abs(v);
   in.n = m.act.rps.empty() ? 0.0 : n / static_cast<double>(m.act.rps.size());
   in.dt = dt;
+  if (cfg_.limit_feedback)
+    for (int l : m.rudder_limit)
+      if (l != 0) {
+        in.limit = l;  // a rudder that cannot follow limits the whole order
+        break;
+      }
   const double lim = rudder_limit(*model_);
   const double delta = std::clamp(filter_.output(ctrl_->update(in)), -lim, lim);
   set_orders(m, delta, dt, cmd);

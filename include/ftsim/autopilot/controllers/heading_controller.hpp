@@ -24,6 +24,9 @@ struct ControlInput {
   double psi_d_ddot = 0;  // (rad/s^2)
   double n = 0;           // propeller rate (1/s) of the simulated scale (mean |n| of the props)
   double dt = 0;          // control period (s)
+  /// +1 / -1: the steering gear cannot deliver more rudder on that side (its limit flag); the
+  /// integrators do not grow in that direction. 0 = not limited.
+  int limit = 0;
 };
 
 class HeadingController {

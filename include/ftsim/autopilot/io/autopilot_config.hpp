@@ -119,6 +119,7 @@ struct AutopilotConfig {
   double tuning_parameter = 1.0;  // TuningParameter c of (5.51)-(5.56)
   double kp = 0, ki = 0, kd = 0;  // COURSECONTROL_P (-), _I (1/s), _D (s); Kpn/Kin/Kdn for 10
   double adaptive_min_rps = 0;    // derivative limit of 5.4.2 (1/s); 0 = from the ship's scale
+  bool limit_feedback = true;     // LimitFeedback (ftsim): gear limit flags stop the integrators
   FuzzySettings fuzzy;
   BacksteppingSettings backstepping;
   SpeedSettings speed;

@@ -1,0 +1,66 @@
+#pragma once
+// The actuator layer: the steering gear of each rudder and the engine of each propeller turn the
+// pilot's orders into actuator motion over one tick, outside the run loop. Each reports a limit
+// flag (in the manner of ArduPilot's AC_PID limit): the sign of what it could not deliver, so
+// that controllers stop integrating against a rate limit, a dead time, a defective gear or a
+// clamp (anti-windup).
+//
+// Steering gear (thesis 10.2.2.3): order clamped to +-max_angle; dead time `delay` (the gear acts
+// on the order given that long ago, holding the initial angle before); rate max_rate at status 2,
+// half of it at status 1, none at status 0 (defect: the rudder stays where it is).
+// Engine: order clamped to +-max_rps; rate max_rps_rate when given, else immediate.
+#include <deque>
+#include <utility>
+#include <vector>
+
+#include "ftsim/model/ship_model.hpp"
+
+namespace ftsim {
+
+class SteeringGear {
+ public:
+  SteeringGear(const RudderSpec& spec, double initial_angle);
+  /// The rudder angle at t0 + dt for `order` (rad) given at t0 under steering status 0/1/2.
+  double step(double t0, double dt, double order, int status);
+  /// +1 / -1 when the angle is short of the order on the positive / negative side because of
+  /// the clamp, the rate, the dead time or the status; 0 when it follows the order.
+  int limit() const { return limit_; }
+  double angle() const { return angle_; }
+
+ private:
+  RudderSpec spec_;
+  double initial_, angle_;
+  std::deque<std::pair<double, double>> orders_;  // (time, clamped order) for the dead time
+  int limit_ = 0;
+};
+
+class Engine {
+ public:
+  Engine(const PropellerSpec& spec, double initial_rps);
+  /// The propeller rate at the end of a tick of length dt for `order` (1/s).
+  double step(double dt, double order);
+  int limit() const { return limit_; }
+  double rps() const { return rps_; }
+
+ private:
+  PropellerSpec spec_;
+  double rps_;
+  int limit_ = 0;
+};
+
+/// The steering gears and engines of one ship for one run.
+class ActuatorLayer {
+ public:
+  ActuatorLayer(const ShipModel& m, const Actuators& initial);
+  /// Actuator values at t0 + dt for the orders `cmd` given at t0 (rates applied linearly).
+  Actuators step(double t0, double dt, const std::vector<double>& rudder_orders,
+                 const std::vector<int>& rudder_status, const std::vector<double>& rps_orders);
+  std::vector<int> rudder_limits() const;
+  std::vector<int> engine_limits() const;
+
+ private:
+  std::vector<SteeringGear> gears_;
+  std::vector<Engine> engines_;
+};
+
+}  // namespace ftsim
