@@ -55,7 +55,8 @@ void read_canal(const io::XmlSection& s, CanalSectionSpec& c) {
     c.slope_port = s.has("slope_port") ? s.real("slope_port") : slope;
     c.slope_starboard = s.has("slope_starboard") ? s.real("slope_starboard") : slope;
     if (!s.has("slope") && !(s.has("slope_port") && s.has("slope_starboard")))
-      throw InputError(s.where(), "canal section needs slope (or slope_port and slope_starboard)");
+      throw InputError(s.where(),
+                       "canal section needs 'slope' (or 'slope_port' and 'slope_starboard')");
   }
 }
 

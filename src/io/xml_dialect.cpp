@@ -518,11 +518,16 @@ std::string nearest_name(const std::string& name, const std::set<std::string>& c
   const std::string n = lower(name);
   std::string best;
   std::size_t best_d = std::string::npos;
+  bool best_prefix = false;
   for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(n, lower(c));
-    if (d < best_d) {
+    const std::string lc = lower(c);
+    const std::size_t d = edit_distance(n, lc);
+    // Ties go to a name that extends or shortens the other (Xvrr for Xvr, not Xrr).
+    const bool prefix = lc.rfind(n, 0) == 0 || n.rfind(lc, 0) == 0;
+    if (d < best_d || (d == best_d && prefix && !best_prefix)) {
       best_d = d;
       best = c;
+      best_prefix = prefix;
     }
   }
   // Plausible misspellings only: one edit for short names, a third of the letters for long ones,
