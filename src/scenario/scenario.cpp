@@ -236,6 +236,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
 
   Simulation sim(m, *env, cfg);
   o.result = sim.run(o.approach.init, *pilot);
+  for (const auto& w : pilot->warnings()) o.result.warnings.push_back(w);
   // A run that went wrong reports no KPIs (its numbers would look like results).
   o.kpis = o.result.failure.empty() ? manoeuvres::extract_kpis(o.result.trajectory, s.autopilot)
                                     : nlohmann::json::object();

@@ -63,6 +63,8 @@ class Pilot {
   virtual void values(std::vector<double>&) const {}
   /// Events the pilot raised since the last call (e.g. waypoint reached).
   virtual std::vector<Event> take_events() { return {}; }
+  /// Fields of its file that were read but are not modelled (listed once in summary.json).
+  virtual std::vector<std::string> warnings() const { return {}; }
 };
 
 /// Holds the commands it was given (useful for free-running and straight-line runs).

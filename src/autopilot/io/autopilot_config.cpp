@@ -109,6 +109,10 @@ void read_thrusters(const io::XmlSection& f, AutopilotConfig& cfg) {
         nr_col ? static_cast<int>(t->integer(r, t->cols[*nr_col].name)) : static_cast<int>(r + 1);
     s.rps = t->number(r, "toeren", "1/s", "1/s");
     s.kind = kind_col ? static_cast<int>(t->integer(r, *kind_col)) : 0;
+    if (s.kind != 0)
+      cfg.warnings.push_back(t->where(r).str() + ": thruster type code " +
+                             std::to_string(s.kind) + " of thruster " + std::to_string(s.nr) +
+                             " is read but not modelled: it acts as a main propeller");
     ids.push_back(s.nr);
     cfg.thrusters.push_back(s);
   }

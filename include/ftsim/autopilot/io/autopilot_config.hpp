@@ -125,6 +125,8 @@ struct AutopilotConfig {
   SpeedSettings speed;
   PmtcSettings pmtc;
 
+  std::vector<std::string> warnings;  // fields read but not modelled (thruster type codes)
+
   std::string track_file;  // resolved against the autopilot file's folder; empty if none
   SourceLocation track_where;
 

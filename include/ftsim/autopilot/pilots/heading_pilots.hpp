@@ -41,6 +41,7 @@ class HeadingPilot : public Pilot {
   void values(std::vector<double>& row) const override;
   std::vector<Event> take_events() override;
   const AutopilotConfig& config() const { return cfg_; }
+  std::vector<std::string> warnings() const override { return cfg_.warnings; }
 
  protected:
   virtual GuidanceState guide(const Measurement& m) = 0;
