@@ -29,6 +29,9 @@ find_package(benchmark REQUIRED)
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
 find_library(SUNDIALS_CVODE_LIB sundials_cvode REQUIRED)
 find_library(SUNDIALS_NVECSERIAL_LIB sundials_nvecserial REQUIRED)
+# Waterway meshes: NetCDF (UGRID, D-Flow FM, FVCOM) and PROJ (coordinate reference systems).
+find_package(netCDF CONFIG REQUIRED)
+find_package(PROJ CONFIG REQUIRED)
 
 # Every module under src/ (except the CLI) goes into one library; modules are folders.
 file(GLOB_RECURSE FTSIM_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
@@ -40,7 +43,8 @@ target_include_directories(ftsim_lib SYSTEM PUBLIC ${SUNDIALS_INCLUDE_DIR} ${Ope
 target_compile_options(ftsim_lib PRIVATE ${FTSIM_WARNINGS})
 target_compile_definitions(ftsim_lib PUBLIC FTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ftsim_lib PUBLIC Eigen3::Eigen pugixml::pugixml nlohmann_json::nlohmann_json
-  NLopt::nlopt Ceres::ceres ${OpenCV_LIBS} ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB})
+  NLopt::nlopt Ceres::ceres ${OpenCV_LIBS} ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB}
+  netCDF::netcdf PROJ::proj)
 
 file(GLOB FTSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(ftsim ${FTSIM_CLI_SOURCES})

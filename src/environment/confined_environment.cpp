@@ -6,7 +6,7 @@
 namespace ftsim {
 
 double ConfinedEnvironment::level(double t) const {
-  return water_level_series.empty() ? water_level : water_level_series.value(t);
+  return level_offset + (water_level_series.empty() ? water_level : water_level_series.value(t));
 }
 
 EnvironmentSample ConfinedEnvironment::sample(double t, const Vec6& eta, const Vec6& nu,
@@ -15,20 +15,27 @@ EnvironmentSample ConfinedEnvironment::sample(double t, const Vec6& eta, const V
   s.rho = rho;
   s.wind_speed = wind_speed;
   s.wind_from = wind_from;
-  const double wl = level(t);
-  s.water_level = wl;
   const double x = eta[0], y = eta[1], psi = eta[kYaw];
   const double c = std::cos(psi), sn = std::sin(psi);
   const double half_l = 0.5 * ship.lpp;
   const double px[3] = {x, x + half_l * c, x - half_l * c};  // midship, bow, stern
   const double py[3] = {y, y + half_l * sn, y - half_l * sn};
-  double d[3];
+  double d[3], wls[3];
   bool inside = true;
   for (int k = 0; k < 3; ++k) {
+    if (level_field) {
+      const LevelQuery lq = level_field->at(epoch + t, px[k], py[k]);
+      inside = inside && lq.inside;
+      wls[k] = lq.level + level_offset;
+    } else {
+      wls[k] = k == 0 ? level(t) : wls[0];
+    }
     const BedQuery q = depth->bed(px[k], py[k]);
     inside = inside && q.inside;
-    d[k] = q.depth + wl;
+    d[k] = q.depth + wls[k];
   }
+  const double wl = wls[0];
+  s.water_level = wl;
   s.depth = d[0];
   s.depth_bow = d[1];
   s.depth_stern = d[2];

@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "ftsim/core/text.hpp"
 #include "ftsim/environment/confined_environment.hpp"
+#include "ftsim/environment/mesh_fields.hpp"
+#include "ftsim/environment/tide_gauge.hpp"
 
 namespace ftsim {
 
@@ -39,9 +42,40 @@ TimeSeries read_series(const io::XmlSection& s, const std::string& table,
   return TimeSeries(time, values, t.where());
 }
 
+/// A string given as an attribute or as a coeff (attribute first), or `fallback`.
+std::string text_field(const io::XmlSection& s, const std::string& name,
+                       const std::string& fallback = "") {
+  if (auto a = s.attribute(name)) return *a;
+  return s.string_or(name, fallback);
+}
+
+/// The mesh a <bathymetry|current|water_level type="mesh"> section names (shared per process).
+std::shared_ptr<const MeshData> read_mesh_section(const io::XmlSection& s,
+                                                  const std::string& base_dir) {
+  const std::string file = text_field(s, "file");
+  if (file.empty()) throw InputError(s.where(), "<" + s.tag + " type=\"mesh\"> needs file=");
+  MeshReadOptions o;
+  o.format = text_field(s, "format", "auto");
+  o.crs = text_field(s, "crs");
+  const bool has_lat = s.has("origin_lat"), has_lon = s.has("origin_lon");
+  if (has_lat != has_lon)
+    throw InputError(s.where(), "give both origin_lat and origin_lon (the local frame's origin)");
+  if (has_lat)
+    o.origin = GeoPoint{s.real("origin_lat", "rad", "deg") * 180.0 / std::numbers::pi,
+                        s.real("origin_lon", "rad", "deg") * 180.0 / std::numbers::pi};
+  o.bed_variable = text_field(s, "bed_variable");
+  o.bed_positive = text_field(s, "bed_positive");
+  o.level_variable = text_field(s, "level_variable");
+  o.total_depth_variable = text_field(s, "total_depth_variable");
+  o.u_variable = text_field(s, "u_variable");
+  o.v_variable = text_field(s, "v_variable");
+  return load_mesh(resolve(base_dir, file), o);
+}
+
 std::unique_ptr<DepthField> read_bathymetry(const io::XmlSection& sec0,
                                             const std::string& base_dir) {
   const std::string type = kind(sec0);
+  if (type == "mesh") return std::make_unique<MeshBathymetry>(read_mesh_section(sec0, base_dir));
   if (type == "grid") {
     const auto file = sec0.attribute("file");
     if (!file && !sec0.has("file")) throw InputError(sec0.where(), "grid bathymetry needs file=");
@@ -84,11 +118,17 @@ std::unique_ptr<DepthField> read_bathymetry(const io::XmlSection& sec0,
     return std::make_unique<CanalSection>(c, s.where());
   }
   throw InputError(sec0.where(),
-                   "unknown bathymetry type '" + type + "' (known: grid, points, canal)");
+                   "unknown bathymetry type '" + type + "' (known: grid, points, canal, mesh)");
 }
 
-std::unique_ptr<CurrentField> read_current(const io::XmlSection& s, const std::string& base_dir) {
+std::unique_ptr<CurrentField> read_current(const io::XmlSection& s, const std::string& base_dir,
+                                           const EnvironmentOptions& opt) {
   const std::string type = kind(s);
+  if (type == "mesh") {
+    if (!opt.start_time)
+      throw InputError(s.where(), "a mesh current needs the run's start time (start_time)");
+    return std::make_unique<MeshCurrent>(read_mesh_section(s, base_dir), *opt.start_time);
+  }
   if (type == "uniform")
     return std::make_unique<UniformCurrent>(s.real("speed", "m/s"),
                                             s.real("direction_to", "rad", "deg"));
@@ -113,7 +153,37 @@ std::unique_ptr<CurrentField> read_current(const io::XmlSection& s, const std::s
     if (s.find_table("factor")) factor = read_series(s, "factor", {{"factor", "-"}});
     return std::make_unique<GridCurrent>(std::move(n), std::move(e), std::move(factor));
   }
-  throw InputError(s.where(), "unknown current type '" + type + "' (known: uniform, series, grid)");
+  throw InputError(s.where(), "unknown current type '" + type + "' (known: uniform, series, grid, mesh)");
+}
+
+/// <water_level type="mesh|gauge">: a level field in space and time.
+std::shared_ptr<const WaterLevelField> read_level_field(const io::XmlSection& s,
+                                                        const std::string& base_dir,
+                                                        const std::string& type,
+                                                        const std::shared_ptr<const MeshData>& mesh) {
+  if (type == "mesh") return std::make_shared<MeshWaterLevel>(read_mesh_section(s, base_dir));
+  const std::string file = text_field(s, "file");
+  if (file.empty()) throw InputError(s.where(), "<water_level type=\"gauge\"> needs file=");
+  GaugeRecord rec = read_gauge(resolve(base_dir, file));
+  const double celerity = s.real_or("celerity", 0.0, "m/s");
+  const double max_gap = s.real_or("max_gap", 3600.0, "s", "s");
+  double gn = 0, ge = 0;
+  if (celerity > 0) {
+    // The gauge's position in the local frame of the bathymetry mesh.
+    std::optional<GeoPoint> pos = rec.position;
+    if (s.has("gauge_lat") || s.has("gauge_lon"))
+      pos = GeoPoint{s.real("gauge_lat", "rad", "deg") * 180.0 / std::numbers::pi,
+                     s.real("gauge_lon", "rad", "deg") * 180.0 / std::numbers::pi};
+    if (!pos) throw InputError(s.where(), "a lag (celerity > 0) needs the gauge position");
+    if (!mesh)
+      throw InputError(s.where(), "a lag along the route needs a <bathymetry type=\"mesh\"> "
+                                  "(its local frame places the gauge)");
+    std::vector<double> n, e;
+    mesh->frame.to_local("EPSG:4326", {pos->lon}, {pos->lat}, n, e, s.where());
+    gn = n[0];
+    ge = e[0];
+  }
+  return std::make_shared<GaugeWaterLevel>(std::move(rec), gn, ge, celerity, max_gap);
 }
 
 }  // namespace
@@ -121,7 +191,16 @@ std::unique_ptr<CurrentField> read_current(const io::XmlSection& s, const std::s
 std::unique_ptr<Environment> make_environment(const io::XmlSection& sec,
                                               const std::string& base_dir,
                                               const Particulars& ship) {
+  return make_environment(sec, base_dir, ship, EnvironmentOptions{});
+}
+
+std::unique_ptr<Environment> make_environment(const io::XmlSection& sec,
+                                              const std::string& base_dir, const Particulars& ship,
+                                              const EnvironmentOptions& opt) {
   auto env = std::make_unique<ConfinedEnvironment>();
+  env->level_offset = opt.water_level_offset;
+  if (!std::isfinite(opt.water_level_offset))
+    throw InputError(sec.where(), "water level offset must be finite");
   const io::XmlSection* bathy = sec.find_section("bathymetry");
   if (sec.has("depth") && sec.has("ukc"))
     throw InputError(sec.where(), "give either depth or ukc, not both");
@@ -129,14 +208,27 @@ std::unique_ptr<Environment> make_environment(const io::XmlSection& sec,
     throw InputError(bathy->where(),
                      "give either a <bathymetry> or a constant depth/ukc, not both");
   env->water_level = sec.real_or("water_level", 0.0, "m");
+  if (bathy) env->depth = read_bathymetry(*bathy, base_dir);
   if (const io::XmlSection* wl = sec.find_section("water_level")) {
     if (sec.has("water_level"))
       throw InputError(wl->where(), "water level given both as a constant and as a series");
-    env->water_level_series = read_series(*wl, "water_level", {{"level", "m"}});
+    const std::string wtype = wl->attribute("type").value_or("series");
+    if (wtype == "mesh" || wtype == "gauge") {
+      if (!opt.start_time)
+        throw InputError(wl->where(), "a " + wtype + " water level needs the run's start time "
+                                      "(start_time, UTC)");
+      const auto* mb = dynamic_cast<const MeshBathymetry*>(env->depth.get());
+      env->level_field =
+          read_level_field(*wl, base_dir, wtype, mb ? mb->shared_data() : nullptr);
+      env->epoch = *opt.start_time;
+    } else if (wtype == "series") {
+      env->water_level_series = read_series(*wl, "water_level", {{"level", "m"}});
+    } else {
+      throw InputError(wl->where(), "unknown water_level type '" + wtype +
+                                        "' (known: series, mesh, gauge)");
+    }
   }
-  if (bathy) {
-    env->depth = read_bathymetry(*bathy, base_dir);
-  } else {
+  if (!bathy) {
     double depth = std::numeric_limits<double>::infinity();
     if (sec.has("depth")) depth = sec.real("depth", "m");
     if (sec.has("ukc")) depth = ship.draft * (1.0 + sec.real("ukc", "-", "%"));
@@ -152,7 +244,7 @@ std::unique_ptr<Environment> make_environment(const io::XmlSection& sec,
   if (cur && (sec.has("current_speed") || sec.has("current_direction_to")))
     throw InputError(cur->where(), "give either a <current> section or current_speed, not both");
   if (cur) {
-    env->current = read_current(*cur, base_dir);
+    env->current = read_current(*cur, base_dir, opt);
   } else if (sec.has("current_speed")) {
     // Direction the current flows TOWARDS, clockwise from north.
     env->current = std::make_unique<UniformCurrent>(

@@ -9,6 +9,7 @@
 #include "ftsim/environment/depth_field.hpp"
 #include "ftsim/environment/environment.hpp"
 #include "ftsim/environment/series.hpp"
+#include "ftsim/environment/water_level.hpp"
 
 namespace ftsim {
 
@@ -24,6 +25,12 @@ class ConfinedEnvironment : public Environment {
   bool bank_profile = true;  // fill BankSample's lateral depth profile
   /// Lateral extent of the bank search and profile, in ship breadths.
   double bank_range_beams = 10.0;
+
+  /// A water level in space and absolute time (mesh frames or a tide gauge): overrides the
+  /// constant and the series; evaluated at bow, midship and stern at time epoch + t.
+  std::shared_ptr<const WaterLevelField> level_field;
+  double epoch = 0.0;         // absolute time (UTC s since 1970) of simulation time 0
+  double level_offset = 0.0;  // added to every water level (m), e.g. a study's sweep
 
   double level(double t) const;
   EnvironmentSample sample(double t, const Vec6& eta, const Vec6& nu,

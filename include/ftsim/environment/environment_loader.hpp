@@ -2,6 +2,7 @@
 // Building the Environment of a run from a scenario's <environment> section (or from the
 // scenario's top-level depth/current/wind fields). Relative file names resolve against base_dir.
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,20 @@ namespace ftsim {
 /// (bathymetry grids, canal sections, banks, current fields, water level series).
 std::unique_ptr<Environment> make_environment(const io::XmlSection& sec,
                                               const std::string& base_dir, const Particulars& ship);
+
+/// What a run adds to its environment: the absolute start time (UTC s since 1970; required by
+/// the time-dependent mesh and tide-gauge fields, which are read at start_time + t) and a water
+/// level offset (m, added everywhere; a study's sweep axis).
+struct EnvironmentOptions {
+  std::optional<double> start_time;
+  double water_level_offset = 0.0;
+};
+/// Same with the run's options. Also understood (docs/environment.md, "Meshes"):
+/// <bathymetry type="mesh" file= ...>, <current type="mesh" file= ...>, <water_level
+/// type="mesh" file= ...> and <water_level type="gauge" file="x.noos|x.csv" ...>.
+std::unique_ptr<Environment> make_environment(const io::XmlSection& sec,
+                                              const std::string& base_dir, const Particulars& ship,
+                                              const EnvironmentOptions& opt);
 
 /// Plan-view outline of the waterway of an <environment> section, for plots: for a canal section
 /// the bank toes (bed edges) and the waterline edges on both sides as polylines of (x north,

@@ -1,0 +1,68 @@
+#pragma once
+// Hydrodynamic model output on an unstructured mesh, in ftsim's local frame: the mesh, the bed
+// depth at the nodes, and per time frame the water level and the depth-averaged current at the
+// nodes. Read from UGRID-1.0 NetCDF (D-Flow FM map files included), the D-Flow FM network file,
+// FVCOM NetCDF and TELEMAC SELAFIN (mesh_readers.cpp). docs/environment.md ("Meshes").
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ftsim/core/error.hpp"
+#include "ftsim/environment/geo_frame.hpp"
+#include "ftsim/environment/mesh.hpp"
+
+namespace ftsim {
+
+/// A mesh as a file gives it, before projection: coordinates in the file's CRS (GIS order),
+/// cells 0-based, node values with NaN where the file has none (fill values, dry).
+struct RawMesh {
+  std::string format;  // "dflowfm_net", "ugrid", "fvcom", "selafin"
+  std::string crs;     // from the file ("" = unknown)
+  std::vector<double> x, y;
+  std::vector<std::int32_t> cell_nodes, cell_offsets;
+  std::vector<double> bed;    // depth below datum, positive DOWN (m); empty = none
+  std::vector<double> times;  // frames, s since 1970-01-01 UTC
+  std::vector<std::vector<double>> level;           // [frame][node] above datum (m)
+  std::vector<std::vector<double>> u_east, v_north;  // [frame][node] m/s, flowing towards
+  SourceLocation where;
+};
+
+struct MeshReadOptions {
+  std::string format = "auto";  // auto | dflowfm_net | ugrid | fvcom | selafin
+  std::string crs;              // overrides the file's CRS; required when the file has none
+  std::optional<GeoPoint> origin;  // frame origin; default: the nodes' centroid
+  // UGRID variable names (defaults: the D-Flow FM map names when present).
+  std::string bed_variable;     // bed level or depth at nodes
+  std::string bed_positive;     // "up" (a level, negated) | "down" (a depth); default from file
+  std::string level_variable;   // water level at nodes or faces
+  std::string total_depth_variable;  // total water depth (level = depth - bed depth)
+  std::string u_variable, v_variable;  // east / north velocity at nodes or faces
+};
+
+struct MeshData {
+  std::shared_ptr<const TriMesh> mesh;
+  LocalFrame frame;
+  std::string crs, format, file;
+  std::vector<double> bed;  // per node, depth below datum (m), finite on active cells
+  std::vector<double> times;
+  std::vector<std::vector<double>> level, u_north, v_east;  // [frame][node]
+  bool has_bed() const { return !bed.empty(); }
+  bool has_level() const { return !level.empty(); }
+  bool has_current() const { return !u_north.empty(); }
+  /// Frame bracket for absolute time t: frames k, k+1 and the weight of k+1. SimulationError
+  /// naming the record when t lies outside the time axis (a single frame is steady).
+  void bracket(double t, std::size_t& k, double& w) const;
+};
+
+/// Read a mesh file (format detected from the content when "auto").
+RawMesh read_raw_mesh(const std::string& path, const MeshReadOptions& opt);
+/// Project to the local frame and build the index. Cells with any node lacking a bed value (or,
+/// without a bed, a level) are left out of the index (dry / no data: outside the domain).
+std::shared_ptr<const MeshData> build_mesh_data(RawMesh raw, const MeshReadOptions& opt,
+                                                const std::string& file);
+/// read + build, cached per (path, options) for the life of the process so that the cases of a
+/// study share one copy read-only.
+std::shared_ptr<const MeshData> load_mesh(const std::string& path, const MeshReadOptions& opt);
+
+}  // namespace ftsim

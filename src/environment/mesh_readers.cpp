@@ -1,0 +1,529 @@
+// Readers of mesh files: UGRID-1.0 NetCDF (and D-Flow FM map files), the D-Flow FM network file
+// and FVCOM NetCDF through libnetcdf; SELAFIN in mesh_selafin.cpp. Each gives a RawMesh in the
+// file's CRS; mesh_data.cpp projects it. Anything a reader cannot interpret is an InputError
+// naming the file and the variable.
+#include <netcdf.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <optional>
+
+#include "ftsim/core/datetime.hpp"
+#include "ftsim/core/text.hpp"
+#include "ftsim/environment/mesh_data.hpp"
+
+namespace ftsim {
+
+RawMesh read_selafin(const std::string& path, const MeshReadOptions& opt);  // mesh_selafin.cpp
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+class NcFile {
+ public:
+  NcFile(const std::string& path) : path_(path) {
+    const int rc = nc_open(path.c_str(), NC_NOWRITE, &id_);
+    if (rc != NC_NOERR)
+      throw InputError({path, 0, ""}, std::string("cannot open as NetCDF: ") + nc_strerror(rc));
+  }
+  ~NcFile() { nc_close(id_); }
+  NcFile(const NcFile&) = delete;
+  NcFile& operator=(const NcFile&) = delete;
+
+  SourceLocation where(const std::string& var = "") const {
+    return {path_, 0, var.empty() ? "" : "variable '" + var + "'"};
+  }
+  bool has(const std::string& name) const {
+    int v;
+    return nc_inq_varid(id_, name.c_str(), &v) == NC_NOERR;
+  }
+  int var(const std::string& name) const {
+    int v;
+    if (nc_inq_varid(id_, name.c_str(), &v) != NC_NOERR)
+      throw InputError(where(), "missing variable '" + name + "'");
+    return v;
+  }
+  std::vector<std::string> var_names() const {
+    int n = 0;
+    nc_inq_nvars(id_, &n);
+    std::vector<std::string> out;
+    char buf[NC_MAX_NAME + 1];
+    for (int v = 0; v < n; ++v)
+      if (nc_inq_varname(id_, v, buf) == NC_NOERR) out.emplace_back(buf);
+    return out;
+  }
+  std::vector<std::size_t> shape(const std::string& name) const {
+    const int v = var(name);
+    int nd = 0;
+    nc_inq_varndims(id_, v, &nd);
+    std::vector<int> dims(static_cast<std::size_t>(nd));
+    nc_inq_vardimid(id_, v, dims.data());
+    std::vector<std::size_t> out;
+    for (int d : dims) {
+      std::size_t len = 0;
+      nc_inq_dimlen(id_, d, &len);
+      out.push_back(len);
+    }
+    return out;
+  }
+  std::vector<std::string> dim_names(const std::string& name) const {
+    const int v = var(name);
+    int nd = 0;
+    nc_inq_varndims(id_, v, &nd);
+    std::vector<int> dims(static_cast<std::size_t>(nd));
+    nc_inq_vardimid(id_, v, dims.data());
+    std::vector<std::string> out;
+    char buf[NC_MAX_NAME + 1];
+    for (int d : dims) {
+      nc_inq_dimname(id_, d, buf);
+      out.emplace_back(buf);
+    }
+    return out;
+  }
+  std::optional<std::string> text_att(const std::string& var_name, const std::string& att) const {
+    const int v = var_name.empty() ? NC_GLOBAL : var(var_name);
+    nc_type type;
+    std::size_t len = 0;
+    if (nc_inq_att(id_, v, att.c_str(), &type, &len) != NC_NOERR) return std::nullopt;
+    if (type == NC_CHAR) {
+      std::string s(len, '\0');
+      nc_get_att_text(id_, v, att.c_str(), s.data());
+      while (!s.empty() && s.back() == '\0') s.pop_back();
+      return s;
+    }
+    if (type == NC_STRING && len == 1) {
+      char* p = nullptr;
+      nc_get_att_string(id_, v, att.c_str(), &p);
+      std::string s = p ? p : "";
+      nc_free_string(1, &p);
+      return s;
+    }
+    return std::nullopt;
+  }
+  std::optional<double> num_att(const std::string& var_name, const std::string& att) const {
+    const int v = var_name.empty() ? NC_GLOBAL : var(var_name);
+    nc_type type;
+    std::size_t len = 0;
+    if (nc_inq_att(id_, v, att.c_str(), &type, &len) != NC_NOERR || len < 1) return std::nullopt;
+    if (type == NC_CHAR || type == NC_STRING) return std::nullopt;
+    std::vector<double> vals(len);
+    if (nc_get_att_double(id_, v, att.c_str(), vals.data()) != NC_NOERR) return std::nullopt;
+    return vals[0];
+  }
+  /// The whole variable as doubles; _FillValue / missing_value and non-finite values -> NaN.
+  std::vector<double> doubles(const std::string& name) const {
+    std::size_t n = 1;
+    for (auto s : shape(name)) n *= s;
+    std::vector<double> out(n);
+    const int rc = nc_get_var_double(id_, var(name), out.data());
+    if (rc != NC_NOERR)
+      throw InputError(where(name), std::string("cannot read as numbers: ") + nc_strerror(rc));
+    mask(name, out);
+    return out;
+  }
+  /// Slab [start, start+count) of a variable as doubles (masked as doubles()).
+  std::vector<double> slab(const std::string& name, const std::vector<std::size_t>& start,
+                           const std::vector<std::size_t>& count) const {
+    std::size_t n = 1;
+    for (auto s : count) n *= s;
+    std::vector<double> out(n);
+    const int rc = nc_get_vara_double(id_, var(name), start.data(), count.data(), out.data());
+    if (rc != NC_NOERR)
+      throw InputError(where(name), std::string("cannot read: ") + nc_strerror(rc));
+    mask(name, out);
+    return out;
+  }
+  std::vector<long long> integers(const std::string& name) const {
+    std::size_t n = 1;
+    for (auto s : shape(name)) n *= s;
+    std::vector<long long> out(n);
+    const int rc = nc_get_var_longlong(id_, var(name), out.data());
+    if (rc != NC_NOERR)
+      throw InputError(where(name), std::string("cannot read as integers: ") + nc_strerror(rc));
+    return out;
+  }
+  /// char(time, len) strings.
+  std::vector<std::string> strings(const std::string& name) const {
+    const auto sh = shape(name);
+    if (sh.size() != 2) throw InputError(where(name), "expected a 2-D char variable");
+    std::vector<char> buf(sh[0] * sh[1]);
+    if (nc_get_var_text(id_, var(name), buf.data()) != NC_NOERR)
+      throw InputError(where(name), "cannot read as text");
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < sh[0]; ++i) {
+      std::string s(buf.data() + i * sh[1], sh[1]);
+      while (!s.empty() && (s.back() == '\0' || s.back() == ' ')) s.pop_back();
+      out.push_back(s);
+    }
+    return out;
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  void mask(const std::string& name, std::vector<double>& v) const {
+    const auto fill = num_att(name, "_FillValue");
+    const auto miss = num_att(name, "missing_value");
+    for (double& x : v)
+      if (!std::isfinite(x) || (fill && x == *fill) || (miss && x == *miss)) x = kNaN;
+  }
+  std::string path_;
+  int id_ = -1;
+};
+
+/// Cells from a (cells x max_nodes) connectivity with a fill value and a start index.
+void cells_from_table(const std::vector<long long>& table, std::size_t n_cells,
+                      std::size_t max_nodes, long long start, std::optional<long long> fill,
+                      bool transposed, std::size_t n_nodes, RawMesh& m, const SourceLocation& w) {
+  m.cell_offsets.assign(1, 0);
+  for (std::size_t c = 0; c < n_cells; ++c) {
+    for (std::size_t k = 0; k < max_nodes; ++k) {
+      const long long v = transposed ? table[k * n_cells + c] : table[c * max_nodes + k];
+      if ((fill && v == *fill) || v < start) continue;  // absent node of a smaller cell
+      const long long idx = v - start;
+      if (idx >= static_cast<long long>(n_nodes))
+        throw InputError(w, "cell " + std::to_string(c) + " refers to node " + std::to_string(v) +
+                                " but the mesh has " + std::to_string(n_nodes) + " nodes (start " +
+                                std::to_string(start) + ")");
+      m.cell_nodes.push_back(static_cast<std::int32_t>(idx));
+    }
+    m.cell_offsets.push_back(static_cast<std::int32_t>(m.cell_nodes.size()));
+  }
+}
+
+/// Average face values onto the nodes (mean of the finite values of the faces around a node;
+/// NaN where none).
+std::vector<double> faces_to_nodes(const std::vector<double>& face, const RawMesh& m) {
+  std::vector<double> sum(m.x.size(), 0.0), cnt(m.x.size(), 0.0);
+  for (std::size_t c = 0; c + 1 < m.cell_offsets.size(); ++c) {
+    if (!std::isfinite(face[c])) continue;
+    for (auto k = m.cell_offsets[c]; k < m.cell_offsets[c + 1]; ++k) {
+      const auto n = static_cast<std::size_t>(m.cell_nodes[static_cast<std::size_t>(k)]);
+      sum[n] += face[c];
+      cnt[n] += 1;
+    }
+  }
+  for (std::size_t n = 0; n < sum.size(); ++n) sum[n] = cnt[n] > 0 ? sum[n] / cnt[n] : kNaN;
+  return sum;
+}
+
+std::string epsg_of(const NcFile& f, const std::string& mapping_var) {
+  if (mapping_var.empty() || !f.has(mapping_var)) return "";
+  for (const char* a : {"epsg", "EPSG"})
+    if (auto e = f.num_att(mapping_var, a)) return "EPSG:" + std::to_string(std::lround(*e));
+  if (auto e = f.text_att(mapping_var, "EPSG_code")) {
+    // D-Flow FM writes "EPSG:28992" (or the misspelt "EPGS:28992"): take the digits.
+    std::string digits;
+    for (char c : *e)
+      if (std::isdigit(static_cast<unsigned char>(c))) digits += c;
+    if (!digits.empty()) return "EPSG:" + digits;
+  }
+  if (auto wkt = f.text_att(mapping_var, "crs_wkt"); wkt && !wkt->empty()) return *wkt;
+  return "";
+}
+
+// ---------------------------------------------------------------- D-Flow FM network file
+RawMesh read_dflowfm_net(const NcFile& f) {
+  RawMesh m;
+  m.format = "dflowfm_net";
+  m.where = f.where();
+  m.x = f.doubles("NetNode_x");
+  m.y = f.doubles("NetNode_y");
+  if (m.x.size() != m.y.size()) throw InputError(f.where("NetNode_y"), "size differs from NetNode_x");
+  for (std::size_t i = 0; i < m.x.size(); ++i)
+    if (!std::isfinite(m.x[i]) || !std::isfinite(m.y[i]))
+      throw InputError(f.where("NetNode_x"), "node " + std::to_string(i) + " has no coordinate");
+  m.crs = epsg_of(f, "projected_coordinate_system");
+  if (auto gm = f.text_att("NetNode_x", "grid_mapping"); m.crs.empty() && gm)
+    m.crs = epsg_of(f, *gm);
+  if (f.has("NetNode_z")) {
+    // Bed LEVEL, positive up (NetNode_z:positive = "up"): depth = -z.
+    const auto z = f.doubles("NetNode_z");
+    const auto pos = f.text_att("NetNode_z", "positive").value_or("up");
+    if (pos != "up" && pos != "down")
+      throw InputError(f.where("NetNode_z"), "positive='" + pos + "' (expected up or down)");
+    m.bed.resize(z.size());
+    for (std::size_t i = 0; i < z.size(); ++i) m.bed[i] = pos == "up" ? -z[i] : z[i];
+  }
+  const auto sh = f.shape("NetElemNode");
+  if (sh.size() != 2) throw InputError(f.where("NetElemNode"), "expected (nNetElem, nNetElemMaxNode)");
+  const auto table = f.integers("NetElemNode");
+  std::optional<long long> fill = -2147483647LL;  // the D-Flow FM default fill
+  if (auto fv = f.num_att("NetElemNode", "_FillValue")) fill = std::llround(*fv);
+  const long long start = std::llround(f.num_att("NetElemNode", "start_index").value_or(1.0));
+  cells_from_table(table, sh[0], sh[1], start, fill, false, m.x.size(), m, f.where("NetElemNode"));
+  return m;
+}
+
+// ---------------------------------------------------------------- UGRID-1.0
+std::vector<std::string> split_ws(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+std::string find_topology(const NcFile& f) {
+  for (const auto& v : f.var_names())
+    if (f.text_att(v, "cf_role").value_or("") == "mesh_topology" &&
+        std::lround(f.num_att(v, "topology_dimension").value_or(2)) == 2)
+      return v;
+  return "";
+}
+
+/// Times of a data variable's first dimension (its coordinate variable), as epoch seconds.
+std::vector<double> time_axis(const NcFile& f, const std::string& var) {
+  const std::string dim = f.dim_names(var).front();
+  if (!f.has(dim))
+    throw InputError(f.where(var), "time dimension '" + dim + "' has no coordinate variable");
+  const auto units = f.text_att(dim, "units");
+  if (!units) throw InputError(f.where(dim), "time variable has no units");
+  const auto [scale, ref] = parse_cf_time_units(*units, f.where(dim));
+  auto t = f.doubles(dim);
+  for (double& x : t) {
+    if (!std::isfinite(x)) throw InputError(f.where(dim), "time axis has missing values");
+    x = ref + scale * x;
+  }
+  return t;
+}
+
+/// A UGRID data variable on nodes or faces, static (node) or (time, node): frames of node values.
+std::vector<std::vector<double>> node_frames(const NcFile& f, const std::string& var,
+                                             const RawMesh& m, std::vector<double>* times) {
+  const auto sh = f.shape(var);
+  const std::size_t n_nodes = m.x.size(), n_faces = m.cell_offsets.size() - 1;
+  const std::size_t n = sh.back();
+  std::string loc = f.text_att(var, "location").value_or("");
+  if (loc.empty()) loc = n == n_nodes ? "node" : (n == n_faces ? "face" : "");
+  if (loc != "node" && loc != "face")
+    throw InputError(f.where(var), "location '" + loc + "' (ftsim reads node or face data)");
+  if ((loc == "node" && n != n_nodes) || (loc == "face" && n != n_faces))
+    throw InputError(f.where(var), "has " + std::to_string(n) + " values per frame, the mesh " +
+                                       std::to_string(loc == "node" ? n_nodes : n_faces) + " " +
+                                       loc + "s");
+  std::vector<std::vector<double>> frames;
+  if (sh.size() == 1) {
+    frames.push_back(f.doubles(var));
+  } else if (sh.size() == 2) {
+    if (times) {
+      const auto t = time_axis(f, var);
+      if (!times->empty() && *times != t)
+        throw InputError(f.where(var), "time axis differs from the other variables'");
+      *times = t;
+    }
+    for (std::size_t k = 0; k < sh[0]; ++k) frames.push_back(f.slab(var, {k, 0}, {1, n}));
+  } else {
+    throw InputError(f.where(var), "expected (node|face) or (time, node|face) dimensions");
+  }
+  if (loc == "face")
+    for (auto& fr : frames) fr = faces_to_nodes(fr, m);
+  return frames;
+}
+
+RawMesh read_ugrid(const NcFile& f, const std::string& topo, const MeshReadOptions& opt) {
+  RawMesh m;
+  m.format = "ugrid";
+  m.where = f.where(topo);
+  const auto coords = split_ws(f.text_att(topo, "node_coordinates").value_or(""));
+  if (coords.size() != 2)
+    throw InputError(f.where(topo), "node_coordinates must name two variables (x y)");
+  m.x = f.doubles(coords[0]);
+  m.y = f.doubles(coords[1]);
+  for (std::size_t i = 0; i < m.x.size(); ++i)
+    if (!std::isfinite(m.x[i]) || !std::isfinite(m.y[i]))
+      throw InputError(f.where(coords[0]), "node " + std::to_string(i) + " has no coordinate");
+  const std::string sx = f.text_att(coords[0], "standard_name").value_or("");
+  if (sx == "longitude") m.crs = "EPSG:4326";
+  if (auto gm = f.text_att(coords[0], "grid_mapping")) m.crs = epsg_of(f, *gm);
+  if (m.crs.empty())
+    if (auto gm = f.text_att(topo, "grid_mapping")) m.crs = epsg_of(f, *gm);
+  const auto conn = f.text_att(topo, "face_node_connectivity");
+  if (!conn) throw InputError(f.where(topo), "no face_node_connectivity (ftsim needs 2-D faces)");
+  const auto sh = f.shape(*conn);
+  if (sh.size() != 2) throw InputError(f.where(*conn), "expected 2 dimensions");
+  bool transposed = false;
+  if (auto fd = f.text_att(topo, "face_dimension"))
+    transposed = f.dim_names(*conn).front() != *fd;
+  const std::size_t n_faces = transposed ? sh[1] : sh[0], max_nodes = transposed ? sh[0] : sh[1];
+  std::optional<long long> fill;
+  if (auto fv = f.num_att(*conn, "_FillValue")) fill = std::llround(*fv);
+  const long long start = std::llround(f.num_att(*conn, "start_index").value_or(0.0));
+  cells_from_table(f.integers(*conn), n_faces, max_nodes, start, fill, transposed, m.x.size(), m,
+                   f.where(*conn));
+
+  // Data: the names given, or the D-Flow FM map names.
+  auto pick = [&](const std::string& given, std::initializer_list<const char*> defaults) {
+    if (!given.empty()) {
+      if (!f.has(given)) throw InputError(f.where(), "no variable '" + given + "' in the file");
+      return given;
+    }
+    for (const char* d : defaults)
+      if (f.has(d)) return std::string(d);
+    return std::string();
+  };
+  const std::string bed = pick(opt.bed_variable, {"mesh2d_node_z", "mesh2d_flowelem_bl"});
+  const std::string level = pick(opt.level_variable, {"mesh2d_s1"});
+  const std::string total = pick(opt.total_depth_variable, {});
+  const std::string u = pick(opt.u_variable, {"mesh2d_ucx"});
+  const std::string v = pick(opt.v_variable, {"mesh2d_ucy"});
+  if (!bed.empty()) {
+    const auto fr = node_frames(f, bed, m, nullptr);
+    if (fr.size() != 1) throw InputError(f.where(bed), "bed must be static (no time dimension)");
+    std::string pos = opt.bed_positive;
+    if (pos.empty()) pos = f.text_att(bed, "positive").value_or("");
+    if (pos.empty())
+      throw InputError(f.where(bed), "say whether the bed is positive up (a level) or down (a "
+                                     "depth): bed_positive=\"up\"|\"down\"");
+    if (pos != "up" && pos != "down")
+      throw InputError(f.where(bed), "positive='" + pos + "' (expected up or down)");
+    m.bed = fr.front();
+    if (pos == "up")
+      for (double& b : m.bed) b = -b;
+  }
+  if (!level.empty() && !total.empty())
+    throw InputError(f.where(), "give either a water-level or a total-depth variable, not both");
+  if (!level.empty()) m.level = node_frames(f, level, m, &m.times);
+  if (!total.empty()) {
+    if (m.bed.empty()) throw InputError(f.where(total), "total depth needs the bed variable too");
+    m.level = node_frames(f, total, m, &m.times);
+    for (auto& fr : m.level)
+      for (std::size_t i = 0; i < fr.size(); ++i) fr[i] -= m.bed[i];  // level = depth - bed depth
+  }
+  if (u.empty() != v.empty())
+    throw InputError(f.where(), "give both velocity components (u east, v north) or neither");
+  if (!u.empty()) {
+    m.u_east = node_frames(f, u, m, &m.times);
+    m.v_north = node_frames(f, v, m, &m.times);
+  }
+  if (m.level.size() == 1 && m.times.empty()) m.times = {0.0};
+  if (m.u_east.size() == 1 && m.times.empty()) m.times = {0.0};
+  return m;
+}
+
+// ---------------------------------------------------------------- FVCOM
+RawMesh read_fvcom(const NcFile& f) {
+  RawMesh m;
+  m.format = "fvcom";
+  m.where = f.where();
+  m.crs = "EPSG:4326";
+  m.x = f.doubles("lon");
+  m.y = f.doubles("lat");
+  for (std::size_t i = 0; i < m.x.size(); ++i) {
+    if (!std::isfinite(m.x[i]) || !std::isfinite(m.y[i]))
+      throw InputError(f.where("lon"), "node " + std::to_string(i) + " has no coordinate");
+    if (m.x[i] > 180) m.x[i] -= 360;  // FVCOM gives 0..360 east
+  }
+  const auto sh = f.shape("nv");
+  if (sh.size() != 2 || sh[0] != 3) throw InputError(f.where("nv"), "expected nv(three, nele)");
+  cells_from_table(f.integers("nv"), sh[1], 3, 1, std::nullopt, true, m.x.size(), m, f.where("nv"));
+  if (f.has("h")) m.bed = f.doubles("h");  // positive down (FVCOM h:positive = "down")
+  // Times: the Times strings (exact) when present, else the float time axis.
+  if (f.has("Times")) {
+    for (const auto& s : f.strings("Times")) m.times.push_back(parse_utc(s, f.where("Times")));
+  } else if (f.has("time")) {
+    m.times = time_axis(f, "zeta");
+  }
+  const std::size_t nn = m.x.size(), ne = sh[1], nt = m.times.size();
+  if (f.has("zeta")) {
+    const auto z = f.doubles("zeta");
+    if (z.size() != nt * nn) throw InputError(f.where("zeta"), "expected (time, node)");
+    for (std::size_t k = 0; k < nt; ++k)
+      m.level.emplace_back(z.begin() + static_cast<long>(k * nn),
+                           z.begin() + static_cast<long>((k + 1) * nn));
+  }
+  if (f.has("ua") && f.has("va")) {  // depth-averaged velocities written by FVCOM
+    const auto ua = f.doubles("ua"), va = f.doubles("va");
+    for (std::size_t k = 0; k < nt; ++k) {
+      std::vector<double> fu(ua.begin() + static_cast<long>(k * ne),
+                             ua.begin() + static_cast<long>((k + 1) * ne));
+      std::vector<double> fv(va.begin() + static_cast<long>(k * ne),
+                             va.begin() + static_cast<long>((k + 1) * ne));
+      m.u_east.push_back(faces_to_nodes(fu, m));
+      m.v_north.push_back(faces_to_nodes(fv, m));
+    }
+  } else if (f.has("u") && f.has("v")) {
+    // Depth average over the sigma layers, each weighted by its thickness (siglev differences,
+    // mean over the element's nodes; equal layers give the plain mean).
+    const auto su = f.shape("u");
+    if (su.size() != 3 || su[0] != nt || su[2] != ne)
+      throw InputError(f.where("u"), "expected u(time, siglay, nele)");
+    const std::size_t nl = su[1];
+    std::vector<double> wts(nl * ne, 1.0 / static_cast<double>(nl));
+    if (f.has("siglev")) {
+      const auto lev = f.doubles("siglev");
+      if (lev.size() != (nl + 1) * nn) throw InputError(f.where("siglev"), "expected (siglev, node)");
+      for (std::size_t e = 0; e < ne; ++e) {
+        double tot = 0;
+        for (std::size_t l = 0; l < nl; ++l) {
+          double th = 0;
+          for (int k = 0; k < 3; ++k) {
+            const auto n = static_cast<std::size_t>(m.cell_nodes[3 * e + static_cast<std::size_t>(k)]);
+            th += (lev[l * nn + n] - lev[(l + 1) * nn + n]) / 3.0;
+          }
+          if (!(th >= 0)) throw InputError(f.where("siglev"), "sigma levels not decreasing");
+          wts[l * ne + e] = th;
+          tot += th;
+        }
+        if (!(tot > 0)) throw InputError(f.where("siglev"), "zero water column");
+        for (std::size_t l = 0; l < nl; ++l) wts[l * ne + e] /= tot;
+      }
+    }
+    const auto u = f.doubles("u"), v = f.doubles("v");
+    for (std::size_t k = 0; k < nt; ++k) {
+      std::vector<double> fu(ne, 0.0), fv(ne, 0.0);
+      for (std::size_t l = 0; l < nl; ++l)
+        for (std::size_t e = 0; e < ne; ++e) {
+          fu[e] += wts[l * ne + e] * u[(k * nl + l) * ne + e];  // NaN propagates: no data
+          fv[e] += wts[l * ne + e] * v[(k * nl + l) * ne + e];
+        }
+      m.u_east.push_back(faces_to_nodes(fu, m));
+      m.v_north.push_back(faces_to_nodes(fv, m));
+    }
+  }
+  return m;
+}
+
+bool is_selafin(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char b[4] = {0, 0, 0, 0};
+  in.read(reinterpret_cast<char*>(b), 4);
+  return in && ((b[0] == 0 && b[1] == 0 && b[2] == 0 && b[3] == 80) ||
+                (b[0] == 80 && b[1] == 0 && b[2] == 0 && b[3] == 0));
+}
+
+}  // namespace
+
+RawMesh read_raw_mesh(const std::string& path, const MeshReadOptions& opt) {
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe) throw InputError({path, 0, ""}, "mesh file not found");
+  const std::string fmt = text::lower(opt.format);
+  if (fmt == "selafin" || (fmt == "auto" && is_selafin(path))) return read_selafin(path, opt);
+  const NcFile f(path);
+  const std::string topo = find_topology(f);
+  if (fmt == "dflowfm_net" || (fmt == "auto" && f.has("NetNode_x") && f.has("NetElemNode")))
+    return read_dflowfm_net(f);
+  if (fmt == "fvcom" || (fmt == "auto" && topo.empty() && f.has("nv") && f.has("lon")))
+    return read_fvcom(f);
+  if (fmt == "ugrid" || (fmt == "auto" && !topo.empty())) {
+    if (topo.empty())
+      throw InputError(f.where(), "no variable with cf_role = \"mesh_topology\" (not UGRID)");
+    return read_ugrid(f, topo, opt);
+  }
+  if (fmt != "auto")
+    throw InputError(f.where(), "unknown mesh format '" + opt.format +
+                                    "' (known: auto, dflowfm_net, ugrid, fvcom, selafin)");
+  throw InputError(f.where(), "not a mesh ftsim can read (no UGRID mesh_topology, no D-Flow FM "
+                              "NetNode_x/NetElemNode, no FVCOM nv/lon/lat)");
+}
+
+}  // namespace ftsim

@@ -1,0 +1,392 @@
+// Unstructured meshes: point location, linear interpolation, the readers on the shared real files
+// (../shared/data/waterways/), CRS handling, tide gauges, and the environment built from them.
+// Expected values marked "ncdump" were read from the files with ncdump (SF Bay depth averages:
+// ncdump output averaged over the 20 sigma layers with their siglev thicknesses by a separate
+// script); those marked "struct" by an independent Python struct reader of the SELAFIN records.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "ftsim/core/datetime.hpp"
+#include "ftsim/environment/confined_environment.hpp"
+#include "ftsim/environment/environment_loader.hpp"
+#include "ftsim/environment/mesh_data.hpp"
+#include "ftsim/environment/mesh_fields.hpp"
+#include "ftsim/environment/tide_gauge.hpp"
+
+using namespace ftsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string data(const std::string& rel) {
+  return std::string(FTSIM_SOURCE_DIR) + "/../shared/data/waterways/" + rel;
+}
+
+// A mixed mesh on a 3 x 3 node lattice (spacing 10 m): two quads (one given clockwise) and four
+// triangles.
+TriMesh mixed_mesh(std::vector<double>& xs, std::vector<double>& ys) {
+  xs.clear();
+  ys.clear();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      xs.push_back(10.0 * i + (i == 1 && j == 1 ? 1.5 : 0.0));  // a slightly irregular centre
+      ys.push_back(10.0 * j);
+    }
+  // nodes: n(i, j) = 3 i + j
+  const std::vector<std::int32_t> cells = {0, 1, 4, 3,     // quad
+                                           1, 2, 5,        // triangles
+                                           1, 5, 4,        //
+                                           3, 4, 7, 6,     // quad, the other orientation
+                                           4, 5, 8, 4, 8, 7};
+  const std::vector<std::int32_t> offsets = {0, 4, 7, 10, 14, 17, 20};
+  return TriMesh(xs, ys, cells, offsets, {"mixed", 0, ""});
+}
+
+}  // namespace
+
+TEST(EnvMesh, LinearFieldsAreReproducedExactlyOnMixedCells) {
+  std::vector<double> xs, ys;
+  const TriMesh m = mixed_mesh(xs, ys);
+  EXPECT_EQ(m.cells(), 6u);
+  EXPECT_EQ(m.triangles(), 8u);  // quads split in two
+  std::vector<double> f(xs.size());
+  auto lin = [](double x, double y) { return 3.0 + 0.5 * x - 0.25 * y; };
+  for (std::size_t i = 0; i < xs.size(); ++i) f[i] = lin(xs[i], ys[i]);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 20.0);
+  for (int k = 0; k < 2000; ++k) {
+    const double x = u(rng), y = u(rng);
+    const MeshHit h = m.locate(x, y);
+    ASSERT_TRUE(h.inside) << x << " " << y;
+    EXPECT_NEAR(h.interpolate(f.data()), lin(x, y), 1e-12);
+    EXPECT_NEAR(h.weights[0] + h.weights[1] + h.weights[2], 1.0, 1e-12);
+  }
+  EXPECT_FALSE(m.locate(-0.1, 5).inside);
+  EXPECT_FALSE(m.locate(5, 20.01).inside);
+  EXPECT_FALSE(m.locate(std::nan(""), 5).inside);
+  EXPECT_TRUE(m.locate(0, 0).inside);  // a corner node
+}
+
+TEST(EnvMesh, BadConnectivityIsANamedError) {
+  const std::vector<double> x = {0, 0, 10, 10}, y = {0, 10, 10, 0};
+  auto expect_error = [&](std::vector<std::int32_t> c, std::vector<std::int32_t> o,
+                          const std::string& what) {
+    try {
+      TriMesh(x, y, c, o, {"bad.nc", 0, ""});
+      ADD_FAILURE() << "no error for " << what;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expect_error({0, 1, 7}, {0, 3}, "refers to node 7");
+  expect_error({0, 1, 1}, {0, 3}, "twice");
+  expect_error({0, 1}, {0, 2}, "has 2 nodes");
+  expect_error({0, 2, 2, 0}, {0, 4}, "twice");
+  const std::vector<double> xl = {0, 5, 10}, yl = {0, 5, 10};  // collinear
+  try {
+    TriMesh(xl, yl, {0, 1, 2}, {0, 3}, {"bad.nc", 0, ""});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("zero area"), std::string::npos);
+  }
+  // A bow-tie quad cannot be split.
+  try {
+    TriMesh(x, y, {0, 2, 1, 3}, {0, 4}, {"bad.nc", 0, ""});
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cell 0"), std::string::npos) << e.what();
+  }
+}
+
+TEST(EnvMesh, WesternScheldtNetworkFile) {
+  MeshReadOptions o;
+  const RawMesh raw = read_raw_mesh(data("western_scheldt/westerscheldt_net.nc"), o);
+  EXPECT_EQ(raw.format, "dflowfm_net");
+  EXPECT_EQ(raw.crs, "EPSG:28992");
+  ASSERT_EQ(raw.x.size(), 8916u);                // ncdump: nNetNode
+  ASSERT_EQ(raw.cell_offsets.size(), 8355u + 1);  // ncdump: nNetElem
+  int quads = 0, tris = 0;
+  for (std::size_t c = 0; c + 1 < raw.cell_offsets.size(); ++c)
+    (raw.cell_offsets[c + 1] - raw.cell_offsets[c] == 4 ? quads : tris) += 1;
+  EXPECT_EQ(quads, 8228);
+  EXPECT_EQ(tris, 127);
+  // ncdump: NetNode_x/y/z[0] = 76992.2688262485, 369302.023916829, -0.877280474916618 (z up)
+  EXPECT_NEAR(raw.x[0], 76992.2688262485, 1e-8);  // (ncdump prints 15 digits)
+  EXPECT_NEAR(raw.y[0], 369302.023916829, 1e-8);
+  EXPECT_NEAR(raw.bed[0], 0.877280474916618, 1e-13);
+  EXPECT_NEAR(raw.bed[1], 17.3113660257956, 1e-12);
+  // ncdump: NetElemNode[0] = 233, 712, 601, _ (1-based, fill)
+  EXPECT_EQ(raw.cell_offsets[1], 3);
+  EXPECT_EQ(raw.cell_nodes[0], 232);
+  EXPECT_EQ(raw.cell_nodes[2], 600);
+
+  const auto d = load_mesh(data("western_scheldt/westerscheldt_net.nc"), o);
+  EXPECT_EQ(d->mesh->triangles(), 8228u * 2 + 127u);
+  const MeshBathymetry bathy(d);
+  // At a node the interpolant is the node value.
+  const BedQuery q = bathy.bed(d->mesh->x()[1], d->mesh->y()[1]);
+  EXPECT_TRUE(q.inside);
+  EXPECT_NEAR(q.depth, 17.3113660257956, 1e-9);
+  // Bed levels -59.0 .. +6.4 m NAP (README): depths 59 .. -6.4.
+  double lo = 1e9, hi = -1e9;
+  for (double b : d->bed) {
+    lo = std::min(lo, b);
+    hi = std::max(hi, b);
+  }
+  EXPECT_NEAR(hi, 59.0, 0.1);
+  EXPECT_NEAR(lo, -6.4, 0.1);
+  // Far outside: not inside, a finite depth.
+  const BedQuery out = bathy.bed(1e7, 1e7);
+  EXPECT_FALSE(out.inside);
+  EXPECT_TRUE(std::isfinite(out.depth));
+}
+
+TEST(EnvMesh, PointLocationMatchesBruteForceOnTheRealMesh) {
+  const auto d = load_mesh(data("western_scheldt/westerscheldt_net.nc"), MeshReadOptions{});
+  const TriMesh& m = *d->mesh;
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> ux(m.min_x() - 100, m.max_x() + 100),
+      uy(m.min_y() - 100, m.max_y() + 100);
+  int inside = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double x = ux(rng), y = uy(rng);
+    const MeshHit a = m.locate(x, y), b = m.locate_brute_force(x, y);
+    ASSERT_EQ(a.inside, b.inside) << x << " " << y;
+    if (!a.inside) continue;
+    ++inside;
+    EXPECT_NEAR(a.interpolate(d->bed.data()), b.interpolate(d->bed.data()), 1e-9);
+  }
+  EXPECT_GT(inside, 100);  // the estuary fills a fair part of its bounding box
+}
+
+TEST(EnvMesh, FrameAxisOrderAndProjection) {
+  // Near the RD New origin (Amersfoort, x = 155000 E, y = 463000 N): RD x is east, y north.
+  const LocalFrame f(52.15517440, 5.38720621);
+  std::vector<double> n, e;
+  f.to_local("EPSG:28992", {155000.0, 156000.0, 155000.0}, {463000.0, 463000.0, 464000.0}, n, e,
+             {});
+  EXPECT_LT(std::hypot(n[0], e[0]), 150.0);  // the Bessel/WGS84 datum shift, ~0.1 km
+  EXPECT_NEAR(e[1] - e[0], 1000.0, 1.0);  // RD x is east -> ftsim y
+  EXPECT_NEAR(n[1] - n[0], 0.0, 20.0);    // (RD grid convergence is small here)
+  EXPECT_NEAR(n[2] - n[0], 1000.0, 1.0);  // RD y is north -> ftsim x
+  // lon/lat in (GIS order lon first).
+  f.to_local("EPSG:4326", {5.38720621}, {52.15517440 + 0.01}, n, e, {});
+  EXPECT_NEAR(n[0], 1113.0, 2.0);  // 0.01 deg of latitude
+  EXPECT_NEAR(e[0], 0.0, 0.01);
+  // UTM 31N (central meridian 3 E, no datum shift): a point on 3 E lies north of a frame origin
+  // on 3 E, and the round trip returns it.
+  const LocalFrame g(51.4439, 3.0);
+  g.to_local("EPSG:32631", {500000.0}, {5700000.0}, n, e, {});
+  EXPECT_NEAR(e[0], 0.0, 1e-6);
+  const auto back = g.from_local("EPSG:32631", n[0], e[0]);
+  EXPECT_NEAR(back.first, 500000.0, 1e-6);
+  EXPECT_NEAR(back.second, 5700000.0, 1e-6);
+  EXPECT_THROW(f.to_local("EPSG:999999", {0.0}, {0.0}, n, e, {}), InputError);
+}
+
+TEST(EnvMesh, FvcomSanFranciscoBay) {
+  const auto d = load_mesh(data("sf_central_bay/sfbofs_fvcom_20240523.nc"), MeshReadOptions{});
+  EXPECT_EQ(d->format, "fvcom");
+  EXPECT_EQ(d->mesh->nodes(), 551u);  // ncdump: node
+  EXPECT_EQ(d->mesh->cells(), 903u);  // ncdump: nele
+  ASSERT_EQ(d->times.size(), 10u);
+  EXPECT_EQ(format_utc(d->times.front()), "2024-05-23T00:00:00Z");  // ncdump: Times
+  EXPECT_EQ(format_utc(d->times.back()), "2024-05-23T09:00:00Z");
+  const double x0 = d->mesh->x()[0], y0 = d->mesh->y()[0];
+  EXPECT_NEAR(MeshBathymetry(d).bed(x0, y0).depth, 5.11, 1e-5);        // ncdump: h[0]
+  EXPECT_NEAR(MeshWaterLevel(d).at(d->times[0], x0, y0).level, 0.0651072, 1e-6);  // zeta[0][0]
+  // Node 1 (1-based) belongs to element 1 only: its depth average (ncdump + siglev weights).
+  const MeshCurrent c(d, d->times[0]);
+  const CurrentQuery q = c.at(0.0, x0, y0);
+  EXPECT_NEAR(q.velocity[0], 0.2572441815, 1e-6);  // north = v
+  EXPECT_NEAR(q.velocity[1], 0.03298398, 1e-6);    // east = u
+  const CurrentQuery q5 = c.at(5 * 3600.0, x0, y0);
+  EXPECT_NEAR(q5.velocity[0], 0.06335441330, 1e-6);
+  EXPECT_NEAR(q5.velocity[1], 0.00812333562, 1e-6);
+  // Halfway between frames 0 and 1: the mean of the two (linear in time).
+  const CurrentQuery qh = c.at(1800.0, x0, y0);
+  const CurrentQuery q1 = c.at(3600.0, x0, y0);
+  EXPECT_NEAR(qh.velocity[0], 0.5 * (q.velocity[0] + q1.velocity[0]), 1e-12);
+  EXPECT_NEAR(qh.dvdt[0], (q1.velocity[0] - q.velocity[0]) / 3600.0, 1e-12);
+  // Depth-averaged speeds up to ~0.9 m/s (README) and never NaN anywhere.
+  double vmax = 0;
+  for (std::size_t k = 0; k < d->times.size(); ++k)
+    for (std::size_t n = 0; n < d->mesh->nodes(); ++n) {
+      ASSERT_TRUE(std::isfinite(d->u_north[k][n]));
+      vmax = std::max(vmax, std::hypot(d->u_north[k][n], d->v_east[k][n]));
+    }
+  EXPECT_GT(vmax, 0.5);
+  EXPECT_LT(vmax, 0.95);
+  // Outside the record: a named error, not a held value.
+  EXPECT_THROW(c.at(9.5 * 3600.0, x0, y0), SimulationError);
+}
+
+TEST(EnvMesh, UgridSanDiegoBay) {
+  MeshReadOptions o;
+  o.bed_variable = "elevation";
+  o.bed_positive = "up";
+  o.total_depth_variable = "depth";
+  // The file states no CRS: a named error until one is given.
+  EXPECT_THROW(load_mesh(data("san_diego_bay/adh_san_diego_ugrid.nc"), o), InputError);
+  o.crs = "EPSG:32611";  // UTM 11N (x ~ 476 km E, y ~ 3621 km N)
+  const auto d = load_mesh(data("san_diego_bay/adh_san_diego_ugrid.nc"), o);
+  EXPECT_EQ(d->format, "ugrid");
+  EXPECT_EQ(d->mesh->nodes(), 9140u);  // ncdump: node
+  EXPECT_EQ(d->mesh->cells(), 16869u);  // ncdump: face
+  ASSERT_EQ(d->times.size(), 49u);
+  EXPECT_EQ(format_utc(d->times.front()), "2000-01-01T00:00:00Z");  // seconds since 2000-01-01
+  const double x0 = d->mesh->x()[0], y0 = d->mesh->y()[0];
+  EXPECT_NEAR(MeshBathymetry(d).bed(x0, y0).depth, 0.746346756, 1e-9);  // ncdump: -elevation[0]
+  const MeshWaterLevel wl(d);
+  // ncdump: elevation[0] + depth[0][0], and at frame 10 (time 18225 s)
+  EXPECT_NEAR(wl.at(d->times[0], x0, y0).level, -0.746346756 + 1.7663466930389, 1e-9);
+  EXPECT_NEAR(wl.at(d->times[10], x0, y0).level, -0.746346756 + 0.795978578098875, 1e-9);
+  EXPECT_NEAR(d->times[10] - d->times[0], 18225.0, 1e-9);
+}
+
+TEST(EnvMesh, SelafinBothPrecisionsAndEndiannesses) {
+  MeshReadOptions o;
+  o.crs = "EPSG:27700";  // British National Grid (the Mersey example)
+  const auto g = load_mesh(data("selafin/geo_mersey.slf"), o);  // big-endian float
+  EXPECT_EQ(g->mesh->nodes(), 2429u);
+  EXPECT_EQ(g->mesh->cells(), 4490u);
+  EXPECT_TRUE(g->times.empty());  // geometry only
+  EXPECT_NEAR(MeshBathymetry(g).bed(g->mesh->x()[0], g->mesh->y()[0]).depth, 10.954493522644043,
+              1e-9);  // struct: -BOTTOM[0]
+  const auto r = load_mesh(data("selafin/f2d_mersey.slf"), o);
+  ASSERT_EQ(r->times.size(), 2u);
+  EXPECT_DOUBLE_EQ(r->times[1] - r->times[0], 44700.0);
+  const double x100 = r->mesh->x()[100], y100 = r->mesh->y()[100];
+  EXPECT_NEAR(MeshWaterLevel(r).at(r->times[1], x100, y100).level, 9.332526206970215, 1e-9);
+  const CurrentQuery q = MeshCurrent(r, r->times[0]).at(44700.0, x100, y100);
+  EXPECT_NEAR(q.velocity[1], 0.35245418548583984, 1e-9);   // VELOCITY U (east)
+  EXPECT_NEAR(q.velocity[0], -0.27299126982688904, 1e-9);  // VELOCITY V (north)
+  MeshReadOptions loc;
+  loc.crs = "local";  // UTM-like coordinates taken as they are
+  const auto s = load_mesh(data("selafin/serafind_double_le.slf"), loc);  // little-endian double
+  EXPECT_EQ(s->mesh->nodes(), 17830u);
+  EXPECT_EQ(s->mesh->cells(), 35093u);
+  EXPECT_DOUBLE_EQ(s->mesh->y()[0], 440745.0614738668);  // struct: X[0] = east
+  EXPECT_DOUBLE_EQ(s->mesh->x()[0], 5420249.897850932);  // struct: Y[0] = north
+  EXPECT_NEAR(MeshBathymetry(s).bed(s->mesh->x()[0], s->mesh->y()[0]).depth, -101.1, 1e-9);
+}
+
+TEST(EnvMesh, BadFilesGiveNamedErrors) {
+  const fs::path dir = fs::temp_directory_path() / "ftsim_mesh_bad";
+  fs::create_directories(dir);
+  auto expect = [](const std::string& path, MeshReadOptions o, const std::string& what) {
+    try {
+      load_mesh(path, o);
+      ADD_FAILURE() << "no error for " << path;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  {
+    std::ofstream(dir / "text.nc") << "not a netcdf file\n";
+  }
+  expect((dir / "text.nc").string(), {}, "cannot open as NetCDF");
+  expect((dir / "missing.nc").string(), {}, "not found");
+  // A truncated SELAFIN file (cut inside the coordinates).
+  {
+    std::ifstream in(data("selafin/f2d_mersey.slf"), std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    std::ofstream(dir / "cut.slf", std::ios::binary) << bytes.substr(0, 60000);
+  }
+  MeshReadOptions bng;
+  bng.crs = "EPSG:27700";
+  expect((dir / "cut.slf").string(), bng, "truncated");
+  MeshReadOptions wrong;
+  wrong.format = "telemac3d";
+  expect(data("western_scheldt/westerscheldt_net.nc"), wrong, "unknown mesh format");
+  MeshReadOptions var;
+  var.format = "ugrid";
+  var.crs = "EPSG:32611";
+  var.bed_variable = "elevatoin";
+  expect(data("san_diego_bay/adh_san_diego_ugrid.nc"), var, "elevatoin");
+  fs::remove_all(dir);
+}
+
+TEST(EnvMesh, NoosTideGaugeAndLag) {
+  const GaugeRecord r = read_noos(data("western_scheldt/vlissingen_waterlevel_2018q1.noos"));
+  EXPECT_EQ(r.times.size(), 12752u);
+  EXPECT_EQ(r.location, "vlissingen");
+  ASSERT_TRUE(r.position);
+  EXPECT_NEAR(r.position->lon, 3.597577, 1e-9);
+  EXPECT_EQ(format_utc(r.times.front()), "2018-01-01T00:00:00Z");
+  EXPECT_DOUBLE_EQ(r.values.front(), 2.5);
+  const GaugeWaterLevel at_gauge(r, 0, 0, 0.0, 3600);
+  EXPECT_DOUBLE_EQ(at_gauge.at(parse_utc("2018-01-03T12:00Z"), 5e4, 0).level, 2.08);
+  EXPECT_DOUBLE_EQ(at_gauge.at(parse_utc("2018-01-01T00:05Z"), 0, 0).level, 0.5 * (2.5 + 2.46));
+  // 15 m/s celerity: 9 km away the level is the gauge's of 10 min earlier.
+  const GaugeWaterLevel lagged(r, 0, 0, 15.0, 3600);
+  EXPECT_DOUBLE_EQ(lagged.at(parse_utc("2018-01-01T00:20Z"), 9000, 0).level, 2.46);
+  EXPECT_THROW(at_gauge.at(parse_utc("2018-05-01T00:00Z"), 0, 0), SimulationError);
+
+  const fs::path dir = fs::temp_directory_path() / "ftsim_noos_bad";
+  fs::create_directories(dir);
+  auto expect = [&](const std::string& body, const std::string& what, const char* name) {
+    const auto p = (dir / name).string();
+    std::ofstream(p) << body;
+    try {
+      read_gauge(p);
+      ADD_FAILURE() << "no error for " << body;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expect("# Timezone : MET\n201801010000 1.0\n201801010010 1.1\n", "time zone", "a.noos");
+  expect("201801010000 1.0\n201801010000 1.1\n", "not after", "b.noos");
+  expect("201801010000 1.0\n2018010100 1.1\n", "YYYYMMDDhhmm", "c.noos");
+  expect("201801010000 1.0\n201801010010 one\n", ":2", "d.noos");  // names the line
+  expect("time,level [m]\n2018-01-01T00:00Z,1\n2018-01-01T00:10Z\n", "two columns", "e.csv");
+  expect("t,h\n", "header", "f.csv");
+  expect("x", "unknown tide-gauge format", "g.txt");
+  {
+    std::ofstream(dir / "ok.csv") << "time,level [m]\n2018-01-01T00:00:00Z,1.0\n"
+                                     "2018-01-01T01:00:00Z,2.0\n";
+  }
+  const GaugeRecord c = read_gauge((dir / "ok.csv").string());
+  ASSERT_EQ(c.times.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.times[1] - c.times[0], 3600.0);
+  fs::remove_all(dir);
+}
+
+TEST(EnvMesh, EnvironmentFromMeshAndGauge) {
+  Particulars p;
+  p.lpp = 300;
+  p.beam = 50;
+  p.draft = 12;
+  const std::string dir = data("western_scheldt");
+  const auto sec = io::parse_xml(R"(<environment>
+      <bathymetry type="mesh" file="westerscheldt_net.nc">
+        <coeff name="origin_lat" unit="deg" value="51.4439"/>
+        <coeff name="origin_lon" unit="deg" value="3.5976"/>
+      </bathymetry>
+      <water_level type="gauge" file="vlissingen_waterlevel_2018q1.noos"/>
+    </environment>)");
+  // Without a start time: a named error.
+  EXPECT_THROW(make_environment(sec, dir, p), InputError);
+  EnvironmentOptions opt;
+  opt.start_time = parse_utc("2018-01-03T12:00:00Z");
+  opt.water_level_offset = -0.5;
+  const auto env = make_environment(sec, dir, p, opt);
+  const auto* ce = dynamic_cast<const ConfinedEnvironment*>(env.get());
+  ASSERT_NE(ce, nullptr);
+  const auto* mb = dynamic_cast<const MeshBathymetry*>(ce->depth.get());
+  ASSERT_NE(mb, nullptr);
+  const double x = mb->data().mesh->x()[1], y = mb->data().mesh->y()[1];
+  Vec6 eta = Vec6::Zero(), nu = Vec6::Zero();
+  eta[0] = x;
+  eta[1] = y;
+  eta[5] = 0.3;
+  const EnvironmentSample s = env->sample(0.0, eta, nu, p);
+  EXPECT_NEAR(s.depth, 17.3113660257956 + 2.08 - 0.5, 1e-9);  // bed + gauge level + offset
+  EXPECT_NEAR(s.water_level, 2.08 - 0.5, 1e-12);
+  eta[0] = 1e7;
+  EXPECT_TRUE(env->sample(0.0, eta, nu, p).outside_domain);
+}
