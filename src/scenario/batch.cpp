@@ -57,46 +57,58 @@ std::vector<BatchCase> make_batch(const std::vector<std::string>& files,
   return out;
 }
 
+void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)>& body) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) body(i);
+  };
+  const int k = std::max(1, std::min<int>(jobs, static_cast<int>(n)));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < k; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+}
+
+SharedShips::SharedShips(const std::vector<std::string>& folders) {
+  for (const auto& f : folders) {
+    if (ships_.count(f) || errors_.count(f)) continue;
+    try {
+      ships_[f] = load_ship(f);
+    } catch (const std::exception& e) {
+      errors_[f] = e.what();
+    }
+  }
+}
+
+std::shared_ptr<const ShipModel> SharedShips::get(const std::string& folder) const {
+  if (auto it = ships_.find(folder); it != ships_.end()) return it->second;
+  if (auto it = errors_.find(folder); it != errors_.end()) throw InputError(it->second);
+  throw InputError("ship '" + folder + "' was not loaded");
+}
+
 std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
                                    const std::string& out_dir) {
   // Load each ship once; every thread shares it read-only.
-  std::map<std::string, std::shared_ptr<const ShipModel>> ships;
-  std::map<std::string, std::string> ship_errors;
-  for (const auto& c : cases) {
-    if (ships.count(c.scenario.ship) || ship_errors.count(c.scenario.ship)) continue;
-    try {
-      ships[c.scenario.ship] = load_ship(c.scenario.ship);
-    } catch (const std::exception& e) {
-      ship_errors[c.scenario.ship] = e.what();
-    }
-  }
+  std::vector<std::string> folders;
+  for (const auto& c : cases) folders.push_back(c.scenario.ship);
+  const SharedShips ships(folders);
   std::vector<BatchResult> results(cases.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < cases.size(); i = next++) {
-      const BatchCase& c = cases[i];
-      BatchResult& r = results[i];
-      r.id = c.id;
-      try {
-        auto it = ships.find(c.scenario.ship);
-        if (it == ships.end()) throw InputError(ship_errors.at(c.scenario.ship));
-        const RunOutput out = run_scenario(c.scenario, it->second);
-        if (!out_dir.empty()) write_run(out, (std::filesystem::path(out_dir) / c.id).string());
-        r.ok = true;
-        r.end_reason = out.result.end_reason;
-        r.sailed_time = out.result.sailed_time;
-        r.kpis = out.kpis;
-        r.events = out.result.events.size();
-      } catch (const std::exception& e) {
-        r.ok = false;
-        r.error = e.what();
-      }
+  parallel_for(cases.size(), jobs, [&](std::size_t i) {
+    const BatchCase& c = cases[i];
+    BatchResult& r = results[i];
+    r.id = c.id;
+    try {
+      const RunOutput out = run_scenario(c.scenario, ships.get(c.scenario.ship));
+      if (!out_dir.empty()) write_run(out, (std::filesystem::path(out_dir) / c.id).string());
+      r.ok = true;
+      r.end_reason = out.result.end_reason;
+      r.sailed_time = out.result.sailed_time;
+      r.kpis = out.kpis;
+      r.events = out.result.events.size();
+    } catch (const std::exception& e) {
+      r.ok = false;
+      r.error = e.what();
     }
-  };
-  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(cases.size())));
-  std::vector<std::thread> pool;
-  for (int k = 0; k < n; ++k) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  });
   return results;
 }
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 
+#include "ftsim/core/datetime.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
@@ -25,7 +26,7 @@ using text::lower;
 using text::resolve;
 const std::set<std::string> kScenarioFields = {
     "name", "description", "ship", "autopilot",      "speed",         "rps",        "rpm",     "x0",
-    "y0",   "heading",     "dt",   "control_period", "output_period", "integrator", "duration"};
+    "y0",   "heading",     "dt",   "control_period", "output_period", "integrator", "duration", "start_time"};
 
 }  // namespace
 
@@ -97,6 +98,8 @@ Scenario load_scenario(const std::string& path) {
   if (s.dt && !(*s.dt > 0)) throw InputError(x.where(x.require("dt")), "dt must be positive");
   if (s.duration && !(*s.duration > 0))
     throw InputError(x.where(x.require("duration")), "duration must be positive");
+  if (x.has("start_time"))
+    s.start_time = parse_utc(x.string("start_time"), x.where(x.require("start_time")));
   s.integrator = lower(x.string_or("integrator", "rk4"));
   bool known = false;
   for (const auto& n : integrator_names()) known = known || n == s.integrator;
@@ -152,6 +155,8 @@ nlohmann::json build_summary(const Scenario& s, const RunOutput& o) {
   j["dt_s"] = o.config.dt;
   j["control_period_s"] = o.config.dt * o.config.control_every;
   j["output_period_s"] = o.config.dt * o.config.output_every;
+  if (s.start_time) j["start_time"] = format_utc(*s.start_time);
+  if (s.water_level_offset != 0) j["water_level_offset_m"] = s.water_level_offset;
   j["end_reason"] = o.result.end_reason;
   j["sailed_time_s"] = o.result.sailed_time;
   j["ticks"] = o.result.ticks;
@@ -182,7 +187,10 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   if (s.rps && !std::isfinite(*s.rps)) throw InputError("propeller rate must be a finite number");
   if (!std::isfinite(s.heading) || !std::isfinite(s.x0) || !std::isfinite(s.y0))
     throw InputError("initial position and heading must be finite numbers");
-  const auto env = make_environment(s.environment, s.base_dir, m.particulars);
+  EnvironmentOptions env_opt;
+  env_opt.start_time = s.start_time;
+  env_opt.water_level_offset = s.water_level_offset;
+  const auto env = make_environment(s.environment, s.base_dir, m.particulars, env_opt);
 
   SimConfig& cfg = o.config;
   // Default step: the largest step <= default_dt(ship) that divides 1 s, so the default output

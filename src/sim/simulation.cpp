@@ -74,6 +74,9 @@ std::vector<Column> base_columns(const ShipModel& m) {
                            {"ukc", "m"},
                            {"ukc_bow", "m"},
                            {"ukc_stern", "m"},
+                           {"ukc_gross", "%"},
+                           {"ukc_gross_bow", "%"},
+                           {"ukc_gross_stern", "%"},
                            {"sinkage", "m"},
                            {"trim", "m"},
                            {"current_north", "m/s"},
@@ -163,6 +166,11 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
                            e.depth - draft - eta[kHeave],
                            e.depth_bow - draft - z_bow,
                            e.depth_stern - draft - z_stern,
+                           // Gross UKC, thesis (7.2): (bed depth + water level) - draft, in %
+                           // of the draft (static: no squat; the ukc columns above include it).
+                           100.0 * (e.depth - draft) / draft,
+                           100.0 * (e.depth_bow - draft) / draft,
+                           100.0 * (e.depth_stern - draft) / draft,
                            eta[kHeave],
                            m.particulars.lpp * std::sin(eta[kPitch]),
                            e.current[0],

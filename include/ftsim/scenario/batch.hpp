@@ -3,6 +3,9 @@
 // scenarios, optionally swept over approach speeds and under-keel clearances, run on a pool of
 // threads that share each ship model read-only (model constant, state separate). A failed run
 // is reported in the batch table and the batch continues.
+#include <functional>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +27,23 @@ struct BatchResult {
   double sailed_time = 0;
   nlohmann::json kpis;
   std::size_t events = 0;
+};
+
+/// The thread pool of batches and studies: body(i) for every i in [0, n) on min(jobs, n) threads,
+/// indices handed out in increasing order. body must not throw (catch per case).
+void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)>& body);
+
+/// Ships loaded once and shared read-only by every run of a batch or study.
+class SharedShips {
+ public:
+  /// Load each distinct folder once; a folder that fails keeps its error for get().
+  explicit SharedShips(const std::vector<std::string>& folders);
+  /// The ship of `folder`, or InputError with the load error.
+  std::shared_ptr<const ShipModel> get(const std::string& folder) const;
+
+ private:
+  std::map<std::string, std::shared_ptr<const ShipModel>> ships_;
+  std::map<std::string, std::string> errors_;
 };
 
 /// Cases for every scenario x speed x ukc (an empty sweep list keeps the scenario's own value).

@@ -31,6 +31,10 @@ struct Scenario {
   std::optional<double> output_period;   // s; nullopt = the multiple of dt closest to 1 s
   std::string integrator = "rk4";
   std::optional<double> duration;  // run time limit (s); nullopt = 3600 s
+  /// Absolute start (UTC s since 1970; field start_time = "2018-01-03T05:20:00Z"): simulation
+  /// time 0 of the mesh / tide-gauge fields. nullopt = no absolute time (those fields refuse).
+  std::optional<double> start_time;
+  double water_level_offset = 0;  // m, added to every water level (a study's sweep axis)
 };
 
 /// Read a scenario file; relative paths resolve against the scenario's folder. Every field is

@@ -1,0 +1,416 @@
+#include "ftsim/study/study.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "ftsim/core/datetime.hpp"
+#include "ftsim/core/text.hpp"
+#include "ftsim/core/units.hpp"
+#include "ftsim/io/csv.hpp"
+#include "ftsim/scenario/batch.hpp"
+#include "study_stats.hpp"
+
+namespace ftsim::study {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::set<std::string> kAxisKinds = {"departure",      "speed", "water_level_offset",
+                                          "autopilot",      "ship",  "initial_offset",
+                                          "coeff"};
+
+std::string fmt(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+/// SI unit and default unit of a numeric axis.
+std::pair<std::string, std::string> axis_units(const std::string& kind) {
+  if (kind == "speed") return {"m/s", "kn"};
+  if (kind == "water_level_offset" || kind == "initial_offset") return {"m", "m"};
+  return {"-", ""};
+}
+
+Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
+  Axis a;
+  a.kind = text::lower(s.attribute("kind").value_or(""));
+  if (!kAxisKinds.count(a.kind)) {
+    std::string known;
+    for (const auto& k : kAxisKinds) known += (known.empty() ? "" : ", ") + k;
+    throw InputError(s.where(), "axis kind '" + a.kind + "' (known: " + known + ")");
+  }
+  if (a.kind == "coeff") {
+    a.field = s.attribute("field").value_or("");
+    if (a.field.empty()) throw InputError(s.where(), "a coeff axis needs field=\"<coefficient>\"");
+  }
+  const bool range = s.has("from") || s.has("to") || s.has("step");
+  const io::XmlTable* t = s.tables.empty() ? nullptr : &s.tables.front();
+  if (range == (t != nullptr))
+    throw InputError(s.where(), "give the axis values either as from/to/step or as a table "
+                                "with a column 'value', not both or neither");
+  if (range) {
+    if (a.kind == "autopilot" || a.kind == "ship")
+      throw InputError(s.where(), "a " + a.kind + " axis needs a table of files");
+    if (a.kind == "departure") {
+      const double from = parse_utc(s.string("from"), s.where(s.require("from")));
+      const double to = parse_utc(s.string("to"), s.where(s.require("to")));
+      const double step = s.real("step", "s", "min");
+      if (!(step > 0) || !(to >= from)) throw InputError(s.where(), "need step > 0 and to >= from");
+      for (long k = 0; from + static_cast<double>(k) * step <= to + 1e-6; ++k) {
+        const double t0 = from + static_cast<double>(k) * step;
+        a.numbers.push_back(t0);
+        a.labels.push_back(format_utc(t0));
+      }
+    } else {
+      const auto [si, def] = axis_units(a.kind);
+      const double from = s.real("from", si, def), to = s.real("to", si, def),
+                   step = s.real("step", si, def);
+      if (!(step > 0) || !(to >= from)) throw InputError(s.where(), "need step > 0 and to >= from");
+      for (long k = 0; from + static_cast<double>(k) * step <= to + 1e-9 * std::abs(step); ++k)
+        a.numbers.push_back(from + static_cast<double>(k) * step);
+      for (double v : a.numbers)
+        a.labels.push_back(fmt(a.kind == "speed" ? units::to_kn(v) : v));
+    }
+  } else {
+    if (!t->find_col("value")) throw InputError(t->where(), "the axis table needs a column 'value'");
+    const std::size_t c = *t->find_col("value");
+    for (std::size_t r = 0; r < t->rows(); ++r) {
+      const std::string& cell = t->cells[r][c];
+      a.labels.push_back(cell);
+      if (a.kind == "autopilot" || a.kind == "ship") {
+        const std::string p = text::resolve(base_dir, cell);
+        if (!fs::exists(p)) throw InputError(t->where(r), a.kind + " '" + p + "' does not exist");
+        a.texts.push_back(p);
+      } else if (a.kind == "departure") {
+        a.numbers.push_back(parse_utc(cell, t->where(r)));
+      } else {
+        const auto [si, def] = axis_units(a.kind);
+        a.numbers.push_back(t->number(r, "value", si, def));
+      }
+    }
+  }
+  if (a.labels.empty()) throw InputError(s.where(), "the axis has no values");
+  return a;
+}
+
+void apply(const Axis& a, std::size_t k, Scenario& s) {
+  if (a.kind == "departure") s.start_time = a.numbers[k];
+  if (a.kind == "speed") s.speed = a.numbers[k];
+  if (a.kind == "water_level_offset") s.water_level_offset = a.numbers[k];
+  if (a.kind == "ship") s.ship = a.texts[k];
+  if (a.kind == "autopilot") {
+    s.autopilot_file = a.texts[k];
+    s.autopilot = io::load_xml(a.texts[k]);
+    s.autopilot.require("type_auto");
+  }
+  if (a.kind == "initial_offset") {  // lateral, > 0 to starboard of the initial heading
+    s.x0 -= a.numbers[k] * std::sin(s.heading);
+    s.y0 += a.numbers[k] * std::cos(s.heading);
+  }
+  if (a.kind == "coeff") {
+    bool found = false;
+    for (auto& c : s.autopilot.coeffs)
+      if (text::lower(c.name) == text::lower(a.field)) {
+        c.value = fmt(a.numbers[k]);
+        found = true;
+      }
+    if (!found)
+      throw InputError({s.autopilot_file, 0, ""},
+                       "the autopilot has no coefficient '" + a.field + "' to sweep");
+  }
+}
+
+std::string axis_name(const Axis& a) { return a.kind == "coeff" ? a.field : a.kind; }
+
+}  // namespace
+
+Manifest load_manifest(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw InputError({path, 0, ""}, "study manifest not found");
+  const io::XmlSection x = io::load_xml(path);
+  if (text::lower(x.tag) != "study")
+    throw InputError(x.where(), "root element must be <study>, found <" + x.tag + ">");
+  static const std::set<std::string> fields = {"name", "description", "scenario", "combine",
+                                               "ukc_min", "bin"};
+  for (const auto& c : x.coeffs)
+    if (!fields.count(text::lower(c.name)))
+      throw InputError(x.where(c), "unknown study field '" + c.name +
+                                       "' (known: name, description, scenario, combine, "
+                                       "ukc_min, bin)");
+  for (const auto& s : x.sections)
+    if (text::lower(s.tag) != "axis")
+      throw InputError(s.where(), "unknown section <" + s.tag + "> in a study (expected <axis>)");
+  if (!x.tables.empty()) throw InputError(x.tables.front().where(), "unexpected table in a study");
+  Manifest m;
+  m.file = path;
+  std::string base = fs::path(path).parent_path().string();
+  if (base.empty()) base = ".";
+  m.name = x.string_or("name", fs::path(path).stem().string());
+  m.base = load_scenario(text::resolve(base, x.string("scenario")));
+  const std::string combine = text::lower(x.string_or("combine", "product"));
+  if (combine != "product" && combine != "zip")
+    throw InputError(x.where(x.require("combine")), "combine must be 'product' or 'zip'");
+  m.zip = combine == "zip";
+  if (x.has("ukc_min")) m.ukc_min_pct = 100.0 * x.real("ukc_min", "-", "%");
+  m.bin = x.real_or("bin", 500.0, "m", "m");
+  if (!(m.bin > 0)) throw InputError(x.where(x.require("bin")), "bin must be positive");
+  std::set<std::string> names;
+  for (const auto& s : x.sections) {
+    m.axes.push_back(read_axis(s, base));
+    if (!names.insert(axis_name(m.axes.back())).second)
+      throw InputError(s.where(), "axis '" + axis_name(m.axes.back()) + "' given twice");
+  }
+  if (m.zip)
+    for (const auto& a : m.axes)
+      if (a.labels.size() != m.axes.front().labels.size())
+        throw InputError(x.where(), "zipped axes must have the same number of values");
+  (void)expand(m);  // a sweep the base scenario cannot take (e.g. an unknown gain) fails here
+  return m;
+}
+
+std::vector<Case> expand(const Manifest& m) {
+  std::vector<Case> out;
+  std::size_t n = 1;
+  if (m.zip)
+    n = m.axes.empty() ? 1 : m.axes.front().labels.size();
+  else
+    for (const auto& a : m.axes) n *= a.labels.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    Case c;
+    c.index = i;
+    char id[32];
+    std::snprintf(id, sizeof id, "c%04zu", i);
+    c.id = id;
+    c.scenario = m.base;
+    c.scenario.name = m.base.name + "_" + c.id;
+    std::size_t rest = i;
+    // Product: the LAST axis varies fastest.
+    std::vector<std::size_t> idx(m.axes.size());
+    for (std::size_t a = m.axes.size(); a-- > 0;) {
+      if (m.zip) {
+        idx[a] = i;
+      } else {
+        idx[a] = rest % m.axes[a].labels.size();
+        rest /= m.axes[a].labels.size();
+      }
+    }
+    // Files first (an autopilot axis replaces the section a coeff axis then edits).
+    for (std::size_t a = 0; a < m.axes.size(); ++a)
+      if (m.axes[a].kind == "autopilot" || m.axes[a].kind == "ship")
+        apply(m.axes[a], idx[a], c.scenario);
+    for (std::size_t a = 0; a < m.axes.size(); ++a)
+      if (m.axes[a].kind != "autopilot" && m.axes[a].kind != "ship")
+        apply(m.axes[a], idx[a], c.scenario);
+    for (std::size_t a = 0; a < m.axes.size(); ++a)
+      c.params.emplace_back(axis_name(m.axes[a]), m.axes[a].labels[idx[a]]);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<Case> shard(const std::vector<Case>& cases, int i, int n) {
+  if (n < 1 || i < 0 || i >= n)
+    throw InputError("shard " + std::to_string(i + 1) + "/" + std::to_string(n) +
+                     " is not one of 1.." + std::to_string(n));
+  std::vector<Case> out;
+  for (const auto& c : cases)
+    if (c.index % static_cast<std::size_t>(n) == static_cast<std::size_t>(i)) out.push_back(c);
+  return out;
+}
+
+namespace {
+
+json plan_json(const Manifest& m, const std::vector<Case>& all) {
+  json p;
+  p["study"] = m.name;
+  p["manifest"] = fs::path(m.file).filename().string();
+  p["ukc_min_pct"] = m.ukc_min_pct ? json(*m.ukc_min_pct) : json(nullptr);
+  p["bin_m"] = m.bin;
+  p["draft_m"] = nullptr;
+  json cs = json::array();
+  for (const auto& c : all) {
+    json j;
+    j["id"] = c.id;
+    json params = json::array();
+    for (const auto& [k, v] : c.params) params.push_back({k, v});
+    j["params"] = params;
+    j["departure"] = c.scenario.start_time ? json(format_utc(*c.scenario.start_time)) : json(nullptr);
+    cs.push_back(j);
+  }
+  p["cases"] = cs;
+  return p;
+}
+
+std::string eta_text(double s) {
+  char b[32];
+  if (s >= 3600)
+    std::snprintf(b, sizeof b, "%dh%02dm", static_cast<int>(s / 3600),
+                  static_cast<int>(std::fmod(s, 3600) / 60));
+  else
+    std::snprintf(b, sizeof b, "%dm%02ds", static_cast<int>(s / 60),
+                  static_cast<int>(std::fmod(s, 60)));
+  return b;
+}
+
+}  // namespace
+
+RunSummary run_cases(const Manifest& m, const std::vector<Case>& all_cases,
+                     const std::vector<Case>& cases, const std::string& dir, const RunOptions& o) {
+  fs::create_directories(dir);
+  const std::string plan = plan_json(m, all_cases).dump(1) + "\n";
+  const fs::path plan_path = fs::path(dir) / "plan.json";
+  if (fs::exists(plan_path)) {
+    std::ifstream in(plan_path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (ss.str() != plan)
+      throw InputError({plan_path.string(), 0, ""},
+                       "the folder holds another study (its plan differs): use a new --out");
+  } else {
+    io::write_file_atomic(plan_path.string(), plan);
+  }
+  RunSummary sum;
+  std::vector<const Case*> todo;
+  for (const auto& c : cases) {
+    if (o.resume && fs::exists(fs::path(dir) / c.id / "case.json")) {
+      ++sum.skipped;
+      continue;
+    }
+    todo.push_back(&c);
+  }
+  if (o.log && sum.skipped)
+    o.log("resume: " + std::to_string(sum.skipped) + " case(s) already complete, skipped");
+  std::vector<std::string> folders;
+  for (const auto* c : todo) folders.push_back(c->scenario.ship);
+  const SharedShips ships(folders);
+  std::mutex mu;
+  std::size_t done = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  parallel_for(todo.size(), o.jobs, [&](std::size_t i) {
+    const Case& c = *todo[i];
+    const fs::path cdir = fs::path(dir) / c.id;
+    std::string status;
+    try {
+      const RunOutput out = run_scenario(c.scenario, ships.get(c.scenario.ship));
+      write_run(out, cdir.string());
+      json rec = case_record(out, c, m.bin);
+      fs::remove(cdir / "failed.json");
+      io::write_file_atomic((cdir / "case.json").string(), rec.dump(1) + "\n");
+      status = "ok      min UKC " +
+               (rec["min_ukc_pct"].is_number() ? fmt(rec["min_ukc_pct"].get<double>()) : "-") +
+               " %  " + out.result.end_reason;
+    } catch (const std::exception& e) {
+      fs::create_directories(cdir);
+      json f = {{"id", c.id}, {"status", "failed"}, {"error", e.what()}};
+      json params = json::array();
+      for (const auto& [k, v] : c.params) params.push_back({k, v});
+      f["params"] = params;
+      io::write_file_atomic((cdir / "failed.json").string(), f.dump(1) + "\n");
+      status = std::string("FAILED  ") + e.what();
+      std::lock_guard<std::mutex> lock(mu);
+      ++sum.failed;
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    ++done;
+    ++sum.run;
+    if (o.log) {
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double eta = el / static_cast<double>(done) * static_cast<double>(todo.size() - done);
+      std::string line = "[" + std::to_string(done) + "/" + std::to_string(todo.size()) + "] " +
+                         c.id + "  " + status;
+      if (o.progress) {
+        const int w = 30;
+        const int filled = static_cast<int>(w * static_cast<double>(done) /
+                                            static_cast<double>(todo.size()));
+        line = "\r[" + std::string(static_cast<std::size_t>(filled), '#') +
+               std::string(static_cast<std::size_t>(w - filled), '.') + "] " +
+               std::to_string(done) + "/" + std::to_string(todo.size()) + "  ETA " +
+               eta_text(eta) + "  " + c.id + "   ";
+      } else {
+        line += "  (ETA " + eta_text(eta) + ")";
+      }
+      o.log(line);
+    }
+  });
+  return sum;
+}
+
+nlohmann::json finalize_study(const std::string& dir, std::optional<double> ukc_min_pct) {
+  const fs::path plan_path = fs::path(dir) / "plan.json";
+  std::ifstream in(plan_path);
+  if (!in) throw InputError({plan_path.string(), 0, ""}, "not a study folder (no plan.json)");
+  json plan;
+  try {
+    plan = json::parse(in);
+  } catch (const std::exception& e) {
+    throw InputError({plan_path.string(), 0, ""}, std::string("unreadable plan: ") + e.what());
+  }
+  std::vector<json> records;
+  std::vector<std::string> missing;
+  for (const auto& c : plan["cases"]) {
+    const std::string id = c["id"];
+    const fs::path ok = fs::path(dir) / id / "case.json", bad = fs::path(dir) / id / "failed.json";
+    if (fs::exists(ok)) {
+      std::ifstream f(ok);
+      records.push_back(json::parse(f));
+    } else if (fs::exists(bad)) {
+      std::ifstream f(bad);
+      records.push_back(json::parse(f));
+    } else {
+      missing.push_back(id);
+    }
+  }
+  if (!missing.empty())
+    throw InputError({dir, 0, ""}, std::to_string(missing.size()) + " case(s) not run yet (first: " +
+                                       missing.front() +
+                                       "): run the remaining shards or --resume, then finalize");
+  std::optional<double> rule = ukc_min_pct;
+  if (!rule && plan["ukc_min_pct"].is_number()) rule = plan["ukc_min_pct"].get<double>();
+  return write_statistics(dir, plan, records, rule);
+}
+
+nlohmann::json merge_studies(const std::vector<std::string>& dirs, const std::string& out,
+                             std::optional<double> ukc_min_pct) {
+  if (dirs.empty()) throw InputError("study-merge: no folders to merge");
+  std::string plan;
+  for (const auto& d : dirs) {
+    std::ifstream in(fs::path(d) / "plan.json");
+    if (!in) throw InputError({d, 0, ""}, "not a study folder (no plan.json)");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (plan.empty()) plan = ss.str();
+    if (ss.str() != plan)
+      throw InputError({d, 0, ""}, "this folder's plan differs from " + dirs.front() +
+                                       "'s (another study or manifest)");
+  }
+  fs::create_directories(out);
+  io::write_file_atomic((fs::path(out) / "plan.json").string(), plan);
+  const json p = json::parse(plan);
+  for (const auto& c : p["cases"]) {
+    const std::string id = c["id"];
+    for (const auto& d : dirs) {
+      const fs::path src = fs::path(d) / id;
+      if (fs::exists(src / "case.json") || fs::exists(src / "failed.json")) {
+        if (fs::weakly_canonical(src) != fs::weakly_canonical(fs::path(out) / id)) {
+          fs::remove_all(fs::path(out) / id);
+          fs::copy(src, fs::path(out) / id, fs::copy_options::recursive);
+        }
+        break;
+      }
+    }
+  }
+  return finalize_study(out, ukc_min_pct);
+}
+
+}  // namespace ftsim::study
