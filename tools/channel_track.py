@@ -25,6 +25,8 @@ def main():
     ap.add_argument("--depth", type=float, default=16.0)
     ap.add_argument("--k", type=float, default=2.0)
     ap.add_argument("--tol", type=float, default=150.0)
+    ap.add_argument("--smooth", type=float, default=0.0,
+                    help="moving-average window (m) over the path resampled every 25 m (0 = none)")
     ap.add_argument("--comment", default="")
     a = ap.parse_args()
     xs, ys, ds, used = [], [], [], []
@@ -77,6 +79,22 @@ def main():
         path.append(prev[path[-1]])
     path.reverse()
     pts = [(xs[i], ys[i]) for i in path]
+    if a.smooth > 0:
+        # Resample every 25 m, then a centred moving average over the window (ends kept).
+        res = [pts[0]]
+        for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
+            L = math.hypot(x1 - x0, y1 - y0)
+            k = max(1, int(L / 25.0))
+            for j in range(1, k + 1):
+                res.append((x0 + (x1 - x0) * j / k, y0 + (y1 - y0) * j / k))
+        h = max(1, int(a.smooth / 50.0))
+        sm = []
+        for i in range(len(res)):
+            lo, hi = max(0, i - h), min(len(res), i + h + 1)
+            w = min(i - lo, hi - 1 - i)  # symmetric window near the ends
+            seg = res[i - w:i + w + 1]
+            sm.append((sum(p[0] for p in seg) / len(seg), sum(p[1] for p in seg) / len(seg)))
+        pts = sm
 
     def dp(pts):
         if len(pts) < 3:
@@ -97,7 +115,7 @@ def main():
     with open(a.out, "w") as f:
         f.write("# " + a.comment + " Drawn by tools/channel_track.py along the deepest channel "
                 "(least-cost path over the mesh edges, cost = length x (1 + %g x shortfall^2) below "
-                "%g m), Douglas-Peucker %g m: %d waypoints, %.0f m.\n" % (a.k, a.depth, a.tol, len(wp), length))
+                "%g m), moving average over %g m, Douglas-Peucker %g m: %d waypoints, %.0f m.\n" % (a.k, a.depth, a.smooth, a.tol, len(wp), length))
         f.write("x [m],y [m],radius [m]\n")
         for x, y in wp:
             f.write("%.1f,%.1f,0\n" % (x, y))

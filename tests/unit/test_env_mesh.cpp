@@ -390,3 +390,67 @@ TEST(EnvMesh, EnvironmentFromMeshAndGauge) {
   eta[0] = 1e7;
   EXPECT_TRUE(env->sample(0.0, eta, nu, p).outside_domain);
 }
+
+TEST(EnvMesh, DflowfmMapFileWithMixedCellsAndFaceData) {
+  // A small D-Flow FM map file (UGRID-1.0 names mesh2d_*, start_index 1, a quad and a triangle
+  // with _FillValue padding, water level and velocities at the faces) made with ncgen.
+  const fs::path dir = fs::temp_directory_path() / "ftsim_dflow_map";
+  fs::create_directories(dir);
+  std::ofstream(dir / "map.cdl") << R"(netcdf map {
+dimensions:
+  nmesh2d_node = 5 ; nmesh2d_face = 2 ; max_nmesh2d_face_nodes = 4 ; time = 2 ;
+variables:
+  int mesh2d ;
+    mesh2d:cf_role = "mesh_topology" ; mesh2d:topology_dimension = 2 ;
+    mesh2d:node_coordinates = "mesh2d_node_x mesh2d_node_y" ;
+    mesh2d:face_node_connectivity = "mesh2d_face_nodes" ;
+  int projected_coordinate_system ; projected_coordinate_system:epsg = 28992 ;
+  double mesh2d_node_x(nmesh2d_node) ; mesh2d_node_x:grid_mapping = "projected_coordinate_system" ;
+  double mesh2d_node_y(nmesh2d_node) ;
+  int mesh2d_face_nodes(nmesh2d_face, max_nmesh2d_face_nodes) ;
+    mesh2d_face_nodes:_FillValue = -999 ; mesh2d_face_nodes:start_index = 1 ;
+  double mesh2d_node_z(nmesh2d_node) ; mesh2d_node_z:positive = "up" ; mesh2d_node_z:location = "node" ;
+  double time(time) ; time:units = "seconds since 2018-01-03 00:00:00" ;
+  double mesh2d_s1(time, nmesh2d_face) ; mesh2d_s1:location = "face" ;
+  double mesh2d_ucx(time, nmesh2d_face) ; mesh2d_ucx:location = "face" ;
+  double mesh2d_ucy(time, nmesh2d_face) ; mesh2d_ucy:location = "face" ;
+data:
+  mesh2d_node_x = 155000, 155100, 155100, 155000, 155200 ;
+  mesh2d_node_y = 463000, 463000, 463100, 463100, 463050 ;
+  mesh2d_face_nodes = 1, 2, 3, 4,  2, 5, 3, _ ;
+  mesh2d_node_z = -10, -12, -12, -10, -14 ;
+  time = 0, 3600 ;
+  mesh2d_s1 = 1, 1,  2, 3 ;
+  mesh2d_ucx = 0.5, 0.5,  1, 1 ;
+  mesh2d_ucy = 0, 0,  -1, -1 ;
+}
+)";
+  const std::string nc = (dir / "map.nc").string();
+  ASSERT_EQ(std::system(("ncgen -o " + nc + " " + (dir / "map.cdl").string()).c_str()), 0);
+  const auto d = load_mesh(nc, MeshReadOptions{});
+  EXPECT_EQ(d->format, "ugrid");
+  EXPECT_EQ(d->crs, "EPSG:28992");
+  EXPECT_EQ(d->mesh->cells(), 2u);
+  EXPECT_EQ(d->mesh->triangles(), 3u);  // quad -> 2, triangle -> 1
+  const double t0 = parse_utc("2018-01-03T00:00:00Z");
+  ASSERT_EQ(d->times.size(), 2u);
+  EXPECT_DOUBLE_EQ(d->times[0], t0);
+  const auto& x = d->mesh->x();
+  const auto& y = d->mesh->y();
+  const MeshWaterLevel wl(d);
+  // Face levels averaged onto the nodes: node 1 (quad only) 2, node 3 (both faces) 2.5, node 5
+  // (triangle only) 3 at the second frame; half of that in time at 30 min.
+  EXPECT_NEAR(wl.at(t0 + 3600, x[0], y[0]).level, 2.0, 1e-9);
+  EXPECT_NEAR(wl.at(t0 + 3600, x[2], y[2]).level, 2.5, 1e-9);
+  EXPECT_NEAR(wl.at(t0 + 3600, x[4], y[4]).level, 3.0, 1e-9);
+  EXPECT_NEAR(wl.at(t0 + 1800, x[4], y[4]).level, 2.0, 1e-9);
+  const MeshBathymetry b(d);
+  EXPECT_NEAR(b.bed(x[4], y[4]).depth, 14.0, 1e-9);  // mesh2d_node_z positive up
+  // A linear bed on the quad (-10 at x = 155000 to -12 at 155100, RD x east): halfway 11 m.
+  const double xm = 0.5 * (x[0] + x[2]), ym = 0.5 * (y[0] + y[2]);
+  EXPECT_NEAR(b.bed(xm, ym).depth, 11.0, 1e-3);
+  const CurrentQuery q = MeshCurrent(d, t0).at(3600, x[0], y[0]);
+  EXPECT_NEAR(q.velocity[1], 1.0, 1e-12);   // ucx = east
+  EXPECT_NEAR(q.velocity[0], -1.0, 1e-12);  // ucy = north
+  fs::remove_all(dir);
+}
