@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
 #include <numbers>
 
 #include "ftsim/core/text.hpp"
@@ -49,9 +50,59 @@ std::string text_field(const io::XmlSection& s, const std::string& name,
   return s.string_or(name, fallback);
 }
 
+/// Edit distance, for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> d(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t prev = d[0];
+    d[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cur = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = cur;
+    }
+  }
+  return d[b.size()];
+}
+
+/// Every attribute and coeff of a mesh / gauge section must be one ftsim reads (until the strict
+/// readers do this for every section): a misspelt option is an error, not a silent default.
+void reject_unknown(const io::XmlSection& s, const std::vector<std::string>& known) {
+  auto check = [&](const std::string& name, const SourceLocation& where) {
+    const std::string n = text::lower(name);
+    std::string best;
+    std::size_t bd = 99;
+    for (const auto& k : known) {
+      if (k == n) return;
+      const std::size_t d = edit_distance(n, k);
+      if (d < bd) {
+        bd = d;
+        best = k;
+      }
+    }
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw InputError(where, "unknown field '" + name + "' in <" + s.tag + ">" +
+                                (bd <= 3 ? " (did you mean '" + best + "'?)" : "") +
+                                " (known: " + list + ")");
+  };
+  for (const auto& [k, v] : s.attributes) check(k, s.where());
+  for (const auto& c : s.coeffs) check(c.name, s.where(c));
+  for (const auto& t : s.tables) throw InputError(t.where(), "unexpected table in <" + s.tag + ">");
+  for (const auto& c : s.sections)
+    throw InputError(c.where(), "unexpected section <" + c.tag + "> in <" + s.tag + ">");
+}
+
+const std::vector<std::string> kMeshFields = {
+    "type",         "file",           "format",         "crs",
+    "origin_lat",   "origin_lon",     "bed_variable",   "bed_positive",
+    "level_variable", "total_depth_variable", "u_variable", "v_variable"};
+
 /// The mesh a <bathymetry|current|water_level type="mesh"> section names (shared per process).
 std::shared_ptr<const MeshData> read_mesh_section(const io::XmlSection& s,
                                                   const std::string& base_dir) {
+  reject_unknown(s, kMeshFields);
   const std::string file = text_field(s, "file");
   if (file.empty()) throw InputError(s.where(), "<" + s.tag + " type=\"mesh\"> needs file=");
   MeshReadOptions o;
@@ -162,6 +213,7 @@ std::shared_ptr<const WaterLevelField> read_level_field(const io::XmlSection& s,
                                                         const std::string& type,
                                                         const std::shared_ptr<const MeshData>& mesh) {
   if (type == "mesh") return std::make_shared<MeshWaterLevel>(read_mesh_section(s, base_dir));
+  reject_unknown(s, {"type", "file", "celerity", "max_gap", "gauge_lat", "gauge_lon"});
   const std::string file = text_field(s, "file");
   if (file.empty()) throw InputError(s.where(), "<water_level type=\"gauge\"> needs file=");
   GaugeRecord rec = read_gauge(resolve(base_dir, file));

@@ -54,6 +54,16 @@ Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
     a.field = s.attribute("field").value_or("");
     if (a.field.empty()) throw InputError(s.where(), "a coeff axis needs field=\"<coefficient>\"");
   }
+  for (const auto& [k, v] : s.attributes)
+    if (text::lower(k) != "kind" && text::lower(k) != "field")
+      throw InputError(s.where(), "unknown attribute '" + k + "' of <axis> (known: kind, field)");
+  for (const auto& c : s.coeffs)
+    if (text::lower(c.name) != "from" && text::lower(c.name) != "to" &&
+        text::lower(c.name) != "step")
+      throw InputError(s.where(c), "unknown axis field '" + c.name + "' (known: from, to, step)");
+  if (s.tables.size() > 1) throw InputError(s.where(), "an axis takes one table of values");
+  if (!s.sections.empty())
+    throw InputError(s.sections.front().where(), "unexpected section in <axis>");
   const bool range = s.has("from") || s.has("to") || s.has("step");
   const io::XmlTable* t = s.tables.empty() ? nullptr : &s.tables.front();
   if (range == (t != nullptr))

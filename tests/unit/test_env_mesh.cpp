@@ -389,6 +389,24 @@ TEST(EnvMesh, EnvironmentFromMeshAndGauge) {
   EXPECT_NEAR(s.water_level, 2.08 - 0.5, 1e-12);
   eta[0] = 1e7;
   EXPECT_TRUE(env->sample(0.0, eta, nu, p).outside_domain);
+  // A misspelt option is an error with a suggestion, not a silent default.
+  try {
+    make_environment(io::parse_xml(R"(<environment>
+      <bathymetry type="mesh" file="westerscheldt_net.nc">
+        <coeff name="orgin_lat" unit="deg" value="51.4439"/>
+      </bathymetry></environment>)"),
+                     dir, p, opt);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'origin_lat'"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(make_environment(io::parse_xml(R"(<environment>
+      <bathymetry type="mesh" file="westerscheldt_net.nc"/>
+      <water_level type="gauge" file="vlissingen_waterlevel_2018q1.noos" celerty="15"/>
+      </environment>)"),
+                                dir, p, opt),
+               InputError);
 }
 
 TEST(EnvMesh, DflowfmMapFileWithMixedCellsAndFaceData) {
