@@ -7,7 +7,7 @@
      with the speed table at 12 kn. -->
 <autopilot>
   <coeff name="type_auto" unit="-" type="string" value="TRACKCONTROL"/>
-  <coeff name="vaarlengte" unit="-" type="real" value="1400" comment="baanafstand (m): stop 350 m before the end of the 1.75 km line (the bow inside the mesh)"/>
+  <coeff name="vaarlengte" unit="-" type="real" value="1400" comment="baanafstand (m): stop 540 m before the end of the 1.94 km track: the FVCOM subset ends close beyond (the bow would leave the mesh near 1.58 km)"/>
   <coeff name="track" unit="-" type="string" value="../../tracks/sf_bay_crossing.csv"/>
   <coeff name="cLookAhead" unit="-" type="real" value="1.5"/>
   <coeff name="WaypointSelect" unit="-" type="real" value="0.5"/>

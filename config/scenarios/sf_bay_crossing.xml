@@ -6,9 +6,9 @@
   <coeff name="ship" type="string" value="../ships/qflex_lng"/>
   <coeff name="autopilot" type="string" value="../autopilots/qflex_track_sf_bay.xml"/>
   <coeff name="speed" unit="kn" type="real" value="8"/>
-  <coeff name="x0" unit="m" type="real" value="4077.4" comment="250 m along the line (the stern inside the mesh)"/>
-  <coeff name="y0" unit="m" type="real" value="-4060.4"/>
-  <coeff name="heading" unit="deg" type="real" value="36.66"/>
+  <coeff name="x0" unit="m" type="real" value="3933.6" comment="250 m along the line (the stern inside the mesh)"/>
+  <coeff name="y0" unit="m" type="real" value="-3983.4"/>
+  <coeff name="heading" unit="deg" type="real" value="61.20"/>
   <coeff name="start_time" type="string" value="2024-05-23T03:00:00Z"/>
   <coeff name="dt" unit="s" type="real" value="0.2"/>
   <coeff name="control_period" unit="s" type="real" value="1"/>

@@ -26,7 +26,7 @@ using text::lower;
 using text::resolve;
 const std::set<std::string> kScenarioFields = {
     "name", "description", "ship", "autopilot",      "speed",         "rps",        "rpm",     "x0",
-    "y0",   "heading",     "dt",   "control_period", "output_period", "integrator", "duration", "start_time"};
+    "y0",   "heading",     "dt",   "control_period", "output_period", "integrator", "duration", "start_time", "stop_on_bank_contact"};
 
 }  // namespace
 
@@ -98,6 +98,12 @@ Scenario load_scenario(const std::string& path) {
   if (s.dt && !(*s.dt > 0)) throw InputError(x.where(x.require("dt")), "dt must be positive");
   if (s.duration && !(*s.duration > 0))
     throw InputError(x.where(x.require("duration")), "duration must be positive");
+  if (x.has("stop_on_bank_contact")) {
+    const long v = x.integer("stop_on_bank_contact");
+    if (v != 0 && v != 1)
+      throw InputError(x.where(x.require("stop_on_bank_contact")), "stop_on_bank_contact must be 0 or 1");
+    s.stop_on_bank_contact = v == 1;
+  }
   if (x.has("start_time"))
     s.start_time = parse_utc(x.string("start_time"), x.where(x.require("start_time")));
   s.integrator = lower(x.string_or("integrator", "rk4"));
@@ -206,6 +212,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   cfg.t_max = s.duration.value_or(3600.0);
   if (!(cfg.t_max > 0) || !std::isfinite(cfg.t_max)) throw InputError("duration must be positive");
   cfg.integrator = s.integrator;
+  cfg.stop_on_bank_contact = s.stop_on_bank_contact;
 
   o.approach = steady_approach(m, *env, s.speed, s.rps, s.heading, s.x0, s.y0);
   o.depth =

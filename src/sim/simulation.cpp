@@ -188,6 +188,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
     res.trajectory.rows.push_back(std::move(row));
   };
 
+  bool in_bank_contact = false;
   auto check_events = [&](double t, const DynamicsBreakdown& bd) -> bool {
     const Vec6 eta = x.head<6>();
     for (int i = 0; i < 12; ++i)
@@ -200,6 +201,15 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
     const double lpp = m.particulars.lpp;
     const double z_bow = eta[kHeave] - 0.5 * lpp * std::sin(eta[kPitch]);
     const double z_stern = eta[kHeave] + 0.5 * lpp * std::sin(eta[kPitch]);
+    // Outside the waterway first: the depth there is no water depth (a mesh or grid gives the
+    // datum), so it must not read as a grounding.
+    if (e.outside_domain) {
+      res.events.push_back({t, "outside_domain", "ship left the waterway / grid", eta[0], eta[1]});
+      if (cfg_.stop_outside_domain) {
+        res.end_reason = "outside domain";
+        return true;
+      }
+    }
     const double keel[3] = {draft + z_bow, draft + eta[kHeave], draft + z_stern};
     const double bed[3] = {e.depth_bow, e.depth, e.depth_stern};
     const char* where[3] = {"bow", "midship", "stern"};
@@ -215,21 +225,18 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
         }
         break;
       }
-    if (e.bank.present && (e.bank.dist_port <= 0.5 * m.particulars.beam ||
-                           e.bank.dist_starboard <= 0.5 * m.particulars.beam)) {
+    const bool touching = e.bank.present && (e.bank.dist_port <= 0.5 * m.particulars.beam ||
+                                             e.bank.dist_starboard <= 0.5 * m.particulars.beam);
+    // When bank contact does not stop the run, record each contact once (when it begins).
+    const bool new_contact = touching && !in_bank_contact;
+    in_bank_contact = touching;
+    if (new_contact) {
       res.events.push_back(
           {t, "bank_contact",
            e.bank.dist_port < e.bank.dist_starboard ? "port bank" : "starboard bank", eta[0],
            eta[1]});
       if (cfg_.stop_on_bank_contact) {
         res.end_reason = "bank contact";
-        return true;
-      }
-    }
-    if (e.outside_domain) {
-      res.events.push_back({t, "outside_domain", "ship left the waterway / grid", eta[0], eta[1]});
-      if (cfg_.stop_outside_domain) {
-        res.end_reason = "outside domain";
         return true;
       }
     }

@@ -198,7 +198,10 @@ json case_record(const RunOutput& out, const Case& c, double bin) {
   std::vector<std::vector<double>> rudders;
   for (const auto& col : tr.columns)
     if (col.name.rfind("rudder", 0) == 0 && col.unit == "deg") rudders.push_back(tr.series(col.name));
-  const std::size_t n = t.size();
+  std::size_t n = t.size();
+  // A run stopped by leaving the mesh ends on a row whose bow or stern is outside (bed "at the
+  // datum" there): that row is not waterway data, leave it out of the statistics.
+  if (out.result.end_reason == "outside domain" && n > 1) --n;
   // Running distance: the along-track distance of a track pilot, else the distance sailed.
   std::vector<double> s(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {

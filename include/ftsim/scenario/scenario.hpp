@@ -35,6 +35,9 @@ struct Scenario {
   /// time 0 of the mesh / tide-gauge fields. nullopt = no absolute time (those fields refuse).
   std::optional<double> start_time;
   double water_level_offset = 0;  // m, added to every water level (a study's sweep axis)
+  /// Field stop_on_bank_contact (1/0, default 1): whether bank contact ends the run (it is an
+  /// event either way; grounding always ends it).
+  bool stop_on_bank_contact = true;
 };
 
 /// Read a scenario file; relative paths resolve against the scenario's folder. Every field is
