@@ -55,7 +55,7 @@ struct Band {
 /// optional horizontal rule (e.g. the UKC limit).
 void plot_bands(const Band& b, const std::string& title, const std::string& xlabel,
                 const std::string& ylabel, std::optional<double> rule, const std::string& path,
-                bool x_is_time) {
+                bool x_is_time, bool legend = true) {
   const int W = 1400, H = 700, L = 110, R = 30, T = 60, B = 80;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
   double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
@@ -128,8 +128,12 @@ void plot_bands(const Band& b, const std::string& title, const std::string& xlab
   cv::putText(img, title, {L, 35}, font, 0.75, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
   cv::putText(img, xlabel, {W / 2 - 100, H - 25}, font, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   cv::putText(img, ylabel, {10, T - 10}, font, 0.6, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  cv::putText(img, "median; 25-75 %, 5-95 %, min-max bands" + std::string(rule ? "; rule" : ""),
-              {W - 520, 35}, font, 0.5, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  if (legend)
+    cv::putText(img, "median; 25-75 %, 5-95 %, min-max bands" + std::string(rule ? "; rule" : ""),
+                {W - 520, 35}, font, 0.5, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  else if (rule)
+    cv::putText(img, "red: the rule; strip: green admissible, red not, grey failed", {W - 560, 35},
+                font, 0.5, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
   std::vector<unsigned char> png;
   if (!cv::imencode(".png", img, png)) throw SimulationError("PNG encoding failed");
   io::write_file_atomic(path, std::string(png.begin(), png.end()));
@@ -146,9 +150,8 @@ void plot_windows(const std::vector<double>& dep, const std::vector<int>& state,
   }
   // Reuse the band plot for the min UKC line, then mark the states along the bottom.
   const std::string tmp = path + ".base.png";
-  plot_bands(b, "Minimum gross UKC per departure and admissible windows (rule " + fmt(rule) +
-                    " %)",
-             "departure (UTC)", "min UKC [% of draft]", rule, tmp, true);
+  plot_bands(b, "Min gross UKC per departure, windows (rule " + fmt(rule) + " %)",
+             "departure (UTC)", "min UKC [% of draft]", rule, tmp, true, false);
   cv::Mat img = cv::imread(tmp);
   fs::remove(tmp);
   if (img.empty()) return;
