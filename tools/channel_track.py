@@ -94,7 +94,15 @@ def main():
             w = min(i - lo, hi - 1 - i)  # symmetric window near the ends
             seg = res[i - w:i + w + 1]
             sm.append((sum(p[0] for p in seg) / len(seg), sum(p[1] for p in seg) / len(seg)))
-        pts = sm
+        # The window shrinks towards the ends, which leaves a kink there: start and end on
+        # straight legs to the smoothed line half a window away.
+        def far(i0, step):
+            i = i0
+            while 0 <= i + step < len(sm) and math.hypot(sm[i][0] - sm[i0][0], sm[i][1] - sm[i0][1]) < 0.5 * a.smooth:
+                i += step
+            return i
+        i0, i1 = far(0, 1), far(len(sm) - 1, -1)
+        pts = [sm[0]] + sm[i0:i1 + 1] + [sm[-1]]
 
     def dp(pts):
         if len(pts) < 3:

@@ -14,7 +14,7 @@
   <coeff name="speed" unit="kn" type="real" value="12"/>
   <coeff name="x0" unit="m" type="real" value="-769.6" comment="first waypoint"/>
   <coeff name="y0" unit="m" type="real" value="2893.1"/>
-  <coeff name="heading" unit="deg" type="real" value="15.85" comment="along the first leg"/>
+  <coeff name="heading" unit="deg" type="real" value="70.67" comment="along the first leg"/>
   <coeff name="start_time" type="string" value="2018-01-03T05:20:00Z"/>
   <coeff name="dt" unit="s" type="real" value="0.2"/>
   <coeff name="control_period" unit="s" type="real" value="1"/>
