@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "ftsim/core/text.hpp"
 #include "ftsim/environment/confined_environment.hpp"
+#include "ftsim/environment/mesh_fields.hpp"
+#include "ftsim/environment/tide_gauge.hpp"
 
 namespace ftsim {
 
@@ -41,6 +44,63 @@ TimeSeries read_series(const io::XmlSection& s, const std::string& table,
   return TimeSeries(time, values, t.where());
 }
 
+/// A string given as an attribute or as a coeff (attribute first), or `fallback`.
+std::string text_field(const io::XmlSection& s, const std::string& name,
+                       const std::string& fallback = "") {
+  if (auto a = s.attribute(name)) return *a;
+  return s.string_or(name, fallback);
+}
+
+/// The mesh file of a type="mesh" section and its read options (every option read, so the strict
+/// check names anything else).
+MeshSourceSpec read_mesh_source(const io::XmlSection& s, const std::string& base_dir) {
+  const std::string file = text_field(s, "file");
+  if (file.empty()) throw InputError(s.where(), "<" + s.tag + " type=\"mesh\"> needs file=");
+  MeshSourceSpec m;
+  m.file = resolve(base_dir, file);
+  MeshReadOptions& o = m.options;
+  o.format = text_field(s, "format", "auto");
+  o.crs = text_field(s, "crs");
+  const bool has_lat = s.has("origin_lat"), has_lon = s.has("origin_lon");
+  if (has_lat != has_lon)
+    throw InputError(s.where(), "give both origin_lat and origin_lon (the local frame's origin)");
+  if (has_lat)
+    o.origin = GeoPoint{s.real("origin_lat", "rad", "deg") * 180.0 / std::numbers::pi,
+                        s.real("origin_lon", "rad", "deg") * 180.0 / std::numbers::pi};
+  o.bed_variable = text_field(s, "bed_variable");
+  o.bed_positive = text_field(s, "bed_positive");
+  o.level_variable = text_field(s, "level_variable");
+  o.total_depth_variable = text_field(s, "total_depth_variable");
+  o.u_variable = text_field(s, "u_variable");
+  o.v_variable = text_field(s, "v_variable");
+  return m;
+}
+
+/// <water_level type="mesh|gauge">.
+WaterLevelFieldSpec read_level_field(const io::XmlSection& s, const std::string& base_dir,
+                                     const std::string& type) {
+  WaterLevelFieldSpec w;
+  w.type = type;
+  w.where = s.where();
+  if (type == "mesh") {
+    w.mesh = read_mesh_source(s, base_dir);
+    return w;
+  }
+  const std::string file = text_field(s, "file");
+  if (file.empty()) throw InputError(s.where(), "<water_level type=\"gauge\"> needs file=");
+  w.file = resolve(base_dir, file);
+  w.celerity = s.real_or("celerity", 0.0, "m/s");
+  w.max_gap = s.real_or("max_gap", 3600.0, "s", "s");
+  if (!(w.celerity >= 0)) throw InputError(s.where(), "celerity must be >= 0 m/s (0 = no lag)");
+  if (!(w.max_gap > 0)) throw InputError(s.where(), "max_gap must be positive");
+  if (s.has("gauge_lat") != s.has("gauge_lon"))
+    throw InputError(s.where(), "give both gauge_lat and gauge_lon");
+  if (s.has("gauge_lat"))
+    w.gauge_position = GeoPoint{s.real("gauge_lat", "rad", "deg") * 180.0 / std::numbers::pi,
+                                s.real("gauge_lon", "rad", "deg") * 180.0 / std::numbers::pi};
+  return w;
+}
+
 void read_canal(const io::XmlSection& s, CanalSectionSpec& c) {
   const io::XmlTable& cl = s.require_table("centreline");
   c.x = cl.column("x", "m");
@@ -64,7 +124,9 @@ BathymetrySpec read_bathymetry(const io::XmlSection& sec, const std::string& bas
   BathymetrySpec b;
   b.type = kind(sec);
   b.where = sec.where();
-  if (b.type == "grid") {
+  if (b.type == "mesh") {
+    b.mesh = read_mesh_source(sec, base_dir);
+  } else if (b.type == "grid") {
     const auto file = file_field(sec, "file");
     if (!file) throw InputError(sec.where(), "grid bathymetry needs file=");
     b.file = resolve(base_dir, *file);
@@ -101,7 +163,7 @@ BathymetrySpec read_bathymetry(const io::XmlSection& sec, const std::string& bas
     }
   } else {
     throw InputError(sec.where(),
-                     "unknown bathymetry type '" + b.type + "' (known: grid, points, canal)");
+                     "unknown bathymetry type '" + b.type + "' (known: grid, points, canal, mesh)");
   }
   return b;
 }
@@ -110,7 +172,9 @@ CurrentSpec read_current(const io::XmlSection& s, const std::string& base_dir) {
   CurrentSpec c;
   c.type = kind(s);
   c.where = s.where();
-  if (c.type == "uniform") {
+  if (c.type == "mesh") {
+    c.mesh = read_mesh_source(s, base_dir);
+  } else if (c.type == "uniform") {
     c.speed = s.real("speed", "m/s");
     c.direction_to = s.real("direction_to", "rad", "deg");
   } else if (c.type == "series") {
@@ -131,7 +195,7 @@ CurrentSpec read_current(const io::XmlSection& s, const std::string& base_dir) {
     if (s.find_table("factor")) c.factor = read_series(s, "factor", {{"factor", "-"}});
   } else {
     throw InputError(s.where(),
-                     "unknown current type '" + c.type + "' (known: uniform, series, grid)");
+                     "unknown current type '" + c.type + "' (known: uniform, series, grid, mesh)");
   }
   if (c.type == "uniform" && !(c.speed >= 0))
     throw InputError(s.where(), "current speed must be >= 0");
@@ -139,12 +203,19 @@ CurrentSpec read_current(const io::XmlSection& s, const std::string& base_dir) {
 }
 
 std::unique_ptr<DepthField> make_depth_field(const BathymetrySpec& b) {
+  if (b.type == "mesh")
+    return std::make_unique<MeshBathymetry>(load_mesh(b.mesh.file, b.mesh.options));
   if (b.type == "grid") return load_esri_ascii(b.file, b.grid);
   if (b.type == "points") return load_xyz_points(b.file, b.cellsize, b.radius);
   return std::make_unique<CanalSection>(b.canal, b.where);
 }
 
-std::unique_ptr<CurrentField> make_current(const CurrentSpec& c) {
+std::unique_ptr<CurrentField> make_current(const CurrentSpec& c, std::optional<double> start) {
+  if (c.type == "mesh") {
+    if (!start)
+      throw InputError(c.where, "a mesh current needs the run's start time (start_time, UTC)");
+    return std::make_unique<MeshCurrent>(load_mesh(c.mesh.file, c.mesh.options), *start);
+  }
   if (c.type == "uniform") return std::make_unique<UniformCurrent>(c.speed, c.direction_to);
   if (c.type == "series") return std::make_unique<SeriesCurrent>(c.series);
   GridReadOptions o = c.grid;
@@ -195,7 +266,14 @@ EnvironmentSpec read_environment(const io::XmlSection& sec, const std::string& b
   if (const io::XmlSection* wl = sec.find_section("water_level")) {
     if (sec.has("water_level"))
       throw InputError(wl->where(), "water level given both as a constant and as a series");
-    e.water_level_series = read_series(*wl, "water_level", {{"level", "m"}});
+    const std::string wtype = wl->attribute("type").value_or("series");
+    if (wtype == "mesh" || wtype == "gauge")
+      e.water_level_field = read_level_field(*wl, base_dir, wtype);
+    else if (wtype == "series")
+      e.water_level_series = read_series(*wl, "water_level", {{"level", "m"}});
+    else
+      throw InputError(wl->where(),
+                       "unknown water_level type '" + wtype + "' (known: series, mesh, gauge)");
   }
   if (bathy) e.bathymetry = read_bathymetry(*bathy, base_dir);
   if (sec.has("rho")) {
@@ -245,7 +323,37 @@ std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec,
     env->depth = std::make_unique<ConstantDepth>(depth);
   }
   env->rho = spec.rho.value_or(ship.rho);
-  if (spec.current) env->current = make_current(*spec.current);
+  if (spec.current) env->current = make_current(*spec.current, spec.start_time);
+  env->level_offset = spec.water_level_offset;
+  if (!std::isfinite(spec.water_level_offset))
+    throw InputError(spec.where, "water level offset must be finite");
+  if (const auto& wf = spec.water_level_field) {
+    if (!spec.start_time)
+      throw InputError(wf->where, "a " + wf->type +
+                                      " water level needs the run's start time (start_time, UTC)");
+    env->epoch = *spec.start_time;
+    if (wf->type == "mesh") {
+      env->level_field = std::make_shared<MeshWaterLevel>(load_mesh(wf->mesh.file, wf->mesh.options));
+    } else {
+      GaugeRecord rec = read_gauge(wf->file);
+      double gn = 0, ge = 0;
+      if (wf->celerity > 0) {
+        // The gauge's position in the local frame of the bathymetry mesh.
+        const std::optional<GeoPoint> pos = wf->gauge_position ? wf->gauge_position : rec.position;
+        if (!pos) throw InputError(wf->where, "a lag (celerity > 0) needs the gauge position");
+        const auto* mb = dynamic_cast<const MeshBathymetry*>(env->depth.get());
+        if (!mb)
+          throw InputError(wf->where, "a lag along the route needs a <bathymetry type=\"mesh\"> "
+                                      "(its local frame places the gauge)");
+        std::vector<double> n, e;
+        mb->data().frame.to_local("EPSG:4326", {pos->lon}, {pos->lat}, n, e, wf->where);
+        gn = n[0];
+        ge = e[0];
+      }
+      env->level_field =
+          std::make_shared<GaugeWaterLevel>(std::move(rec), gn, ge, wf->celerity, wf->max_gap);
+    }
+  }
   env->wind_speed = spec.wind_speed;
   env->wind_from = spec.wind_from;
   return env;

@@ -172,4 +172,32 @@ std::string batch_csv(const std::vector<BatchResult>& results) {
   return o.str();
 }
 
+void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)>& body) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) body(i);
+  };
+  const int k = std::max(1, std::min<int>(jobs, static_cast<int>(n)));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < k; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+}
+
+SharedShips::SharedShips(const std::vector<std::string>& folders) {
+  for (const auto& f : folders) {
+    if (ships_.count(f) || errors_.count(f)) continue;
+    try {
+      ships_[f] = load_ship(f);
+    } catch (const std::exception& e) {
+      errors_[f] = e.what();
+    }
+  }
+}
+
+std::shared_ptr<const ShipModel> SharedShips::get(const std::string& folder) const {
+  if (auto it = ships_.find(folder); it != ships_.end()) return it->second;
+  if (auto it = errors_.find(folder); it != errors_.end()) throw InputError(it->second);
+  throw InputError("ship '" + folder + "' was not loaded");
+}
+
 }  // namespace ftsim

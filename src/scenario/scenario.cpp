@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "ftsim/core/datetime.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
@@ -90,6 +91,15 @@ Scenario load_scenario(const std::string& path) {
   if (s.dt && !(*s.dt > 0)) throw InputError(x.where(x.require("dt")), "dt must be positive");
   if (s.duration && !(*s.duration > 0))
     throw InputError(x.where(x.require("duration")), "duration must be positive");
+  if (x.has("stop_on_bank_contact")) {
+    const long v = x.integer("stop_on_bank_contact");
+    if (v != 0 && v != 1)
+      throw InputError(x.where(x.require("stop_on_bank_contact")),
+                       "stop_on_bank_contact must be 0 or 1");
+    s.stop_on_bank_contact = v == 1;
+  }
+  if (x.has("start_time"))
+    s.start_time = parse_utc(x.string("start_time"), x.where(x.require("start_time")));
   s.integrator = lower(x.string_or("integrator", "rk4"));
   bool known = false;
   for (const auto& n : integrator_names()) known = known || n == s.integrator;
@@ -135,6 +145,8 @@ nlohmann::json build_summary(const Scenario& s, const RunOutput& o) {
   j["dt_s"] = o.config.dt;
   j["control_period_s"] = o.config.dt * o.config.control_every;
   j["output_period_s"] = o.config.dt * o.config.output_every;
+  if (s.start_time) j["start_time"] = format_utc(*s.start_time);
+  if (s.water_level_offset != 0) j["water_level_offset_m"] = s.water_level_offset;
   j["status"] = o.result.failure.empty() ? "ok" : "failed";
   if (!o.result.failure.empty()) j["failure"] = o.result.failure;
   j["warnings"] = o.result.warnings;
@@ -189,7 +201,10 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   if (!(s.speed > 0) && type != "ACCELERATION")
     throw InputError("approach speed 0: a " + type +
                      " needs headway (only ACCELERATION may start from rest)");
-  const auto env = make_environment(s.environment, m.particulars);
+  EnvironmentSpec env_spec = s.environment;  // + the run's absolute start and level offset
+  env_spec.start_time = s.start_time;
+  env_spec.water_level_offset += s.water_level_offset;
+  const auto env = make_environment(env_spec, m.particulars);
 
   SimConfig& cfg = o.config;
   // Default step: the largest step <= default_dt(ship) that divides 1 s, so the default output
@@ -205,6 +220,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   cfg.t_max = s.duration.value_or(3600.0);
   if (!(cfg.t_max > 0) || !std::isfinite(cfg.t_max)) throw InputError("duration must be positive");
   cfg.integrator = s.integrator;
+  cfg.stop_on_bank_contact = s.stop_on_bank_contact;
 
   o.approach = steady_approach(m, *env, s.speed, s.rps, heading, s.x0, s.y0);
   o.depth =
