@@ -93,6 +93,54 @@ PropellerSpec read_propeller(const io::XmlSection& s) {
   return p;
 }
 
+/// <engine>: the telegraph table (position; rpm_full [; rpm_model; fraction]) and the names
+/// ("1 full, 2 harbour full, ..."). rpm_full is the full-scale rate; at model scale 1/lambda
+/// the rate is rpm_full sqrt(lambda) (Froude).
+std::vector<TelegraphPosition> read_telegraph(const io::XmlSection& e, double scale) {
+  std::vector<TelegraphPosition> out;
+  const io::XmlTable* t = e.find_table("telegraph");
+  if (!t) return out;
+  for (std::size_t r = 0; r < t->rows(); ++r) {
+    TelegraphPosition p;
+    p.position = static_cast<int>(t->integer(r, "position"));
+    const double rpm_full = t->number(r, "rpm_full", "1/s", "rpm");
+    if (!(rpm_full >= 0)) throw InputError(t->where(r), "rpm_full must be >= 0");
+    p.rps = rpm_full * std::sqrt(scale);
+    out.push_back(p);
+  }
+  if (const auto* names = e.find("telegraph_names")) {
+    // "1 full, 2 harbour full, 3 half": number, space, name; comma separated.
+    std::string list = names->value;
+    std::size_t pos = 0;
+    while (pos < list.size()) {
+      std::size_t end = list.find(',', pos);
+      if (end == std::string::npos) end = list.size();
+      std::string item = list.substr(pos, end - pos);
+      pos = end + 1;
+      const auto b = item.find_first_not_of(' ');
+      if (b == std::string::npos) continue;
+      item = item.substr(b);
+      const auto sp = item.find(' ');
+      if (sp == std::string::npos)
+        throw InputError(e.where(*names), "telegraph_names entry '" + item +
+                                              "' is not 'number name' (e.g. '2 harbour full')");
+      const long num = io::parse_integer(item.substr(0, sp), e.where(*names));
+      std::string name = item.substr(sp + 1);
+      while (!name.empty() && name.back() == ' ') name.pop_back();
+      bool found = false;
+      for (auto& p : out)
+        if (p.position == num) {
+          p.name = name;
+          found = true;
+        }
+      if (!found)
+        throw InputError(e.where(*names), "telegraph_names names position " +
+                                              std::to_string(num) + ", not in the telegraph table");
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
@@ -104,6 +152,8 @@ std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
   model->provenance = root.string_or("provenance", "");
   model->particulars = read_particulars(root.require_section("particulars"));
   model->particulars.name = root.attribute("name").value_or(file.parent_path().filename().string());
+  if (const auto* e = root.find_section("engine"))
+    model->telegraph = read_telegraph(*e, model->particulars.scale);
   for (const auto* s : root.sections_named("rudder")) model->rudders.push_back(read_rudder(*s));
   for (const auto* s : root.sections_named("propeller"))
     model->propellers.push_back(read_propeller(*s));

@@ -187,11 +187,24 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   SimConfig& cfg = o.config;
   // Default step: the largest step <= default_dt(ship) that divides 1 s, so the default output
   // (every 1 s) falls on whole ticks (0.0833 s for a 320 m ship instead of 0.0894 s).
+  // The autopilot's RunFreq (thesis Table 7.8) sets the control period unless the scenario does
+  // (both: they must agree); the default step then divides that period.
+  std::optional<double> control_period = s.control_period;
+  if (const auto* rf = s.autopilot.find("RunFreq")) {
+    const double f = s.autopilot.real("RunFreq", "1/s", "1/s");
+    if (!(f > 0)) throw InputError(s.autopilot.where(*rf), "RunFreq must be > 0 Hz");
+    if (control_period && std::abs(*control_period * f - 1.0) > 1e-9)
+      throw InputError(s.autopilot.where(*rf),
+                       "RunFreq " + rf->value + " Hz disagrees with the scenario's control_period " +
+                           std::to_string(*control_period) + " s");
+    control_period = 1.0 / f;
+  }
   const double dt_ship = default_dt(m.particulars);
-  cfg.dt = s.dt.value_or(dt_ship < 1.0 ? 1.0 / std::ceil(1.0 / dt_ship - 1e-9) : dt_ship);
+  const double unit = control_period.value_or(1.0);  // default step divides this period
+  cfg.dt = s.dt.value_or(dt_ship < unit ? unit / std::ceil(unit / dt_ship - 1e-9) : unit);
   if (!(cfg.dt > 0) || !std::isfinite(cfg.dt)) throw InputError("dt must be a positive number");
   cfg.control_every =
-      s.control_period ? ticks_for_period(*s.control_period, cfg.dt, "control period") : 1;
+      control_period ? ticks_for_period(*control_period, cfg.dt, "control period") : 1;
   cfg.output_every = s.output_period
                          ? ticks_for_period(*s.output_period, cfg.dt, "output period")
                          : std::max(1, static_cast<int>(std::lround(1.0 / cfg.dt)));  // ~1 s
@@ -205,6 +218,8 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
 
   PilotContext ctx;
   ctx.model = o.ship.get();
+  ctx.environment = env.get();
+  ctx.jobs = s.pilot_jobs;
   ctx.base_dir =
       s.autopilot_file.empty() ? s.base_dir : fs::path(s.autopilot_file).parent_path().string();
   ctx.approach_speed = s.speed;

@@ -96,11 +96,19 @@ class ForceComponent {
   virtual void bind(const ShipModel&) {}
 };
 
+/// One engine telegraph position (ship file <engine>, table `telegraph`; thesis Table 6.7).
+struct TelegraphPosition {
+  int position = 0;  // 1 = full, ... (the file's numbering)
+  std::string name;  // "full", "harbour full", "half", "slow", "dead slow", ...
+  double rps = 0;    // at the ship's scale (1/s)
+};
+
 class ShipModel {
  public:
   Particulars particulars;
   std::vector<RudderSpec> rudders;
   std::vector<PropellerSpec> propellers;
+  std::vector<TelegraphPosition> telegraph;  // empty if the ship file has no <engine> table
   std::string source_dir;  // folder the model was loaded from
   std::string provenance;  // where the data come from (cited in the ship file)
 

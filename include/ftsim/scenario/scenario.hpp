@@ -31,6 +31,7 @@ struct Scenario {
   std::optional<double> output_period;   // s; nullopt = the multiple of dt closest to 1 s
   std::string integrator = "rk4";
   std::optional<double> duration;  // run time limit (s); nullopt = 3600 s
+  int pilot_jobs = 1;              // threads the pilot may use (command line --jobs; not in XML)
 };
 
 /// Read a scenario file; relative paths resolve against the scenario's folder. Every field is

@@ -8,6 +8,7 @@
 
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
+#include "ftsim/sim/integrator.hpp"
 
 namespace ftsim::autopilot {
 
@@ -226,24 +227,65 @@ void read_controller(const io::XmlSection& f, AutopilotConfig& cfg) {
   }
 }
 
+/// One of `names` (case-insensitive), else an InputError listing them.
+std::string choice(const io::XmlSection& f, const std::string& field, const std::string& fallback,
+                   const std::vector<std::string>& names) {
+  if (!f.has(field)) return fallback;
+  const std::string v = text::lower(f.string(field));
+  for (const auto& n : names)
+    if (v == n) return v;
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw InputError(f.where(*f.find(field)), "unknown value '" + f.find(field)->value +
+                                                "' (expected one of " + list + ")");
+}
+
 void read_pmtc(const io::XmlSection& f, AutopilotConfig& cfg) {
   auto& p = cfg.pmtc;
-  p.look_ahead = positive(f, "PMTC_LookAhead", "m", "m");
-  p.rudder_step = f.has("PMTC_RudderStep") ? positive(f, "PMTC_RudderStep", "rad", "deg")
-                                           : units::deg(5.0);  // thesis 7.2.1: 5 deg
-  p.rudder_period = positive(f, "PMTC_RudderPeriod", "s", "s");
-  p.propeller_period = f.has("PMTC_PropellerPeriod") ? positive(f, "PMTC_PropellerPeriod", "s", "s")
-                                                     : p.rudder_period;
-  p.c_fore = non_negative(f, "PMTC_cF", 1.0);
-  p.c_mid = non_negative(f, "PMTC_cM", 1.0);
-  p.c_aft = non_negative(f, "PMTC_cA", 1.0);
+  // Table 7.8: the three weight settings (c_F, c_M, c_A).
+  static const double kSettings[3][3] = {{1.0, 0.5, 0.0}, {1.0, 1.0, 0.5}, {0.0, 1.0, 0.0}};
+  const bool weights = f.has("PMTC_cF") || f.has("PMTC_cM") || f.has("PMTC_cA");
+  p.setting = static_cast<int>(code_field(f, "PMTC_Setting", 0, {1, 2, 3}, false));
+  if (p.setting == 0 && !weights)
+    throw InputError(cfg.type_where,
+                     "VOLG_BAAN needs PMTC_Setting (1, 2, 3: thesis Table 7.8) or the weights "
+                     "PMTC_cF, PMTC_cM, PMTC_cA");
+  if (p.setting > 0) {
+    p.c_fore = kSettings[p.setting - 1][0];
+    p.c_mid = kSettings[p.setting - 1][1];
+    p.c_aft = kSettings[p.setting - 1][2];
+  }
+  p.c_fore = non_negative(f, "PMTC_cF", p.c_fore);
+  p.c_mid = non_negative(f, "PMTC_cM", p.c_mid);
+  p.c_aft = non_negative(f, "PMTC_cA", p.c_aft);
   if (p.c_fore + p.c_mid + p.c_aft <= 0)
     throw InputError(f.where(), "PMTC_cF + PMTC_cM + PMTC_cA must be > 0");
+  if (f.has("PMTC_Horizon") && f.has("PMTC_LookAhead"))
+    throw InputError(f.where(*f.find("PMTC_LookAhead")),
+                     "give either PMTC_Horizon (fixed dt) or PMTC_LookAhead (dt = xi / u), not both");
+  if (f.has("PMTC_Horizon")) p.horizon = positive(f, "PMTC_Horizon", "s", "s");
+  if (f.has("PMTC_LookAhead")) p.look_ahead = positive(f, "PMTC_LookAhead", "m", "m");
+  if (f.has("PMTC_RudderStep")) p.rudder_step = positive(f, "PMTC_RudderStep", "rad", "deg");
+  if (f.has("PMTC_RudderPeriod")) p.rudder_period = positive(f, "PMTC_RudderPeriod", "s", "s");
+  if (f.has("PMTC_PropellerPeriod"))
+    p.propeller_period = positive(f, "PMTC_PropellerPeriod", "s", "s");
+  p.propeller_search = code_field(f, "PMTC_Propeller", 1, {0, 1}, false) == 1;
   if (const io::XmlTable* t = table_with(f, "telegraaf_toeren")) {
     p.telegraph = t->column("telegraaf_toeren", "1/s", "1/s");
     for (std::size_t r = 0; r < p.telegraph.size(); ++r)
       if (!(p.telegraph[r] > 0)) throw InputError(t->where(r), "telegraaf_toeren must be > 0");
   }
+  p.speed_weight = non_negative(f, "PMTC_SpeedWeight", 0.0);  // s^2 (SI, no unit)
+  p.integrated_cost = code_field(f, "PMTC_IntegratedCost", 0, {0, 1}, false) == 1;
+  if (f.has("PMTC_PredictionStep"))
+    p.prediction_step = positive(f, "PMTC_PredictionStep", "s", "s");
+  p.prediction_integrator = choice(f, "PMTC_PredictionIntegrator", "rk4", integrator_names());
+  p.prediction_full_6dof =
+      choice(f, "PMTC_PredictionModel", "horizontal", {"horizontal", "full"}) == "full";
+  p.exhaustive = choice(f, "PMTC_Search", "pruned", {"pruned", "exhaustive"}) == "exhaustive";
+  if (p.speed_weight > 0 && cfg.speed.table.empty())
+    throw InputError(f.where(*f.find("PMTC_SpeedWeight")),
+                     "PMTC_SpeedWeight needs the auto_positie / auto_snelheid speed table");
 }
 
 }  // namespace
@@ -276,6 +318,7 @@ AutopilotConfig read_autopilot_config(const io::XmlSection& f, const std::string
 
   cfg.c_look_ahead = f.has("cLookAhead") ? positive(f, "cLookAhead", "-") : 1.5;
   cfg.waypoint_select = f.has("WaypointSelect") ? positive(f, "WaypointSelect", "-") : 0.5;
+  if (f.has("RunFreq")) cfg.run_frequency = positive(f, "RunFreq", "1/s", "1/s");
 
   read_controller(f, cfg);
   read_speed(f, cfg);

@@ -88,15 +88,27 @@ struct SpeedSettings {
   std::vector<SpeedPoint> table;  // auto_positie / auto_snelheid
 };
 
-/// Prescience model based track controller (VOLG_BAAN, thesis 7.2.1). Fields are ftsim's
-/// (the thesis does not print the PMTC's own file fields); see docs/autopilot.md.
+/// Prescience model based track controller (VOLG_BAAN, thesis 7.2.1). Field names are ftsim's
+/// (the thesis does not print the PMTC's own file fields); see docs/autopilot.md. Defaults: the
+/// settings of thesis Table 7.8.
 struct PmtcSettings {
-  double look_ahead = 0;                    // xi (m): prediction horizon dt = xi / u
-  double rudder_step = 0;                   // delta step between candidates (rad), thesis 5 deg
-  double rudder_period = 0;                 // dt_delta (s)
-  double propeller_period = 0;              // dt_n (s)
-  double c_fore = 1, c_mid = 1, c_aft = 1;  // cost weights (7.1)
-  std::vector<double> telegraph;  // n1..n4 (1/s); empty = keep the toeren / speed controller
+  int setting = 0;                   // PMTC_Setting 1..3 (Table 7.8 weights), 0 = weights given
+  double c_fore = 1, c_mid = 0.5, c_aft = 0;  // c_F, c_M, c_A of (7.1)
+  double horizon = 90;               // fixed prediction horizon dt (s), Table 7.8
+  double look_ahead = 0;             // xi (m): if > 0 the horizon is dt = xi / u instead
+  double rudder_step = 0.0349065850398866;  // delta step between candidates (rad), 2 deg
+  double rudder_period = 2;          // dt_delta (s)
+  double propeller_period = 60;      // dt_n (s)
+  bool propeller_search = true;      // PMTC_Propeller 1: telegraph candidates; 0: hold / PI
+  std::vector<double> telegraph;     // telegraaf_toeren override (1/s); empty = the ship's
+  // Extensions (NOT in the thesis; off by default):
+  double speed_weight = 0;           // PMTC_SpeedWeight c_u (s^2): + c_u (u(dt) - u_ref)^2
+  bool integrated_cost = false;      // PMTC_IntegratedCost: mean of (7.1) over the horizon
+  // Prediction (ftsim):
+  double prediction_step = 10;       // PMTC_PredictionStep (s): largest integration step
+  std::string prediction_integrator = "rk4";  // PMTC_PredictionIntegrator (registry name)
+  bool prediction_full_6dof = false;  // PMTC_PredictionModel "full" (else "horizontal")
+  bool exhaustive = false;           // PMTC_Search "exhaustive" (else "pruned")
 };
 
 struct AutopilotConfig {
@@ -113,6 +125,7 @@ struct AutopilotConfig {
 
   double c_look_ahead = 1.5;     // cLookAhead (4.15)
   double waypoint_select = 0.5;  // WaypointSelect omega_los: R_k = omega_los L (4.3.3)
+  std::optional<double> run_frequency;  // RunFreq (Hz): the control rate (thesis Table 7.8)
 
   ControllerCode controller = ControllerCode::Pid;
   FilterCode strategy = FilterCode::None;

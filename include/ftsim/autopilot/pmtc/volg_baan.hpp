@@ -1,25 +1,34 @@
 #pragma once
 // VOLG_BAAN: the prescience model based track controller (PMTC) of FHR/UGent (Vantorre et al.
-// 1997) as described in thesis 7.2.1. At discrete intervals it tries a discrete set of rudder
-// angles (hard port to hard starboard in steps of 5 deg) and, every dt_n, a few propeller rates
-// (telegraph positions), predicts the ship's position after dt = xi / u with the ship's own
-// mathematical model, and keeps the action of least cost (7.1)
-//   C = c_F eta_F^2 + c_M eta_M^2 + c_A eta_A^2,
-// eta = distances of the fore perpendicular, midship and aft perpendicular to the reference track.
+// 1997) as thesis 7.2.1 describes it. At discrete intervals it predicts, with the ship's own
+// model (PmtcPredictor), the position after a lapse of time dt (fixed, or xi / u) for a discrete
+// set of control actions and keeps the one of least cost (7.1)
+//   C = c_F eta_F^2 + c_M eta_M^2 + c_A eta_A^2
+// (eta = distances of the fore perpendicular, midship and aft perpendicular to the reference
+// track at the end of the horizon). Rudder candidates: hard port to hard starboard in steps
+// d_delta (multiples of d_delta plus hard over), decided every dt_delta; propeller candidates:
+// the four telegraph positions dead slow, slow, half, harbour full (the ship's telegraph table,
+// or telegraaf_toeren), decided every dt_n, JOINTLY with the rudder when both are due. The run
+// frequency (RunFreq) is the control period of the run. Defaults: thesis Table 7.8.
 //
-// What ftsim reproduces and what it cannot (the thesis gives only the principle, and the 1997
-// report is not available): see docs/autopilot.md. In short:
-//  - the prediction integrates the FULL ship model (the same ShipModel as the run) with RK4 from
-//    the measured state, the environment frozen at the sample the ship sees now, the rudder
-//    slewing from its actual angle to the candidate at the steering-gear rate, rps held;
-//  - the distance eta is the distance to the nearest point of the track polyline (signed,
-//    + = starboard), evaluated at the predicted pose only (the original may integrate the cost
-//    over the horizon: unknown);
-//  - propeller: with a telegraph table (telegraaf_toeren) the rate whose predicted surge speed is
-//    closest to the speed table's desired speed is chosen every dt_n; without it the toeren rows
-//    (or the approach rate) are kept, or the PI speed controller if SpeedControl = 1;
-//  - no acceleration inputs are used explicitly (the model state carries them).
+// Search: candidates are ordered from the current action outwards, in two directions per
+// propeller candidate. "pruned" (default) closes a direction once a lower bound on the cost of
+// every further candidate in it reaches the best cost so far: a weighted distance that moved
+// away from the track from one candidate to the next keeps growing (the predicted end position
+// is monotone in the rudder order: an assumption about the dynamics, checked against
+// "exhaustive" in test_pmtc.cpp and the benchmark), one that moved towards it may reach zero. With the integrated cost (extension) a prediction stops
+// once its partial mean exceeds the best so far (exact). The first seconds of the horizon, in
+// which the steering gear still executes earlier orders (its dead time), are predicted once and
+// shared by all rudder candidates of a propeller candidate. With jobs > 1 the directions and
+// propeller candidates run on threads; the result is the same as serial (the tasks are
+// independent and ties are broken by candidate rank, not by finishing order).
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
 #include "ftsim/autopilot/pilots/heading_pilots.hpp"
+#include "ftsim/autopilot/pmtc/pmtc_predictor.hpp"
 
 namespace ftsim::autopilot {
 
@@ -34,22 +43,55 @@ class VolgBaanPilot : public Pilot {
   void values(std::vector<double>& row) const override;
   std::vector<Event> take_events() override;
 
-  /// Cost (7.1) of holding rudder `delta` and rate `rps` from the measured state.
-  double predicted_cost(const Measurement& m, double delta, double rps,
-                        double* u_end = nullptr) const;
+  /// One decision.
+  struct Choice {
+    double delta = 0;     // rudder order (rad)
+    int telegraph = -1;   // index into telegraph() (-1: the propeller is not searched)
+    double rps = 0;       // propeller order (1/s)
+    double cost = 0;      // (7.1) of the choice
+    int evaluated = 0;    // predictions made
+  };
+  /// The joint search from measurement m: rudder candidates if `rudder`, else the current
+  /// order; telegraph candidates if `propeller`, else the current rate (thesis 7.2.1).
+  Choice search(const Measurement& m, bool rudder, bool propeller);
+  /// For comparison only (not 7.2.1): the rudder with the propeller held, then the propeller
+  /// with that rudder held.
+  Choice search_decoupled(const Measurement& m);
+  /// Cost (7.1) of holding rudder order `delta` and rate `rps` from m.
+  Prediction predict(const Measurement& m, double delta, double rps);
+
+  const std::vector<double>& telegraph() const { return telegraph_; }
+  const std::vector<std::string>& telegraph_names() const { return telegraph_names_; }
+  const std::vector<double>& rudder_candidates() const { return rudders_; }
+  double horizon(const Measurement& m) const;
+  long predictions() const { return predictions_; }
+  long evaluations() const;
 
  private:
+  PredictionStart start_from(const Measurement& m) const;
+  PmtcWeights weights() const;
+
   AutopilotConfig cfg_;
   const ShipModel* model_;
   Track track_;
-  LosGuidance los_;  // bookkeeping only: cross-track, along-track, end of track
+  LosGuidance los_;  // bookkeeping: cross-track, along-track, end of track
   std::optional<SpeedController> speed_;
+  std::vector<std::unique_ptr<PmtcPredictor>> predictors_;  // one per job
+  std::vector<double> rudders_;    // candidates, ascending (rad)
+  std::vector<double> telegraph_;  // dead slow .. harbour full (1/s)
+  std::vector<std::string> telegraph_names_;
+  std::vector<int> telegraph_positions_;  // the ship table's position numbers (0 = override)
   std::vector<double> rps_;
-  double rudder_ = 0;
+  double order_ = 0;  // rudder order (rad)
+  int tele_ = -1;     // current telegraph index
+  std::vector<std::pair<double, double>> history_;  // rudder orders (time, order)
+  double initial_rudder_ = 0;
+  std::vector<int> status_;
   double next_rudder_t_ = 0, next_prop_t_ = 0;
   LosOutput g_;
-  double last_error_ = 0;
-  double desired_speed_ = std::nan("");
+  double last_error_ = 0, last_cost_ = std::nan(""), desired_speed_ = std::nan("");
+  int last_evaluated_ = 0;
+  long predictions_ = 0;
   bool finished_ = false;
   std::vector<Event> events_;
 };
