@@ -3,7 +3,7 @@
      Ship: config/ships/kvlcc2_mmg_l7 (KVLCC2 L7 model, 1/45.714, L = 7 m), deep water.
      Gains: IMC (thesis 5.20-5.22) from the Nomoto model identified on a 10/10 zigzag of that ship
      at 1.179 m/s (15.5 kn full scale) with ftsim's identify_nomoto: K = 0.349 1/s, T = 22.42 s
-     (model scale, internal rudder convention). PMTC: look-ahead xi = 7 m (1 L), rudder candidates every 5 deg, decisions every 0.5 s, cost weights 1/1/1.
+     (model scale, internal rudder convention). PMTC: horizon dt = xi / u with xi = 7 m (1 L), rudder candidates every 5 deg (the 5 deg of thesis 7.2.1), decisions every 0.5 s, cost weights 1/1/1; prediction step 1 s (model scale); the L7 model has no telegraph table, so the propeller is held at the approach rate (PMTC_Propeller 0).
      Field meanings: thesis appendix 10.2 and docs/autopilot.md. -->
 <autopilot>
   <coeff name="type_auto" unit="-" type="string" value="VOLG_BAAN" comment="Kies het type autopilot"/>
@@ -22,4 +22,6 @@
   <coeff name="PMTC_cF" unit="-" type="real" value="1.0"/>
   <coeff name="PMTC_cM" unit="-" type="real" value="1.0"/>
   <coeff name="PMTC_cA" unit="-" type="real" value="1.0"/>
+  <coeff name="PMTC_Propeller" unit="-" type="integer" value="0" comment="0: hold the approach rate"/>
+  <coeff name="PMTC_PredictionStep" unit="s" type="real" value="1.0"/>
 </autopilot>

@@ -41,6 +41,7 @@ inline ClosedLoop run_autopilot(const ShipModel& ship, const io::XmlSection& fil
   const SteadyApproach s = steady_approach(ship, env, U, rps, psi0, x0, y0);
   PilotContext ctx;
   ctx.model = &ship;
+  ctx.environment = &env;
   ctx.approach_speed = U;
   ctx.approach_rps = s.rps;
   ctx.initial_heading = psi0;

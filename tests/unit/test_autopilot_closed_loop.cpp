@@ -195,16 +195,20 @@ TEST(ClosedLoop, VolgBaanFollowsTheFoldingLine) {
               m.mRI_deg);
 }
 
-TEST(ClosedLoop, VolgBaanPicksTelegraphRatesForTheSpeedTable) {
-  // The PMTC's propeller choice (thesis 7.2.1): only the telegraph rates, the one whose predicted
-  // speed is closest to the desired speed (here 1.0 m/s, below the 1.179 m/s approach).
+TEST(ClosedLoop, VolgBaanSpeedTermExtensionFollowsTheSpeedTable) {
+  // Extension, not in the thesis (PMTC_SpeedWeight): + c_u (u(dt) - u_ref)^2 in (7.1). With a
+  // weight that dominates the distances, the joint search picks the telegraph rates that hold
+  // the table's 1.0 m/s (below the 1.179 m/s approach); orders are only telegraph rates.
   auto f = io::parse_xml(R"(<autopilot>
     <coeff name="type_auto" type="string" value="VOLG_BAAN"/>
     <coeff name="vaarlengte" value="58"/>
     <coeff name="track" type="string" value=")" +
                              source("tracks/straight_line.xml") + R"("/>
+    <coeff name="PMTC_cF" value="1"/><coeff name="PMTC_cM" value="1"/><coeff name="PMTC_cA" value="1"/>
     <coeff name="PMTC_LookAhead" unit="m" value="7"/><coeff name="PMTC_RudderPeriod" unit="s" value="0.5"/>
-    <coeff name="PMTC_PropellerPeriod" unit="s" value="2"/>
+    <coeff name="PMTC_RudderStep" unit="deg" value="5"/>
+    <coeff name="PMTC_PropellerPeriod" unit="s" value="2"/><coeff name="PMTC_PredictionStep" unit="s" value="1"/>
+    <coeff name="PMTC_SpeedWeight" value="1000"/>
     <col name="telegraaf_toeren" unit="omw/s"/>
     <row>6</row><row>8</row><row>10</row><row>13</row>
     <col name="auto_positie" unit="m"/><col name="auto_snelheid" unit="m/s"/>
@@ -215,20 +219,13 @@ TEST(ClosedLoop, VolgBaanPicksTelegraphRatesForTheSpeedTable) {
   EXPECT_EQ(r.run.end_reason, "end of track");
   const auto t = r.run.trajectory.series("time"), n = r.run.trajectory.series("n1");
   const auto u = r.run.trajectory.series("u");
-  // Every order is a telegraph rate; the actual rate follows it (engine rate limit), so check
-  // the end state and that the chosen rate is one the table gives.
-  const double n_end = n.back() / 60.0;
-  double best = 1e9;
-  for (double c : {6.0, 8.0, 10.0, 13.0}) best = std::min(best, std::abs(n_end - c));
-  EXPECT_LT(best, 0.2) << n_end;
+  for (std::size_t i = 0; i < n.size(); ++i) {  // after the first decision: telegraph rates only
+    if (t[i] < 1e-9) continue;
+    double best = 1e9;
+    for (double c : {6.0, 8.0, 10.0, 13.0}) best = std::min(best, std::abs(n[i] / 60.0 - c));
+    ASSERT_LT(best, 1e-9) << "t " << t[i] << " n " << n[i] / 60.0;
+  }
   EXPECT_NEAR(u.back(), 1.0, 0.03);  // slowed from 1.179 m/s to the table's 1.0 m/s
-  // Closest predicted speed at the horizon toggles between the rates that bracket the need.
-  double sum = 0;
-  int cnt = 0;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] > t.back() - 20.0) sum += n[i] / 60.0, ++cnt;
-  EXPECT_GT(sum / cnt, 8.0);
-  EXPECT_LT(sum / cnt, 11.834);
-  std::printf("VOLG_BAAN telegraph: n %.2f rps at the end, u %.3f -> %.3f m/s\n", n_end, u.front(),
-              u.back());
+  std::printf("VOLG_BAAN speed term: n %.2f rps at the end, u %.3f -> %.3f m/s\n",
+              n.back() / 60.0, u.front(), u.back());
 }

@@ -48,6 +48,7 @@ Path slew_path(double t0, double t1, double value, double target0,
     }
     t = t_next;
     if (k < changes.size() && changes[k].first <= t) {
+      if (p.knots.back().first < t) p.knots.emplace_back(t, v);  // held until here
       target = changes[k++].second;
       if (rate > 0 && std::isinf(rate)) {
         v = target;

@@ -321,6 +321,7 @@ std::vector<Column> VolgBaanPilot::columns() const {
   c.push_back({"pmtc_cost", "m2"});
   c.push_back({"pmtc_predictions", "-"});
   c.push_back({"telegraph", "-"});
+  c.push_back({"rudder_order", "deg"});
   return c;
 }
 
@@ -331,6 +332,7 @@ void VolgBaanPilot::values(std::vector<double>& row) const {
   row.push_back(last_cost_);
   row.push_back(last_evaluated_);
   row.push_back(tele_ >= 0 ? telegraph_positions_[static_cast<std::size_t>(tele_)] : 0.0);
+  row.push_back(units::to_deg(order_));
 }
 
 std::vector<Event> VolgBaanPilot::take_events() {
