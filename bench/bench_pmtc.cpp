@@ -67,7 +67,7 @@ void BM_PmtcPredictionError(benchmark::State& state) {
   using namespace ftsim;
   const Scenario sc = load_scenario(src("config/scenarios/panama_canal_pmtc1.xml"));
   const auto ship = load_ship(sc.ship);
-  const auto env = make_environment(sc.environment, sc.base_dir, ship->particulars);
+  const auto env = make_environment(sc.environment, ship->particulars);
   const auto app = steady_approach(*ship, *env, sc.speed, sc.rps, sc.heading, sc.x0, sc.y0);
   const std::string dir = std::filesystem::path(sc.autopilot_file).parent_path().string();
   auto make = [&](bool full, double step) {

@@ -32,7 +32,7 @@ struct PmtcCase {
   SteadyApproach app;
   explicit PmtcCase(const std::string& scenario) : sc(load_scenario(src(scenario))) {
     ship = load_ship(sc.ship);
-    env = make_environment(sc.environment, sc.base_dir, ship->particulars);
+    env = make_environment(sc.environment, ship->particulars);
     app = steady_approach(*ship, *env, sc.speed, sc.rps, sc.heading, sc.x0, sc.y0);
   }
   std::unique_ptr<VolgBaanPilot> pilot(const std::vector<io::XmlCoeff>& extra = {},
@@ -244,7 +244,7 @@ TEST(PmtcSearch, ParallelCandidatesGiveTheSerialResult) {
 }
 
 TEST(PmtcPredictor, CoarseHorizontalStepAgainstTheFullModelAtAFineStep) {
-  // The default prediction (surge/sway/yaw, heave/roll/pitch held, RK4 steps <= 10 s) against
+  // The default prediction (surge/sway/yaw, heave/roll/pitch held, RK4 steps <= 20 s) against
   // the full 6-DOF model with 0.1 s steps, in the canal (banks and squat at the predicted
   // positions), 90 s horizon, over rudder orders and telegraph positions.
   const PmtcCase s("config/scenarios/panama_canal_pmtc1.xml");
@@ -266,7 +266,7 @@ TEST(PmtcPredictor, CoarseHorizontalStepAgainstTheFullModelAtAFineStep) {
         spread = std::max(spread, std::abs(b.eta_mid - off));
       }
   }
-  std::printf("prediction error (10 s, horizontal vs 0.1 s, 6-DOF): eta_M %.2f m, eta_F/A %.2f m; "
+  std::printf("prediction error (20 s, horizontal vs 0.1 s, 6-DOF): eta_M %.2f m, eta_F/A %.2f m; "
               "eta_M moves up to %.0f m over the horizon\n",
               worst_mid, worst, spread);
   EXPECT_LT(worst_mid, 0.5);  // measured 0.16 m

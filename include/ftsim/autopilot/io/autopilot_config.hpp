@@ -105,7 +105,7 @@ struct PmtcSettings {
   double speed_weight = 0;           // PMTC_SpeedWeight c_u (s^2): + c_u (u(dt) - u_ref)^2
   bool integrated_cost = false;      // PMTC_IntegratedCost: mean of (7.1) over the horizon
   // Prediction (ftsim):
-  double prediction_step = 10;       // PMTC_PredictionStep (s): largest integration step
+  double prediction_step = 20;       // PMTC_PredictionStep (s): largest integration step
   std::string prediction_integrator = "rk4";  // PMTC_PredictionIntegrator (registry name)
   bool prediction_full_6dof = false;  // PMTC_PredictionModel "full" (else "horizontal")
   bool exhaustive = false;           // PMTC_Search "exhaustive" (else "pruned")

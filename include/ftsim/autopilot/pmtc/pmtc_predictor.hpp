@@ -13,9 +13,10 @@
 //
 // Model "horizontal" (default): surge, sway and yaw are integrated with all force components;
 // heave, roll and pitch are held at their measured values (w = p = q = 0). This lets the
-// prediction take steps of ~10 s (the heave/pitch periods of ~10 s would need < 3 s with RK4);
-// the error against the full 6-DOF model at a fine step is measured in the tests and the
-// benchmark (docs/autopilot.md). Model "full": all six degrees of freedom.
+// prediction take steps of 20 s (the heave/pitch periods of ~10 s would need < 3 s with RK4);
+// against the full 6-DOF model at 0.1 s the predicted eta differ by <= 0.15 m (midship) and
+// 0.30 m (FP/AP) over 90 s in the canal (test_pmtc.cpp, bench_pmtc.cpp, docs/autopilot.md).
+// Model "full": all six degrees of freedom.
 #include <limits>
 #include <memory>
 #include <string>
@@ -30,7 +31,7 @@
 namespace ftsim::autopilot {
 
 struct PredictorSettings {
-  double step = 10.0;              // largest integration step (s)
+  double step = 20.0;              // largest integration step (s)
   std::string integrator = "rk4";  // registry name
   bool full_6dof = false;
 };
