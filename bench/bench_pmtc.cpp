@@ -58,7 +58,12 @@ void BM_PmtcCanalTransit(benchmark::State& state) {
 void BM_FuzzyTcCanalTransit(benchmark::State& state) {
   transit(state, "config/scenarios/panama_canal_fuzzytc.xml");
 }
-BENCHMARK(BM_PmtcCanalTransit)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_PmtcCanalTransit)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 BENCHMARK(BM_FuzzyTcCanalTransit)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 /// Prediction step (s, argument) of the default horizontal model against the full 6-DOF model
@@ -123,8 +128,8 @@ void BM_PmtcPredictionError(benchmark::State& state) {
         const auto a = fast->predict(m, units::deg(d), rps);
         const auto b = fine->predict(m, units::deg(d), rps);
         err_mid = std::max(err_mid, std::abs(a.eta_mid - b.eta_mid));
-        err_end = std::max({err_end, std::abs(a.eta_fore - b.eta_fore),
-                            std::abs(a.eta_aft - b.eta_aft)});
+        err_end =
+            std::max({err_end, std::abs(a.eta_fore - b.eta_fore), std::abs(a.eta_aft - b.eta_aft)});
       }
   for (auto _ : state)  // the time of one 90 s prediction at this step
     benchmark::DoNotOptimize(fast->predict(ms[0], units::deg(10.0), fast->telegraph()[1]));

@@ -59,8 +59,8 @@ const ftsim::cli::Registrar reg("pmtc-study", [](CLI::App& app) {
     int failed = 0;
     for (const auto& r : runs)
       if (!r.completed()) {
-        std::cout << "NOT COMPLETED: " << r.name << " (" << r.end_reason << ", "
-                  << r.bank_contacts << " bank contact(s))\n";
+        std::cout << "NOT COMPLETED: " << r.name << " (" << r.end_reason << ", " << r.bank_contacts
+                  << " bank contact(s))\n";
         ++failed;
       }
     if (failed) ftsim::cli::exit_code() = 3;

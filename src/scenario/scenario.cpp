@@ -175,7 +175,8 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
     if (!(f > 0)) throw InputError(s.autopilot.where(*rf), "RunFreq must be > 0 Hz");
     if (control_period && std::abs(*control_period * f - 1.0) > 1e-9)
       throw InputError(s.autopilot.where(*rf),
-                       "RunFreq " + rf->value + " Hz disagrees with the scenario's control_period " +
+                       "RunFreq " + rf->value +
+                           " Hz disagrees with the scenario's control_period " +
                            std::to_string(*control_period) + " s");
     control_period = 1.0 / f;
   }

@@ -117,17 +117,18 @@ std::string table_7_9(const std::vector<StudyRun>& runs) {
   std::string s;
   char b[512];
   auto row = [&](const StudyRun& r, const char* mark) {
-    std::snprintf(b, sizeof b,
-                  "%-14s %-9s %7.2f (%4.2f B) %7.2f (%4.2f B) %6.2f %6.2f %7.1f %9.2f %8.0f  %s%s\n",
-                  r.environment.c_str(), r.controller.c_str(), r.mean_xte, r.mean_xte / r.beam,
-                  r.max_xte, r.max_xte / r.beam, r.mean_rudder, r.max_rudder, r.run_freq, r.cpu_s,
-                  r.sailed_s, r.end_reason.c_str(), mark);
+    std::snprintf(
+        b, sizeof b,
+        "%-14s %-9s %7.2f (%4.2f B) %7.2f (%4.2f B) %6.2f %6.2f %7.1f %9.2f %8.0f  %s%s\n",
+        r.environment.c_str(), r.controller.c_str(), r.mean_xte, r.mean_xte / r.beam, r.max_xte,
+        r.max_xte / r.beam, r.mean_rudder, r.max_rudder, r.run_freq, r.cpu_s, r.sailed_s,
+        r.end_reason.c_str(), mark);
     s += b;
   };
   s += "Table 7.9 layout: cross-track error of the midship, |rudder| and CPU time per run\n";
-  std::snprintf(b, sizeof b, "%-14s %-9s %-16s %-16s %-6s %-6s %-7s %-9s %-8s  %s\n",
-                "environment", "control", "mean XTE m (B)", "max XTE m (B)", "mean|d|", "max|d|",
-                "RunFreq", "CPU s", "sailed s", "end");
+  std::snprintf(b, sizeof b, "%-14s %-9s %-16s %-16s %-6s %-6s %-7s %-9s %-8s  %s\n", "environment",
+                "control", "mean XTE m (B)", "max XTE m (B)", "mean|d|", "max|d|", "RunFreq",
+                "CPU s", "sailed s", "end");
   s += b;
   for (const auto& env : environments(runs)) {
     const int best = best_pmtc(runs, env);
@@ -167,10 +168,11 @@ std::string table_7_9_csv(const std::vector<StudyRun>& runs) {
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const auto& r = runs[i];
       if (r.environment != env) continue;
-      std::snprintf(b, sizeof b, "%s,%s,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.1f,%s,%d,%d\n",
+      std::snprintf(b, sizeof b,
+                    "%s,%s,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.1f,%s,%d,%d\n",
                     r.environment.c_str(), r.controller.c_str(), r.scenario.c_str(), r.mean_xte,
-                    r.mean_xte / r.beam, r.max_xte, r.max_xte / r.beam, r.mean_rudder,
-                    r.max_rudder, r.run_freq, r.cpu_s, r.wall_s, r.sailed_s, r.end_reason.c_str(),
+                    r.mean_xte / r.beam, r.max_xte, r.max_xte / r.beam, r.mean_rudder, r.max_rudder,
+                    r.run_freq, r.cpu_s, r.wall_s, r.sailed_s, r.end_reason.c_str(),
                     r.bank_contacts, static_cast<int>(i) == best ? 1 : 0);
       s += b;
     }

@@ -43,7 +43,8 @@ struct Axes {
     return {static_cast<int>(std::lround(r.x + (x - x0) / (x1 - x0) * r.width)),
             static_cast<int>(std::lround(r.y + r.height - (y - y0) / (y1 - y0) * r.height))};
   }
-  void frame(cv::Mat& img, const std::string& ylabel, bool xticks, const std::string& xlabel) const {
+  void frame(cv::Mat& img, const std::string& ylabel, bool xticks,
+             const std::string& xlabel) const {
     const double sy = nice_step(y1 - y0, 6), sx = nice_step(x1 - x0, 10);
     char b[32];
     for (double v = std::ceil(y0 / sy) * sy; v <= y1 + 1e-9; v += sy) {
@@ -93,12 +94,14 @@ void plot_study(const std::vector<StudyRun>& all, const std::string& env,
     cv::Mat img(720, 240 + 200 * static_cast<int>(runs.size()), CV_8UC3, cv::Scalar(255, 255, 255));
     double hi = 0;
     for (const auto* r : runs) hi = std::max(hi, r->max_xte);
-    Axes ax{{90, 70, img.cols - 130, 560}, 0, static_cast<double>(runs.size()), 0, 1.08 * hi + 1e-9};
+    Axes ax{
+        {90, 70, img.cols - 130, 560}, 0, static_cast<double>(runs.size()), 0, 1.08 * hi + 1e-9};
     ax.frame(img, "|cross-track error| of the midship (m)", false, "");
     put(img, env + ": cross-track error (Table 7.9, Fig. 7.53b)", {90, 35}, 0.7);
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const auto& r = *runs[k];
-      const double q1 = quantile(r.xte, 0.25), q2 = quantile(r.xte, 0.5), q3 = quantile(r.xte, 0.75);
+      const double q1 = quantile(r.xte, 0.25), q2 = quantile(r.xte, 0.5),
+                   q3 = quantile(r.xte, 0.75);
       const double iqr = q3 - q1;
       double wlo = q3, whi = q1;
       for (double v : r.xte) {
@@ -116,7 +119,8 @@ void plot_study(const std::vector<StudyRun>& all, const std::string& env,
       const cv::Point pm = ax.map(xc, r.mean_xte);
       cv::rectangle(img, {pm.x - 5, pm.y - 5}, {pm.x + 5, pm.y + 5}, kBlack, cv::FILLED);
       const cv::Point px = ax.map(xc, r.max_xte);
-      const std::vector<cv::Point> tri = {{px.x, px.y - 7}, {px.x - 7, px.y + 5}, {px.x + 7, px.y + 5}};
+      const std::vector<cv::Point> tri = {
+          {px.x, px.y - 7}, {px.x - 7, px.y + 5}, {px.x + 7, px.y + 5}};
       cv::fillConvexPoly(img, tri, kBlack, cv::LINE_AA);
       char b[96];
       const cv::Point base = ax.map(xc, 0);
@@ -127,7 +131,8 @@ void plot_study(const std::vector<StudyRun>& all, const std::string& env,
       std::snprintf(b, sizeof b, "(%.2f B / %.2f B)", r.mean_xte / r.beam, r.max_xte / r.beam);
       put(img, b, {base.x, base.y + 66}, 0.42, 0);
     }
-    put(img, "box 25-75 %, band median, whiskers 1.5 IQR, square mean, triangle max, * selected PMTC",
+    put(img,
+        "box 25-75 %, band median, whiskers 1.5 IQR, square mean, triangle max, * selected PMTC",
         {90, img.rows - 10}, 0.45);
     write_png(img, box_png);
   }
@@ -149,7 +154,8 @@ void plot_study(const std::vector<StudyRun>& all, const std::string& env,
           if (std::isfinite(a)) lo = std::min(lo, a), hi = std::max(hi, a);
         if (hi - lo < 1) hi = lo + 1;
         Axes ax{{90, y, img.cols - 130, ph}, 0, t1, lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo)};
-        ax.frame(img, r.controller + (panel == 0 ? ": rudder (deg, + starboard)" : ": propeller (rpm)"),
+        ax.frame(img,
+                 r.controller + (panel == 0 ? ": rudder (deg, + starboard)" : ": propeller (rpm)"),
                  true, "time (s)");
         std::vector<cv::Point> pts;
         for (std::size_t i = 0; i < r.t.size(); ++i)

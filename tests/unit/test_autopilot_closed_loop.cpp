@@ -226,6 +226,6 @@ TEST(ClosedLoop, VolgBaanSpeedTermExtensionFollowsTheSpeedTable) {
     ASSERT_LT(best, 1e-9) << "t " << t[i] << " n " << n[i] / 60.0;
   }
   EXPECT_NEAR(u.back(), 1.0, 0.03);  // slowed from 1.179 m/s to the table's 1.0 m/s
-  std::printf("VOLG_BAAN speed term: n %.2f rps at the end, u %.3f -> %.3f m/s\n",
-              n.back() / 60.0, u.front(), u.back());
+  std::printf("VOLG_BAAN speed term: n %.2f rps at the end, u %.3f -> %.3f m/s\n", n.back() / 60.0,
+              u.front(), u.back());
 }

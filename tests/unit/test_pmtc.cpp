@@ -78,7 +78,8 @@ struct PmtcCase {
   }
 };
 
-io::XmlCoeff coeff(const std::string& name, const std::string& value, const std::string& unit = "") {
+io::XmlCoeff coeff(const std::string& name, const std::string& value,
+                   const std::string& unit = "") {
   io::XmlCoeff c;
   c.name = name;
   c.value = value;
@@ -100,8 +101,8 @@ Commands started(VolgBaanPilot& p, const Measurement& m) {
 TEST(PmtcConfig, Table78SettingsAreTheDefaults) {
   const double w[3][3] = {{1.0, 0.5, 0.0}, {1.0, 1.0, 0.5}, {0.0, 1.0, 0.0}};
   for (int k = 1; k <= 3; ++k) {
-    const auto f = io::load_xml(src("config/autopilots/qflex_pmtc" + std::to_string(k) +
-                                    "_panama.xml"));
+    const auto f =
+        io::load_xml(src("config/autopilots/qflex_pmtc" + std::to_string(k) + "_panama.xml"));
     const auto c = autopilot::read_autopilot_config(f);
     EXPECT_EQ(c.pmtc.setting, k);
     EXPECT_DOUBLE_EQ(c.pmtc.c_fore, w[k - 1][0]);
@@ -208,8 +209,8 @@ TEST(PmtcSearch, PrunedSearchChoosesAsTheExhaustiveOne) {
   int cases = 0, fewer = 0;
   for (int k = 1; k <= 3; ++k) {
     const auto pr = s.pilot({coeff("PMTC_Setting", std::to_string(k))});
-    const auto ex = s.pilot({coeff("PMTC_Setting", std::to_string(k)),
-                             coeff("PMTC_Search", "exhaustive")});
+    const auto ex =
+        s.pilot({coeff("PMTC_Setting", std::to_string(k)), coeff("PMTC_Search", "exhaustive")});
     for (double off : {-40.0, -8.0, 0.0, 25.0})
       for (double dpsi : {-3.0, 2.0}) {
         const Measurement m = s.measure(off, units::deg(dpsi), units::deg(off > 0 ? -10 : 6));
@@ -249,8 +250,8 @@ TEST(PmtcPredictor, CoarseHorizontalStepAgainstTheFullModelAtAFineStep) {
   // positions), 90 s horizon, over rudder orders and telegraph positions.
   const PmtcCase s("config/scenarios/panama_canal_pmtc1.xml");
   const auto fast = s.pilot();
-  const auto fine = s.pilot({coeff("PMTC_PredictionModel", "full"),
-                             coeff("PMTC_PredictionStep", "0.1", "s")});
+  const auto fine =
+      s.pilot({coeff("PMTC_PredictionModel", "full"), coeff("PMTC_PredictionStep", "0.1", "s")});
   double worst = 0, worst_mid = 0, spread = 0;
   for (double off : {-30.0, 0.0, 20.0}) {
     const Measurement m = s.measure(off);
@@ -261,14 +262,16 @@ TEST(PmtcPredictor, CoarseHorizontalStepAgainstTheFullModelAtAFineStep) {
         const double rps = fast->telegraph()[static_cast<std::size_t>(n)];
         const auto a = fast->predict(m, units::deg(d), rps);
         const auto b = fine->predict(m, units::deg(d), rps);
-        worst = std::max({worst, std::abs(a.eta_fore - b.eta_fore), std::abs(a.eta_aft - b.eta_aft)});
+        worst =
+            std::max({worst, std::abs(a.eta_fore - b.eta_fore), std::abs(a.eta_aft - b.eta_aft)});
         worst_mid = std::max(worst_mid, std::abs(a.eta_mid - b.eta_mid));
         spread = std::max(spread, std::abs(b.eta_mid - off));
       }
   }
-  std::printf("prediction error (20 s, horizontal vs 0.1 s, 6-DOF): eta_M %.2f m, eta_F/A %.2f m; "
-              "eta_M moves up to %.0f m over the horizon\n",
-              worst_mid, worst, spread);
+  std::printf(
+      "prediction error (20 s, horizontal vs 0.1 s, 6-DOF): eta_M %.2f m, eta_F/A %.2f m; "
+      "eta_M moves up to %.0f m over the horizon\n",
+      worst_mid, worst, spread);
   EXPECT_LT(worst_mid, 0.5);  // measured 0.16 m
   EXPECT_LT(worst, 0.8);      // measured 0.30 m
   EXPECT_GT(spread, 15.0);    // the candidates do spread (23 m): the error is small against that

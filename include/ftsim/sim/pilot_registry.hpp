@@ -19,8 +19,8 @@ class Environment;
 struct PilotContext {
   const ShipModel* model = nullptr;
   const Environment* environment = nullptr;  // the run's environment (model-based pilots)
-  int jobs = 1;  // threads a pilot may use for its own work (PMTC candidates); 1 = serial
-  std::string base_dir;          // folder of the autopilot file (relative paths resolve here)
+  int jobs = 1;          // threads a pilot may use for its own work (PMTC candidates); 1 = serial
+  std::string base_dir;  // folder of the autopilot file (relative paths resolve here)
   double approach_speed = 0.0;   // m/s through the water at the start of the run
   double approach_rps = 0.0;     // self-propulsion (or given) rate at the start (1/s)
   double initial_heading = 0.0;  // rad

@@ -16,15 +16,17 @@ struct StudyRun {
   std::string environment;  // group: the scenario name without the controller suffix
   std::string controller;   // "PMTC 1".."PMTC 3" (VOLG_BAAN, PMTC_Setting) or "FuzzyTC" (other)
   bool is_pmtc = false;
-  double beam = 0;                                    // m
-  double mean_xte = 0, max_xte = 0;                   // m, |cross_track| over the output rows
-  double mean_rudder = 0, max_rudder = 0;             // deg, |rudder 1|
-  double run_freq = 0;                                // Hz (1 / control period)
-  double cpu_s = 0, wall_s = 0, sailed_s = 0;         // s
+  double beam = 0;                             // m
+  double mean_xte = 0, max_xte = 0;            // m, |cross_track| over the output rows
+  double mean_rudder = 0, max_rudder = 0;      // deg, |rudder 1|
+  double run_freq = 0;                         // Hz (1 / control period)
+  double cpu_s = 0, wall_s = 0, sailed_s = 0;  // s
   std::string end_reason;
   int bank_contacts = 0, groundings = 0;
-  std::vector<double> t, xte, rudder, rpm;            // time histories (s, m, deg, rpm)
-  bool completed() const { return end_reason == "end of track" && bank_contacts == 0 && groundings == 0; }
+  std::vector<double> t, xte, rudder, rpm;  // time histories (s, m, deg, rpm)
+  bool completed() const {
+    return end_reason == "end of track" && bank_contacts == 0 && groundings == 0;
+  }
 };
 
 /// Run one scenario file (pilot threads: jobs) and reduce it. out_dir non-empty: also write the

@@ -245,8 +245,8 @@ std::string choice(const io::XmlSection& f, const std::string& field, const std:
     if (v == n) return v;
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  throw InputError(f.where(*f.find(field)), "unknown value '" + f.find(field)->value +
-                                                "' (expected one of " + list + ")");
+  throw InputError(f.where(*f.find(field)),
+                   "unknown value '" + f.find(field)->value + "' (expected one of " + list + ")");
 }
 
 void read_pmtc(const io::XmlSection& f, AutopilotConfig& cfg) {
@@ -270,8 +270,9 @@ void read_pmtc(const io::XmlSection& f, AutopilotConfig& cfg) {
   if (p.c_fore + p.c_mid + p.c_aft <= 0)
     throw InputError(f.where(), "PMTC_cF + PMTC_cM + PMTC_cA must be > 0");
   if (f.has("PMTC_Horizon") && f.has("PMTC_LookAhead"))
-    throw InputError(f.where(*f.find("PMTC_LookAhead")),
-                     "give either PMTC_Horizon (fixed dt) or PMTC_LookAhead (dt = xi / u), not both");
+    throw InputError(
+        f.where(*f.find("PMTC_LookAhead")),
+        "give either PMTC_Horizon (fixed dt) or PMTC_LookAhead (dt = xi / u), not both");
   if (f.has("PMTC_Horizon")) p.horizon = positive(f, "PMTC_Horizon", "s", "s");
   if (f.has("PMTC_LookAhead")) p.look_ahead = positive(f, "PMTC_LookAhead", "m", "m");
   if (f.has("PMTC_RudderStep")) p.rudder_step = positive(f, "PMTC_RudderStep", "rad", "deg");

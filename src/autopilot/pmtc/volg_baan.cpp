@@ -14,9 +14,10 @@ namespace ftsim::autopilot {
 namespace {
 
 /// Thesis 7.2.1: "the telegraph positions (dead slow, slow ahead, half ahead, harbour full)".
-const char* kTelegraph[4][2] = {
-    {"dead slow", "dead slow ahead"}, {"slow", "slow ahead"}, {"half", "half ahead"},
-    {"harbour full", "harbour full ahead"}};
+const char* kTelegraph[4][2] = {{"dead slow", "dead slow ahead"},
+                                {"slow", "slow ahead"},
+                                {"half", "half ahead"},
+                                {"harbour full", "harbour full ahead"}};
 
 /// Lower bound on the cost of every candidate beyond `b` in the direction from `a` to `b`,
 /// if each distance is monotone in the rudder order (the dynamics, not proven: checked against
@@ -77,8 +78,9 @@ VolgBaanPilot::VolgBaanPilot(AutopilotConfig cfg, const PilotContext& ctx, Track
           if (text::lower(tp.name) == names[0] || text::lower(tp.name) == names[1]) found = &tp;
         if (!found)
           throw InputError(cfg_.type_where, std::string("the ship's telegraph table has no '") +
-                                                names[0] + "' position (thesis 7.2.1 uses dead "
-                                                           "slow, slow, half, harbour full)");
+                                                names[0] +
+                                                "' position (thesis 7.2.1 uses dead "
+                                                "slow, slow, half, harbour full)");
         telegraph_.push_back(found->rps);
         telegraph_names_.push_back(found->name);
         telegraph_positions_.push_back(found->position);
@@ -201,14 +203,15 @@ VolgBaanPilot::Choice VolgBaanPilot::search(const Measurement& m, bool rudder, b
   auto run_task = [&](std::size_t ti, PmtcPredictor& pr) {
     const Task& t = tasks[ti];
     const int tele = pc[static_cast<std::size_t>(t.prop_rank)];
-    const double n = tele >= 0 ? telegraph_[static_cast<std::size_t>(tele)]
-                               : (rps_.empty() ? 0.0 : rps_[0]);
+    const double n =
+        tele >= 0 ? telegraph_[static_cast<std::size_t>(tele)] : (rps_.empty() ? 0.0 : rps_[0]);
     const PredictionStart sp = pr.advance_shared(s, n);  // dead time: shared by all rudders
     double best = std::numeric_limits<double>::infinity();
     Prediction prev;
     bool have_prev = false;
     for (std::size_t k = 0;; ++k) {
-      long idx = t.dir == 0 ? static_cast<long>(c + k) : static_cast<long>(c) - 1 - static_cast<long>(k);
+      long idx =
+          t.dir == 0 ? static_cast<long>(c + k) : static_cast<long>(c) - 1 - static_cast<long>(k);
       if (idx < 0 || idx >= static_cast<long>(rc.size())) break;
       const double d = rc[static_cast<std::size_t>(idx)];
       const Prediction q = pr.predict(sp, d, n, H, w, p.integrated_cost, best);
@@ -220,14 +223,15 @@ VolgBaanPilot::Choice VolgBaanPilot::search(const Measurement& m, bool rudder, b
       have_prev = true;
     }
   };
-  const int jobs = std::min<int>(static_cast<int>(predictors_.size()),
-                                 static_cast<int>(tasks.size()));
+  const int jobs =
+      std::min<int>(static_cast<int>(predictors_.size()), static_cast<int>(tasks.size()));
   if (jobs <= 1) {
     for (std::size_t i = 0; i < tasks.size(); ++i) run_task(i, *predictors_[0]);
   } else {
     std::atomic<std::size_t> next{0};
     auto worker = [&](int wi) {
-      for (std::size_t i = next++; i < tasks.size(); i = next++) run_task(i, *predictors_[static_cast<std::size_t>(wi)]);
+      for (std::size_t i = next++; i < tasks.size(); i = next++)
+        run_task(i, *predictors_[static_cast<std::size_t>(wi)]);
     };
     std::vector<std::thread> th;
     for (int wi = 1; wi < jobs; ++wi) th.emplace_back(worker, wi);

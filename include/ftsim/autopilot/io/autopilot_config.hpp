@@ -92,23 +92,23 @@ struct SpeedSettings {
 /// (the thesis does not print the PMTC's own file fields); see docs/autopilot.md. Defaults: the
 /// settings of thesis Table 7.8.
 struct PmtcSettings {
-  int setting = 0;                   // PMTC_Setting 1..3 (Table 7.8 weights), 0 = weights given
+  int setting = 0;  // PMTC_Setting 1..3 (Table 7.8 weights), 0 = weights given
   double c_fore = 1, c_mid = 0.5, c_aft = 0;  // c_F, c_M, c_A of (7.1)
-  double horizon = 90;               // fixed prediction horizon dt (s), Table 7.8
-  double look_ahead = 0;             // xi (m): if > 0 the horizon is dt = xi / u instead
-  double rudder_step = 0.0349065850398866;  // delta step between candidates (rad), 2 deg
-  double rudder_period = 2;          // dt_delta (s)
-  double propeller_period = 60;      // dt_n (s)
-  bool propeller_search = true;      // PMTC_Propeller 1: telegraph candidates; 0: hold / PI
-  std::vector<double> telegraph;     // telegraaf_toeren override (1/s); empty = the ship's
+  double horizon = 90;                        // fixed prediction horizon dt (s), Table 7.8
+  double look_ahead = 0;                      // xi (m): if > 0 the horizon is dt = xi / u instead
+  double rudder_step = 0.0349065850398866;    // delta step between candidates (rad), 2 deg
+  double rudder_period = 2;                   // dt_delta (s)
+  double propeller_period = 60;               // dt_n (s)
+  bool propeller_search = true;   // PMTC_Propeller 1: telegraph candidates; 0: hold / PI
+  std::vector<double> telegraph;  // telegraaf_toeren override (1/s); empty = the ship's
   // Extensions (NOT in the thesis; off by default):
-  double speed_weight = 0;           // PMTC_SpeedWeight c_u (s^2): + c_u (u(dt) - u_ref)^2
-  bool integrated_cost = false;      // PMTC_IntegratedCost: mean of (7.1) over the horizon
+  double speed_weight = 0;       // PMTC_SpeedWeight c_u (s^2): + c_u (u(dt) - u_ref)^2
+  bool integrated_cost = false;  // PMTC_IntegratedCost: mean of (7.1) over the horizon
   // Prediction (ftsim):
-  double prediction_step = 20;       // PMTC_PredictionStep (s): largest integration step
+  double prediction_step = 20;                // PMTC_PredictionStep (s): largest integration step
   std::string prediction_integrator = "rk4";  // PMTC_PredictionIntegrator (registry name)
-  bool prediction_full_6dof = false;  // PMTC_PredictionModel "full" (else "horizontal")
-  bool exhaustive = false;           // PMTC_Search "exhaustive" (else "pruned")
+  bool prediction_full_6dof = false;          // PMTC_PredictionModel "full" (else "horizontal")
+  bool exhaustive = false;                    // PMTC_Search "exhaustive" (else "pruned")
 };
 
 struct AutopilotConfig {
@@ -123,8 +123,8 @@ struct AutopilotConfig {
   std::vector<RudderSetting> rudders;      // empty = all rudders start at 0, status 2
   SourceLocation thrusters_where, rudders_where;  // AANTAL_THRUSTERS / AANTAL_ROEREN fields
 
-  double c_look_ahead = 1.5;     // cLookAhead (4.15)
-  double waypoint_select = 0.5;  // WaypointSelect omega_los: R_k = omega_los L (4.3.3)
+  double c_look_ahead = 1.5;            // cLookAhead (4.15)
+  double waypoint_select = 0.5;         // WaypointSelect omega_los: R_k = omega_los L (4.3.3)
   std::optional<double> run_frequency;  // RunFreq (Hz): the control rate (thesis Table 7.8)
 
   ControllerCode controller = ControllerCode::Pid;

@@ -69,8 +69,8 @@ struct Prediction {
 
 class PmtcPredictor {
  public:
-  PmtcPredictor(const ShipModel& model, const Environment& env,
-                const std::vector<Waypoint>& track, PredictorSettings s);
+  PmtcPredictor(const ShipModel& model, const Environment& env, const std::vector<Waypoint>& track,
+                PredictorSettings s);
 
   /// Predict holding rudder order `delta` and propeller rate `rps` from s.t to s.t + horizon.
   /// integrated: the cost is the mean of (7.1) over the horizon (trapezoidal over the steps;

@@ -16,12 +16,13 @@
 // every further candidate in it reaches the best cost so far: a weighted distance that moved
 // away from the track from one candidate to the next keeps growing (the predicted end position
 // is monotone in the rudder order: an assumption about the dynamics, checked against
-// "exhaustive" in test_pmtc.cpp and the benchmark), one that moved towards it may reach zero. With the integrated cost (extension) a prediction stops
-// once its partial mean exceeds the best so far (exact). The first seconds of the horizon, in
-// which the steering gear still executes earlier orders (its dead time), are predicted once and
-// shared by all rudder candidates of a propeller candidate. With jobs > 1 the directions and
-// propeller candidates run on threads; the result is the same as serial (the tasks are
-// independent and ties are broken by candidate rank, not by finishing order).
+// "exhaustive" in test_pmtc.cpp and the benchmark), one that moved towards it may reach zero. With
+// the integrated cost (extension) a prediction stops once its partial mean exceeds the best so far
+// (exact). The first seconds of the horizon, in which the steering gear still executes earlier
+// orders (its dead time), are predicted once and shared by all rudder candidates of a propeller
+// candidate. With jobs > 1 the directions and propeller candidates run on threads; the result is
+// the same as serial (the tasks are independent and ties are broken by candidate rank, not by
+// finishing order).
 #include <memory>
 #include <optional>
 #include <utility>
@@ -45,11 +46,11 @@ class VolgBaanPilot : public Pilot {
 
   /// One decision.
   struct Choice {
-    double delta = 0;     // rudder order (rad)
-    int telegraph = -1;   // index into telegraph() (-1: the propeller is not searched)
-    double rps = 0;       // propeller order (1/s)
-    double cost = 0;      // (7.1) of the choice
-    int evaluated = 0;    // predictions made
+    double delta = 0;    // rudder order (rad)
+    int telegraph = -1;  // index into telegraph() (-1: the propeller is not searched)
+    double rps = 0;      // propeller order (1/s)
+    double cost = 0;     // (7.1) of the choice
+    int evaluated = 0;   // predictions made
   };
   /// The joint search from measurement m: rudder candidates if `rudder`, else the current
   /// order; telegraph candidates if `propeller`, else the current rate (thesis 7.2.1).
@@ -77,13 +78,13 @@ class VolgBaanPilot : public Pilot {
   LosGuidance los_;  // bookkeeping: cross-track, along-track, end of track
   std::optional<SpeedController> speed_;
   std::vector<std::unique_ptr<PmtcPredictor>> predictors_;  // one per job
-  std::vector<double> rudders_;    // candidates, ascending (rad)
-  std::vector<double> telegraph_;  // dead slow .. harbour full (1/s)
+  std::vector<double> rudders_;                             // candidates, ascending (rad)
+  std::vector<double> telegraph_;                           // dead slow .. harbour full (1/s)
   std::vector<std::string> telegraph_names_;
   std::vector<int> telegraph_positions_;  // the ship table's position numbers (0 = override)
   std::vector<double> rps_;
-  double order_ = 0;  // rudder order (rad)
-  int tele_ = -1;     // current telegraph index
+  double order_ = 0;                                // rudder order (rad)
+  int tele_ = -1;                                   // current telegraph index
   std::vector<std::pair<double, double>> history_;  // rudder orders (time, order)
   double initial_rudder_ = 0;
   std::vector<int> status_;
