@@ -63,7 +63,7 @@ const ftsim::cli::Registrar reg("pmtc-study", [](CLI::App& app) {
                   << " bank contact(s))\n";
         ++failed;
       }
-    if (failed) ftsim::cli::exit_code() = 3;
+    if (failed) ftsim::cli::exit_code() = 4;  // a run went wrong (docs/bad_inputs.md)
   });
 });
 }  // namespace
