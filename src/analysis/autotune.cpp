@@ -74,7 +74,7 @@ struct Tuner {
     const auto v = values(x);
     for (std::size_t i = 0; i < q.scenarios.size(); ++i)
       cases.push_back({std::to_string(i) + "_" + q.scenarios[i].name,
-                       with_autopilot_values(q.scenarios[i], v)});
+                       with_autopilot_values(q.scenarios[i], v), ""});
     return run_batch(cases, q.jobs, "", ships);
   }
   double score(const std::vector<BatchResult>& rs) const {
@@ -120,7 +120,7 @@ AutotuneResult autotune(const AutotuneRequest& q) {
     if (!(f.start > 0) || !(f.lower > 0) || !(f.lower <= f.start && f.start <= f.upper))
       throw InputError("autotune: field " + f.name + " needs 0 < lower <= start <= upper");
   std::vector<BatchCase> probe;
-  for (const auto& s : q.scenarios) probe.push_back({s.name, s});
+  for (const auto& s : q.scenarios) probe.push_back({s.name, s, ""});
   Tuner t{q, load_batch_ships(probe), {}, 0, 1e300, {}, {}};
   const std::vector<double> x0(q.fields.size(), 0.0);
   const auto start = t.run(x0);
