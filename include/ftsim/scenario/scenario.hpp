@@ -39,6 +39,7 @@ struct Scenario {
   /// Field stop_on_bank_contact (1/0, default 1): whether bank contact ends the run (it is an
   /// event either way; grounding always ends it).
   bool stop_on_bank_contact = true;
+  int pilot_jobs = 1;              // threads the pilot may use (command line --jobs; not in XML)
 };
 
 /// Read a scenario file; relative paths resolve against the scenario's folder. Every field is
