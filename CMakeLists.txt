@@ -22,7 +22,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)  # imgcodecs: tests only
+find_package(PNG REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 # SUNDIALS (Debian 12 ships 6.4 without CMake config files): find by hand.
@@ -32,26 +33,36 @@ find_library(SUNDIALS_NVECSERIAL_LIB sundials_nvecserial REQUIRED)
 
 # Every module under src/ (except the CLI) goes into one library; modules are folders.
 file(GLOB_RECURSE FTSIM_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(FILTER FTSIM_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER FTSIM_LIB_SOURCES EXCLUDE REGEX "/src/(cli|plot)/")
 # OBJECT library: every object (and its static registrations) is linked into each program.
 add_library(ftsim_lib OBJECT ${FTSIM_LIB_SOURCES})
 target_include_directories(ftsim_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_include_directories(ftsim_lib SYSTEM PUBLIC ${SUNDIALS_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_include_directories(ftsim_lib SYSTEM PUBLIC ${SUNDIALS_INCLUDE_DIR})
 target_compile_options(ftsim_lib PRIVATE ${FTSIM_WARNINGS})
 target_compile_definitions(ftsim_lib PUBLIC FTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ftsim_lib PUBLIC Eigen3::Eigen pugixml::pugixml nlohmann_json::nlohmann_json
-  NLopt::nlopt Ceres::ceres ${OpenCV_LIBS} ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB})
+  NLopt::nlopt Ceres::ceres ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB})
+
+# Plotting (OpenCV drawing + libpng) in its own library, linked only into the programs that plot:
+# the simulator itself starts without loading OpenCV (issue 9: `ftsim --help` in a few ms).
+file(GLOB FTSIM_PLOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/plot/*.cpp)
+add_library(ftsim_plot OBJECT ${FTSIM_PLOT_SOURCES})
+target_include_directories(ftsim_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_options(ftsim_plot PRIVATE ${FTSIM_WARNINGS})
+target_link_libraries(ftsim_plot PUBLIC ftsim_lib opencv_core opencv_imgproc PNG::PNG)
 
 file(GLOB FTSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(ftsim ${FTSIM_CLI_SOURCES})
 target_compile_options(ftsim PRIVATE ${FTSIM_WARNINGS})
-target_link_libraries(ftsim PRIVATE ftsim_lib CLI11::CLI11)
+target_link_libraries(ftsim PRIVATE ftsim_lib ftsim_plot CLI11::CLI11)
 
 enable_testing()
 file(GLOB_RECURSE FTSIM_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp)
 add_executable(ftsim_tests ${FTSIM_TEST_SOURCES})
 target_compile_options(ftsim_tests PRIVATE ${FTSIM_WARNINGS})
-target_link_libraries(ftsim_tests PRIVATE ftsim_lib GTest::gtest GTest::gtest_main)
+target_include_directories(ftsim_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(ftsim_tests PRIVATE ftsim_lib ftsim_plot ${OpenCV_LIBS} GTest::gtest
+  GTest::gtest_main)  # the tests read plots back with imgcodecs
 target_compile_definitions(ftsim_tests PRIVATE FTSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(ftsim_tests ftsim)
 include(GoogleTest)

@@ -40,7 +40,7 @@ const ftsim::cli::Registrar reg("batch", [](CLI::App& app) {
     }
     std::cout << results.size() - failed << " ok, " << failed << " failed; table in " << a->out
               << "/batch.csv\n";
-    if (failed) ftsim::cli::exit_code() = 3;
+    if (failed) ftsim::cli::exit_code() = 4;  // 2 input, 3 output error
   });
 });
 }  // namespace

@@ -106,15 +106,13 @@ ftsim::Scenario scenario(const Common& c, const std::string& autopilot_body, boo
 }
 
 void run(const Common& c, const ftsim::Scenario& s) {
-  const ftsim::RunOutput r = ftsim::run_scenario(s);
   // Keep the generated autopilot file next to the results (same dialect as config/autopilots).
   std::string xml = "<autopilot>\n";
   for (const auto& k : s.autopilot.coeffs)
     xml += "  <coeff name=\"" + k.name + "\"" + (k.unit.empty() ? "" : " unit=\"" + k.unit + "\"") +
            (k.type.empty() ? "" : " type=\"" + k.type + "\"") + " value=\"" + k.value + "\"/>\n";
   xml += "</autopilot>\n";
-  ftsim::io::write_file_atomic(s.autopilot_file, xml);
-  ftsim::cli::finish_run(r, c.out);
+  ftsim::cli::run_and_finish(s, c.out, {{std::filesystem::path(s.autopilot_file).filename().string(), xml}});
 }
 
 std::string side_name(const std::string& s) {

@@ -29,7 +29,7 @@ const ftsim::cli::Registrar reg("run", [](CLI::App& app) {
       sc.duration = args->duration;
     }
     if (args->out.plot) args->out.waterway = ftsim::waterway_outline(sc.environment, sc.base_dir);
-    ftsim::cli::finish_run(ftsim::run_scenario(sc), args->out);
+    ftsim::cli::run_and_finish(sc, args->out);
   });
 });
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "command.hpp"
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/output_error.hpp"
 
 namespace ftsim::cli {
 std::vector<CommandEntry>& command_registry() {
@@ -29,6 +30,9 @@ int main(int argc, char** argv) {
   } catch (const ftsim::InputError& e) {
     std::cerr << "ftsim: input error: " << e.what() << "\n";
     return 2;
+  } catch (const ftsim::OutputError& e) {
+    std::cerr << "ftsim: output error: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "ftsim: error: " << e.what() << "\n";
     return 1;

@@ -5,7 +5,10 @@
 #include <iostream>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/io/csv.hpp"
 #include "ftsim/plot/run_plot.hpp"
+#include "ftsim/record/csv_sink.hpp"
+#include "ftsim/record/output_folder.hpp"
 
 namespace ftsim::cli {
 
@@ -14,14 +17,24 @@ double finite(double v, const std::string& option) {
   return v;
 }
 
-void finish_run(const RunOutput& run, const OutputOptions& opt) {
+void run_and_finish(const Scenario& s, const OutputOptions& opt,
+                    const std::vector<std::pair<std::string, std::string>>& extra) {
   namespace fs = std::filesystem;
-  write_run(run, opt.out_dir);
-  if (opt.plot) {
-    auto info = plot::info_from_summary((fs::path(opt.out_dir) / "summary.json").string());
-    info.waterway = opt.waterway;
-    plot::plot_run(run.result.trajectory, info, (fs::path(opt.out_dir) / "plot.png").string());
+  OutputFolder folder(opt.out_dir);
+  RunOutput run;
+  {
+    CsvSink csv(folder.file("trajectory.csv"));
+    run = run_scenario(s, nullptr, RunRecording{&csv, false});
   }
+  write_run_files(run, folder.path());
+  for (const auto& [name, text] : extra) io::write_file_atomic(folder.file(name), text);
+  if (opt.plot) {
+    auto info = plot::info_from_summary(folder.file("summary.json"));
+    info.waterway = opt.waterway;
+    plot::plot_run(io::read_trajectory_csv(folder.file("trajectory.csv")), info,
+                   folder.file("plot.png"));
+  }
+  folder.commit();
   if (opt.json) {
     std::cout << run.summary.dump(2) << "\n";
     return;
@@ -32,8 +45,8 @@ void finish_run(const RunOutput& run, const OutputOptions& opt) {
   for (const auto& [k, v] : run.kpis.items())
     if (v.is_number() || v.is_null() || v.is_string())
       std::cout << "  " << k << " = " << v.dump() << "\n";
-  std::cout << "wrote " << (fs::path(opt.out_dir) / "trajectory.csv").string() << ", summary.json"
-            << (opt.plot ? ", plot.png" : "") << "\n";
+  std::cout << "wrote " << (fs::path(folder.target()) / "trajectory.csv").string()
+            << ", summary.json" << (opt.plot ? ", plot.png" : "") << "\n";
 }
 
 }  // namespace ftsim::cli

@@ -1,5 +1,7 @@
 #pragma once
-// Shared by the run-type subcommands: write DIR/trajectory.csv + DIR/summary.json (+ plot.png)
+// Shared by the run-type subcommands: run a scenario streaming its rows into DIR/trajectory.csv,
+// write DIR/summary.json + DIR/events.csv (+ plot.png, + extra files), all inside a fresh
+// temporary folder that replaces DIR only when everything was written (record/output_folder.hpp),
 // and report on stdout (one JSON object with --json, else a short human-readable summary).
 #include <string>
 #include <utility>
@@ -16,7 +18,9 @@ struct OutputOptions {
   std::vector<std::vector<std::pair<double, double>>> waterway;  // drawn on the plot
 };
 
-void finish_run(const RunOutput& run, const OutputOptions& opt);
+/// Run, write, commit, report. `extra` = more (file name, text) pairs for the folder.
+void run_and_finish(const Scenario& s, const OutputOptions& opt,
+                    const std::vector<std::pair<std::string, std::string>>& extra = {});
 
 /// InputError "<option> must be a finite number" unless v is finite.
 double finite(double v, const std::string& option);

@@ -7,23 +7,35 @@
 #include <sstream>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/output_error.hpp"
 #include "ftsim/io/xml_dialect.hpp"
+#include "ftsim/record/csv_sink.hpp"
 
 namespace ftsim::io {
 
 void write_file_atomic(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path p(path);
-  if (p.has_parent_path()) fs::create_directories(p.parent_path());
-  const fs::path tmp = p.string() + ".tmp";
+  std::error_code ec;
+  if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
+  if (ec) throw OutputError(p.parent_path().string(), "cannot create folder: " + ec.message());
+  const fs::path tmp = p.string() + ".part";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError({path, 0, ""}, "cannot write file");
+    if (!out) throw OutputError(path, "cannot write file");
     out << text;
     out.flush();
-    if (!out) throw InputError({path, 0, ""}, "write failed");
+    if (!out) {
+      out.close();
+      fs::remove(tmp, ec);
+      throw OutputError(path, "write failed");
+    }
   }
-  fs::rename(tmp, p);
+  fs::rename(tmp, p, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw OutputError(path, "cannot rename into place: " + ec.message());
+  }
 }
 
 std::string trajectory_csv(const Trajectory& traj) {
@@ -34,13 +46,10 @@ std::string trajectory_csv(const Trajectory& traj) {
     s += traj.columns[i].name + " [" + traj.columns[i].unit + "]";
   }
   s += '\n';
-  char buf[32];
   for (const auto& r : traj.rows) {
     for (std::size_t i = 0; i < r.size(); ++i) {
       if (i) s += ',';
-      if (std::isnan(r[i])) continue;
-      std::snprintf(buf, sizeof buf, "%.9g", r[i]);
-      s += buf;
+      append_number(s, r[i]);  // shortest round-trip (record/csv_sink.hpp)
     }
     s += '\n';
   }

@@ -4,6 +4,7 @@
 #include "ftsim/manoeuvres/kpi_registry.hpp"
 
 #include <cmath>
+#include <map>
 
 #include "ftsim/core/units.hpp"
 #include "ftsim/manoeuvres/kpi.hpp"
@@ -128,6 +129,50 @@ json extract_kpis(const Trajectory& traj, const io::XmlSection& autopilot) {
   const std::string type = manoeuvre_type(autopilot);
   if (!KpiRegistry::instance().has(type) || traj.rows.empty()) return json::object();
   return KpiRegistry::instance().get(type, "KPI extractor")(traj, autopilot);
+}
+
+}  // namespace ftsim::manoeuvres
+
+namespace ftsim::manoeuvres {
+
+std::vector<std::string> kpi_channels(const io::XmlSection& autopilot) {
+  static const std::map<std::string, std::vector<std::string>> channels = {
+      {"ZIGZAG", {"time", "heading", "x", "y"}},
+      {"TURNINGCIRCLE", {"time", "x", "y", "heading", "u_water", "v_water", "drift"}},
+      {"RUDDERSTEP", {"time", "r"}},
+      {"ACCELERATION", {"time", "x", "y", "heading", "u_water"}},
+      {"STOP", {"time", "x", "y", "heading", "u_water"}},
+      // the controller metrics of thesis 5.10.2 (autopilot/kpi_extractors.cpp)
+      {"COURSECONTROL", {"time", "cross_track", "heading_error", "rudder1"}},
+      {"TRACKCONTROL", {"time", "cross_track", "heading_error", "rudder1"}},
+      {"VOLG_BAAN", {"time", "cross_track", "heading_error", "rudder1"}},
+  };
+  const auto it = channels.find(manoeuvre_type(autopilot));
+  return it == channels.end() ? std::vector<std::string>{} : it->second;
+}
+
+namespace {
+/// Keeps the extractor's channels, extracts at the end.
+class ChannelKpiSink : public KpiSink {
+ public:
+  explicit ChannelKpiSink(const io::XmlSection& autopilot)
+      : autopilot_(autopilot), keep_(make_keep(autopilot)) {}
+  void begin(const std::vector<Column>& columns) override { keep_.begin(columns); }
+  void row(std::span<const double> values) override { keep_.row(values); }
+  nlohmann::json kpis() override { return extract_kpis(keep_.trajectory(), autopilot_); }
+
+ private:
+  static TrajectorySink make_keep(const io::XmlSection& autopilot) {
+    auto ch = kpi_channels(autopilot);
+    return ch.empty() ? TrajectorySink() : TrajectorySink(std::move(ch));
+  }
+  const io::XmlSection& autopilot_;
+  TrajectorySink keep_;
+};
+}  // namespace
+
+std::unique_ptr<KpiSink> make_kpi_sink(const io::XmlSection& autopilot) {
+  return std::make_unique<ChannelKpiSink>(autopilot);
 }
 
 }  // namespace ftsim::manoeuvres

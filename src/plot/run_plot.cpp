@@ -7,11 +7,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
+#include "ftsim/io/csv.hpp"
+#include "png.hpp"
 
 namespace ftsim::plot {
 
@@ -396,19 +397,8 @@ void plot_run(const Trajectory& tr, const PlotInfo& info, const std::string& png
     lg.draw(img, p.r);
   }
 
-  std::vector<uchar> png;
-  if (!cv::imencode(".png", img, png)) throw SimulationError("PNG encoding failed");
-  namespace fs = std::filesystem;
-  const fs::path out(png_path);
-  if (out.has_parent_path()) fs::create_directories(out.parent_path());
-  const fs::path tmp = out.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw InputError({png_path, 0, ""}, "cannot write file");
-    f.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-    if (!f) throw InputError({png_path, 0, ""}, "write failed");
-  }
-  fs::rename(tmp, out);
+  CV_Assert(img.type() == CV_8UC3);
+  io::write_file_atomic(png_path, encode_png_bgr(img.data, img.cols, img.rows, img.step[0]));
 }
 
 }  // namespace ftsim::plot

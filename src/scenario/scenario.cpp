@@ -12,6 +12,8 @@
 #include "ftsim/manoeuvres/kpi_registry.hpp"
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
 #include "ftsim/model/ship_loader.hpp"
+#include "ftsim/record/csv_sink.hpp"
+#include "ftsim/record/output_folder.hpp"
 #include "ftsim/sim/integrator.hpp"
 #include "ftsim/sim/pilot_registry.hpp"
 
@@ -172,7 +174,8 @@ nlohmann::json build_summary(const Scenario& s, const RunOutput& o) {
 
 }  // namespace
 
-RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship) {
+RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
+                       const RunRecording& rec) {
   RunOutput o;
   o.ship = ship ? std::move(ship) : load_ship(s.ship);
   const ShipModel& m = *o.ship;
@@ -214,27 +217,45 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   o.manoeuvre = manoeuvres::manoeuvre_type(s.autopilot);
 
   Simulation sim(m, *env, cfg);
-  o.result = sim.run(o.approach.init, *pilot);
-  o.kpis = manoeuvres::extract_kpis(o.result.trajectory, s.autopilot);
+  if (rec.keep_trajectory) {
+    TrajectorySink all;
+    TeeSink tee({&all, rec.sink});
+    o.result = sim.run(o.approach.init, *pilot, tee);
+    o.result.trajectory = all.take();
+    o.kpis = manoeuvres::extract_kpis(o.result.trajectory, s.autopilot);
+  } else {
+    auto kpi = manoeuvres::make_kpi_sink(s.autopilot);
+    TeeSink tee({kpi.get(), rec.sink});
+    o.result = sim.run(o.approach.init, *pilot, tee);
+    o.kpis = kpi->kpis();
+  }
   o.summary = build_summary(s, o);
   return o;
 }
 
-void write_run(const RunOutput& out, const std::string& dir) {
-  io::write_trajectory_csv((fs::path(dir) / "trajectory.csv").string(), out.result.trajectory);
+void write_run_files(const RunOutput& out, const std::string& dir) {
+  if (!out.result.trajectory.columns.empty())
+    io::write_trajectory_csv((fs::path(dir) / "trajectory.csv").string(), out.result.trajectory);
   io::write_file_atomic((fs::path(dir) / "summary.json").string(), out.summary.dump(2) + "\n");
   std::string ev = "t [s],kind,detail,x [m],y [m]\n";
-  char buf[64];
   for (const auto& e : out.result.events) {
     std::string detail = e.detail;
     for (char& c : detail)
       if (c == ',' || c == '\n') c = ';';  // keep the CSV one line per event, no quoting needed
-    std::snprintf(buf, sizeof buf, "%.6f,", e.t);
-    ev += buf + e.kind + "," + detail;
-    std::snprintf(buf, sizeof buf, ",%.3f,%.3f\n", e.x, e.y);
-    ev += buf;
+    append_number(ev, e.t);
+    ev += "," + e.kind + "," + detail + ",";
+    append_number(ev, e.x);
+    ev += ',';
+    append_number(ev, e.y);
+    ev += '\n';
   }
   io::write_file_atomic((fs::path(dir) / "events.csv").string(), ev);
+}
+
+void write_run(const RunOutput& out, const std::string& dir) {
+  OutputFolder folder(dir);
+  write_run_files(out, folder.path());
+  folder.commit();
 }
 
 }  // namespace ftsim

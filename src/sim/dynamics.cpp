@@ -38,7 +38,7 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
   in.act = &act;
   in.env = &env;
 
-  thread_local ForceScratch scratch;
+  ForceScratch& scratch = scratch_;
   scratch.resize(model_.propellers.size());
 
   Mat6 m_a = Mat6::Zero();
@@ -51,9 +51,12 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
     if (bd) bd->component_forces.push_back(f);
   }
 
-  const Mat6 M = m_rb_ + m_a;
+  if (m_a != m_a_last_) {  // factorise only when the added mass changed (depth, T/h)
+    lu_.compute(m_rb_ + m_a);
+    m_a_last_ = m_a;
+  }
   const Vec6 rhs = tau - model_.rigid_body_coriolis(nu) + m_a * nu_c_dot;
-  const Vec6 nu_dot = M.partialPivLu().solve(rhs);
+  const Vec6 nu_dot = lu_.solve(rhs);
   xdot.tail<6>() = nu_dot;
 
   if (bd) {

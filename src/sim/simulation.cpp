@@ -22,20 +22,6 @@ int ticks_for_period(double period, double dt, const std::string& what) {
   return static_cast<int>(kr);
 }
 
-std::size_t Trajectory::col(const std::string& name) const {
-  for (std::size_t i = 0; i < columns.size(); ++i)
-    if (columns[i].name == name) return i;
-  throw SimulationError("trajectory has no column '" + name + "'");
-}
-
-std::vector<double> Trajectory::series(const std::string& name) const {
-  const std::size_t c = col(name);
-  std::vector<double> out;
-  out.reserve(rows.size());
-  for (const auto& r : rows) out.push_back(r[c]);
-  return out;
-}
-
 Simulation::Simulation(const ShipModel& model, const Environment& env, SimConfig cfg)
     : model_(model), env_(env), cfg_(std::move(cfg)) {
   if (!(cfg_.dt > 0) || !std::isfinite(cfg_.dt))
@@ -92,6 +78,13 @@ const char* kForceUnits[6] = {"N", "N", "N", "Nm", "Nm", "Nm"};
 }  // namespace
 
 RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
+  TrajectorySink keep;
+  RunResult res = run(init, pilot, keep);
+  res.trajectory = keep.take();
+  return res;
+}
+
+RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& sink) const {
   const ShipModel& m = model_;
   const std::size_t nr = m.rudders.size(), np = m.propellers.size();
   if (init.actuators.rudder.size() != nr || init.actuators.rps.size() != np)
@@ -105,14 +98,16 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
   const double draft = m.particulars.draft;
 
   RunResult res;
-  res.trajectory.columns = base_columns(m);
+  std::vector<Column> columns = base_columns(m);
   if (cfg_.record_forces)
     for (const auto& c : m.components())
       for (int k = 0; k < 6; ++k)
-        res.trajectory.columns.push_back(
+        columns.push_back(
             {std::string(kForceNames[k]) + "_" + std::string(c->name()), kForceUnits[k]});
   const auto pilot_cols = pilot.columns();
-  for (const auto& c : pilot_cols) res.trajectory.columns.push_back(c);
+  for (const auto& c : pilot_cols) columns.push_back(c);
+  const std::size_t ncols = columns.size();
+  sink.begin(columns);
 
   StateVector x = pack(init.state);
   Actuators act = init.actuators;
@@ -121,10 +116,12 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
   cmd.rps = act.rps;
   cmd.rudder_status.assign(nr, 2);
 
-  auto measure = [&](double t, DynamicsBreakdown& bd) {
-    StateVector xd;
-    dyn.derivative(t, x, act, xd, &bd);
-    Measurement me;
+  // xd = f(t, x) at the current tick with its breakdown `bd`: the end-of-tick derivative of the
+  // previous tick serves the measurement, the output row, the event checks and, as k1, the next
+  // tick's integration (first-same-as-last), so every tick costs 4 RHS evaluations with RK4.
+  StateVector xd;
+  Measurement me;
+  auto measure = [&](double t, const DynamicsBreakdown& bd) {
     me.t = t;
     me.eta = x.head<6>();
     me.nu = x.tail<6>();
@@ -132,12 +129,12 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
     me.act = act;
     me.env = bd.env;
     me.model = &m;
-    return me;
-  };
+    };
 
+  std::vector<double> row;
+  row.reserve(ncols + 8);
   auto record = [&](double t, const DynamicsBreakdown& bd) {
-    std::vector<double> row;
-    row.reserve(res.trajectory.columns.size());
+    row.clear();
     const Vec6 eta = x.head<6>(), nu = x.tail<6>();
     const auto& e = bd.env;
     const double z_bow = eta[kHeave] - 0.5 * m.particulars.lpp * std::sin(eta[kPitch]);
@@ -176,8 +173,8 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
       for (const auto& f : bd.component_forces)
         for (int k = 0; k < 6; ++k) row.push_back(f[k]);
     pilot.values(row);
-    row.resize(res.trajectory.columns.size(), std::nan(""));
-    res.trajectory.rows.push_back(std::move(row));
+    row.resize(ncols, std::nan(""));
+    sink.row(row);
   };
 
   auto check_events = [&](double t, const DynamicsBreakdown& bd) -> bool {
@@ -231,18 +228,19 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
   const long max_ticks = static_cast<long>(std::ceil(cfg_.t_max / dt - 1e-9));
   long tick = 0;
   DynamicsBreakdown bd;
-  Measurement me = measure(0.0, bd);
+  dyn.derivative(0.0, x, act, xd, &bd);
+  measure(0.0, bd);
   pilot.start(me, cmd);
   bool stop = check_events(0.0, bd);
   record(0.0, bd);
-  Actuators a0, a1;
+  Actuators a0, a1, at;
   // Steering dead time (RudderSpec::delay): the gear follows the order given `delay` ago; before
   // the first order is that old it holds the initial rudder angle.
   std::vector<std::deque<std::pair<double, double>>> rudder_orders(nr);
   while (!stop) {
     const double t0 = static_cast<double>(tick) * dt;
     if (tick % cfg_.control_every == 0 && tick > 0) {
-      me = measure(t0, bd);
+      measure(t0, bd);
       pilot.update(me, dt * cfg_.control_every, cmd);
       for (auto& ev : pilot.take_events()) res.events.push_back(ev);
     } else if (tick == 0) {
@@ -285,19 +283,18 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
       const double order = std::clamp(cmd.rps[i], -ps.max_rps, ps.max_rps);
       a1.rps[i] = ps.max_rps_rate > 0 ? slew(act.rps[i], order, ps.max_rps_rate, dt) : order;
     }
-    Actuators at = a0;
-    const Rhs rhs = [&](double t, const StateVector& xs, StateVector& xd) {
+    at = a0;
+    const Rhs rhs = [&](double t, const StateVector& xs, StateVector& xdot) {
       const double s = std::clamp((t - t0) / dt, 0.0, 1.0);
       for (std::size_t i = 0; i < nr; ++i)
         at.rudder[i] = a0.rudder[i] + s * (a1.rudder[i] - a0.rudder[i]);
       for (std::size_t i = 0; i < np; ++i) at.rps[i] = a0.rps[i] + s * (a1.rps[i] - a0.rps[i]);
-      dyn.derivative(t, xs, at, xd);
+      dyn.derivative(t, xs, at, xdot);
     };
-    integrator->advance(rhs, t0, t0 + dt, x);
+    integrator->advance_from(rhs, t0, t0 + dt, x, xd);
     act = a1;
     ++tick;
     const double t1 = static_cast<double>(tick) * dt;
-    StateVector xd;
     const bool out_tick = tick % cfg_.output_every == 0;
     dyn.derivative(t1, x, act, xd, &bd);
     stop = check_events(t1, bd);
@@ -307,7 +304,8 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
   res.sailed_time = static_cast<double>(tick) * dt;
   res.final_state = unpack(x);
   res.final_actuators = act;
-  res.rhs_evaluations = integrator->evaluations();
+  res.rhs_evaluations = integrator->evaluations() + tick + 1;  // + the end-of-tick derivatives
+  sink.end();
   if (res.end_reason.empty()) res.end_reason = "time limit";
   return res;
 }

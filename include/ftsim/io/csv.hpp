@@ -1,6 +1,8 @@
 #pragma once
 // CSV output. Every header cell carries its unit: "heading [deg]". Files are written to a
-// temporary name and renamed on success, so a failed run never leaves half a file.
+// temporary name ("<path>.part") and renamed on success, so a failed run never leaves half a
+// file; failures throw OutputError (core/output_error.hpp). Numbers: shortest round-trip text.
+// A run streams its rows through record/csv_sink.hpp instead of building the text in memory.
 #include <string>
 #include <vector>
 
@@ -8,7 +10,7 @@
 
 namespace ftsim::io {
 
-/// Write text to `path` atomically (temp file + rename). Creates parent folders.
+/// Write text to `path` atomically (temp file + rename). Creates parent folders. OutputError.
 void write_file_atomic(const std::string& path, const std::string& text);
 
 std::string trajectory_csv(const Trajectory& traj);

@@ -5,7 +5,10 @@
 // third_overshoot_deg, period_s; turning advance_m, transfer_m, tactical_diameter_m;
 // acceleration steady_speed_ms; KPIs the data do not define are null.
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "ftsim/core/registry.hpp"
 #include "ftsim/io/xml_dialect.hpp"
@@ -20,5 +23,17 @@ using KpiRegistrar = Registrar<KpiExtractor>;
 
 /// KPIs for the run's type_auto; an empty object when no extractor is registered for it.
 nlohmann::json extract_kpis(const Trajectory& traj, const io::XmlSection& autopilot);
+
+/// The trajectory columns the KPI extractor of the autopilot's type_auto reads (empty = every
+/// column: a type this list does not know keeps them all).
+std::vector<std::string> kpi_channels(const io::XmlSection& autopilot);
+
+/// A row sink that computes the KPIs of a streamed run: on the fly (turning circle) or from the
+/// kpi_channels kept in memory; kpis() after the run (the same JSON as extract_kpis).
+class KpiSink : public RowSink {
+ public:
+  virtual nlohmann::json kpis() = 0;
+};
+std::unique_ptr<KpiSink> make_kpi_sink(const io::XmlSection& autopilot);
 
 }  // namespace ftsim::manoeuvres

@@ -52,10 +52,25 @@ struct RunOutput {
   nlohmann::json summary;  // the whole summary (summary.json)
 };
 
-/// Run a scenario (the ship is loaded from scenario.ship unless given).
-RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship = nullptr);
+/// Where a scenario run's rows go. By default every row is kept in RunOutput::result.trajectory;
+/// with keep_trajectory = false the rows only stream to `sink` and the KPIs are computed from the
+/// few channels their extractor needs (manoeuvres::kpi_channels) or on the fly, so the memory of a
+/// run does not grow with its length beyond those channels.
+struct RunRecording {
+  RowSink* sink = nullptr;
+  bool keep_trajectory = true;
+};
 
-/// Write DIR/trajectory.csv, DIR/summary.json and DIR/events.csv (each atomically).
+/// Run a scenario (the ship is loaded from scenario.ship unless given).
+RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship = nullptr,
+                       const RunRecording& rec = {});
+
+/// summary.json and events.csv into an existing folder (trajectory.csv too unless the run streamed
+/// its rows, i.e. out.result.trajectory has no columns). OutputError on failure.
+void write_run_files(const RunOutput& out, const std::string& dir);
+
+/// Write DIR/trajectory.csv, DIR/summary.json and DIR/events.csv through an OutputFolder: into
+/// a fresh temporary folder renamed into place, so DIR never mixes two runs' files.
 void write_run(const RunOutput& out, const std::string& dir);
 
 }  // namespace ftsim

@@ -6,6 +6,8 @@
 // and nu_c_dot the body-frame rate of the current (added-mass term for current gradients and
 // unsteady currents). For a uniform steady current this is exactly Galilean: the track relative
 // to the water is the same as without current.
+#include <Eigen/LU>
+#include <limits>
 #include <vector>
 
 #include "ftsim/environment/environment.hpp"
@@ -32,6 +34,8 @@ struct DynamicsBreakdown {
   ForceScratch scratch;
 };
 
+/// One per run (or per thread): derivative() keeps per-object scratch (force scratch, the factorised
+/// mass matrix), so one object must not be used by two threads at once.
 class ShipDynamics {
  public:
   ShipDynamics(const ShipModel& model, const Environment& env);
@@ -47,6 +51,12 @@ class ShipDynamics {
   const ShipModel& model_;
   const Environment& env_;
   Mat6 m_rb_;
+  // Scratch of derivative(): the propeller results passed to later components (cleared at every
+  // call), and M_RB + M_A factorised for the last added-mass matrix seen (it changes only with
+  // T/h or depth, so the 6x6 LU is reused until M_A differs).
+  mutable ForceScratch scratch_;
+  mutable Mat6 m_a_last_ = Mat6::Constant(std::numeric_limits<double>::quiet_NaN());
+  mutable Eigen::PartialPivLU<Mat6> lu_;
 };
 
 }  // namespace ftsim

@@ -27,6 +27,13 @@ class Integrator {
   virtual std::string_view name() const = 0;
   /// Advance x from t0 to t1. The Rhs object stays valid only for this call.
   virtual void advance(const Rhs& f, double t0, double t1, StateVector& x) = 0;
+  /// The same, given xdot0 = f(t0, x) already evaluated by the caller (first-same-as-last: the
+  /// run loop evaluates the end-of-tick derivative for its output anyway). Default: ignore it.
+  virtual void advance_from(const Rhs& f, double t0, double t1, StateVector& x,
+                            const StateVector& xdot0) {
+    (void)xdot0;
+    advance(f, t0, t1, x);
+  }
   /// Forget internal history (call after an external change of the state).
   virtual void reset() {}
   /// Right-hand-side evaluations so far (for benchmarks).

@@ -8,6 +8,7 @@
 
 #include "ftsim/environment/sample.hpp"
 #include "ftsim/model/ship_model.hpp"
+#include "ftsim/record/record.hpp"
 
 namespace ftsim {
 
@@ -28,20 +29,6 @@ struct Commands {
   std::vector<double> rps;
   /// Steering-gear status per rudder (thesis 10.2.2.3): 0 defect, 1 half rate, 2 normal.
   std::vector<int> rudder_status;
-};
-
-/// A named output column with its unit, e.g. {"cross_track", "m"}.
-struct Column {
-  std::string name;
-  std::string unit;
-};
-
-/// A recorded event: grounding, bank contact, track end, ...
-struct Event {
-  double t = 0;
-  std::string kind;
-  std::string detail;
-  double x = 0, y = 0;
 };
 
 class Pilot {

@@ -9,6 +9,7 @@
 
 #include "ftsim/environment/environment.hpp"
 #include "ftsim/model/ship_model.hpp"
+#include "ftsim/record/record.hpp"
 #include "ftsim/sim/dynamics.hpp"
 #include "ftsim/sim/integrator.hpp"
 #include "ftsim/sim/pilot.hpp"
@@ -35,15 +36,8 @@ double default_dt(const Particulars& p);
 /// Validated rates: throws InputError if a period is not a positive whole multiple of dt.
 int ticks_for_period(double period, double dt, const std::string& what);
 
-struct Trajectory {
-  std::vector<Column> columns;
-  std::vector<std::vector<double>> rows;
-  std::size_t col(const std::string& name) const;  // index; SimulationError if missing
-  std::vector<double> series(const std::string& name) const;
-};
-
 struct RunResult {
-  Trajectory trajectory;
+  Trajectory trajectory;  // every row (run() without a sink); empty when the rows were streamed
   std::vector<Event> events;
   std::string end_reason;
   double sailed_time = 0;
@@ -62,7 +56,11 @@ class Simulation {
  public:
   Simulation(const ShipModel& model, const Environment& env, SimConfig cfg);
   /// Run from `init` with `pilot` until the pilot finishes, an event stops the run, or t_max.
+  /// The rows are kept in RunResult::trajectory.
   RunResult run(const InitialCondition& init, Pilot& pilot) const;
+  /// The same, streaming every row to `sink` as it is produced (begin, row..., end); nothing is
+  /// kept in RunResult::trajectory, so memory does not grow with the run's length.
+  RunResult run(const InitialCondition& init, Pilot& pilot, RowSink& sink) const;
 
   const ShipModel& model() const { return model_; }
   const SimConfig& config() const { return cfg_; }

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Whole-run benchmarks of the ftsim CLI, printed as one table (issue 9).
+#   tools/bench.sh [FTSIM...]        default: build/ftsim
+# With several executables (e.g. a "before" build and build/ftsim) every case runs with each of
+# them in the same session, so the columns compare under the same machine load. Times are CPU
+# seconds (user + sys, best of $BENCH_REPEAT runs, default 3): on a shared machine they are far
+# steadier than wall-clock times. "x real time" = sailed time / CPU time. Peak RSS from
+# /usr/bin/time. Then the Google Benchmark programs (one RHS per model, batch on 1 vs 2 threads)
+# of the last executable's build folder, if built.
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$here"
+bins=("$@")
+[ ${#bins[@]} -eq 0 ] && bins=("$here/build/ftsim")
+repeat="${BENCH_REPEAT:-3}"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+
+# name | command (FTSIM and OUT are substituted)
+cases=(
+  "help|FTSIM --help"
+  "panama transit|FTSIM run config/scenarios/panama_canal.xml --out OUT"
+  "default zigzag 20/20|FTSIM run config/scenarios/default.xml --out OUT"
+  "L7 turn 400 s, dt 0.01, row/step|FTSIM turn --ship config/ships/kvlcc2_l7 --speed-kn 2.29 --rudder 35 --dt 0.01 --output-period 0.01 --duration 400 --end-heading 1e9 --out OUT"
+  "1e6-row turn (50000 s, dt 0.05)|FTSIM turn --ship config/ships/kvlcc2 --speed-kn 15.5 --rudder 35 --dt 0.05 --output-period 0.05 --duration 50000 --end-heading 1e9 --out OUT"
+)
+
+# Best CPU time (s), its wall time and peak RSS (MB) of `repeat` runs; sailed time from the summary.
+measure() {
+  local cmd="$1" best="" wall="" rss="" sailed="-"
+  for _ in $(seq "$repeat"); do
+    rm -rf "$tmp/out"
+    /usr/bin/time -f "%U %S %e %M" -o "$tmp/time" bash -c "$cmd" >/dev/null 2>"$tmp/err" || {
+      echo "FAILED: $cmd" >&2
+      cat "$tmp/err" >&2
+      return 1
+    }
+    read -r u s e m <"$tmp/time"
+    local cpu
+    cpu=$(awk -v u="$u" -v s="$s" 'BEGIN{printf "%.3f", u+s}')
+    if [ -z "$best" ] || awk -v a="$cpu" -v b="$best" 'BEGIN{exit !(a<b)}'; then
+      best=$cpu wall=$e rss=$(awk -v m="$m" 'BEGIN{printf "%.1f", m/1024}')
+    fi
+  done
+  if [ -f "$tmp/out/summary.json" ]; then
+    sailed=$(python3 -c "import json;print(json.load(open('$tmp/out/summary.json'))['sailed_time_s'])")
+  fi
+  echo "$best $wall $rss $sailed"
+}
+
+printf "%-36s" "case"
+for b in "${bins[@]}"; do printf " | %-44s" "$(basename "$(dirname "$b")")/$(basename "$b")"; done
+echo
+printf "%-36s" ""
+for _ in "${bins[@]}"; do printf " | %9s %8s %9s %14s" "cpu s" "wall s" "RSS MB" "x real time"; done
+echo
+for c in "${cases[@]}"; do
+  name="${c%%|*}"
+  tpl="${c#*|}"
+  printf "%-36s" "$name"
+  for b in "${bins[@]}"; do
+    cmd="${tpl//FTSIM/$b}"
+    cmd="${cmd//OUT/$tmp/out}"
+    read -r cpu wall rss sailed < <(measure "$cmd")
+    rt="-"
+    [ "$sailed" != "-" ] && rt=$(awk -v s="$sailed" -v c="$cpu" 'BEGIN{printf "%.0f", c>0 ? s/c : 0}')
+    printf " | %9s %8s %9s %14s" "$cpu" "$wall" "$rss" "$rt"
+  done
+  echo
+done
+
+# Micro and batch benchmarks of the last build (Google Benchmark), if present.
+bdir="$(dirname "${bins[-1]}")"
+for prog in bench_rhs bench_runs; do
+  if [ -x "$bdir/$prog" ]; then
+    echo
+    echo "== $prog"
+    "$bdir/$prog" --benchmark_repetitions=1 2>/dev/null | grep -v '^-\|^Run on\|^CPU Caches\|^  L[123]\|^Load Average\|^\*\*\*'
+  fi
+done
