@@ -1,7 +1,10 @@
 #include "ftsim/environment/confined_environment.hpp"
 
 #include <cmath>
+#include <algorithm>
+#include <array>
 #include <numbers>
+#include <vector>
 
 namespace ftsim {
 
@@ -22,12 +25,22 @@ EnvironmentSample ConfinedEnvironment::sample(double t, const Vec6& eta, const V
   const double half_l = 0.5 * ship.lpp;
   const double px[3] = {x, x + half_l * c, x - half_l * c};  // midship, bow, stern
   const double py[3] = {y, y + half_l * sn, y - half_l * sn};
+  // A canal section: one projection per station serves its depth, the axis heading, its banks
+  // (closed form) and the lateral profile (docs/environment.md).
+  const auto* canal = dynamic_cast<const CanalSection*>(depth.get());
+  CanalSection::Station st[3];
   double d[3];
   bool inside = true;
   for (int k = 0; k < 3; ++k) {
-    const BedQuery q = depth->bed(px[k], py[k]);
-    inside = inside && q.inside;
-    d[k] = q.depth + wl;
+    if (canal) {
+      st[k] = canal->project(px[k], py[k]);
+      inside = inside && st[k].inside;
+      d[k] = canal->bed_at_offset(st[k].lateral) + wl;
+    } else {
+      const BedQuery q = depth->bed(px[k], py[k]);
+      inside = inside && q.inside;
+      d[k] = q.depth + wl;
+    }
   }
   s.depth = d[0];
   s.depth_bow = d[1];
@@ -47,13 +60,16 @@ EnvironmentSample ConfinedEnvironment::sample(double t, const Vec6& eta, const V
     const double range = bank_range_beams * ship.beam;
     const double step = 0.25 * ship.beam;
     const double bed_threshold = ship.draft - wl;  // bed depth at which the keel touches
-    const std::optional<double> axis = depth->axis_heading(x, y);
+    const std::optional<double> axis =
+        canal ? std::optional<double>(st[0].heading) : depth->axis_heading(x, y);
     const double lat_heading = axis ? *axis : psi;
     double rel = psi - lat_heading;
     rel = std::remainder(rel, 2.0 * std::numbers::pi);
     b.heading_rel = axis ? rel : 0.0;
     for (int k = 0; k < 3; ++k) {
-      const LateralBanks lb = depth->banks(px[k], py[k], lat_heading, bed_threshold, step, range);
+      const LateralBanks lb =
+          canal ? canal->banks_at(st[k].lateral, bed_threshold, range)
+                : depth->banks(px[k], py[k], lat_heading, bed_threshold, step, range);
       b.dist_port = std::min(b.dist_port, lb.line_port);
       b.dist_starboard = std::min(b.dist_starboard, lb.line_starboard);
       if (k == 0) {
@@ -77,11 +93,19 @@ EnvironmentSample ConfinedEnvironment::sample(double t, const Vec6& eta, const V
       constexpr int n = BankSample::kProfilePoints;
       b.profile_start = 0.5 * ship.beam;
       b.profile_step = (range - b.profile_start) / n;
-      thread_local std::vector<double> offsets, port, stbd;
-      offsets.resize(n);
+      std::array<double, n> offsets, port, stbd;
       for (int k = 0; k < n; ++k)
         offsets[static_cast<std::size_t>(k)] = b.profile_start + (k + 0.5) * b.profile_step;
-      depth->lateral_profile(x, y, lat_heading, offsets, port, stbd);
+      if (canal) {
+        canal->profile_at(st[0].lateral, offsets.data(), n, port.data(), stbd.data());
+      } else {
+        // (generic fields take vectors; reused per thread, overwritten at every call)
+        thread_local std::vector<double> o, pv, sv;
+        o.assign(offsets.begin(), offsets.end());
+        depth->lateral_profile(x, y, lat_heading, o, pv, sv);
+        std::copy(pv.begin(), pv.end(), port.begin());
+        std::copy(sv.begin(), sv.end(), stbd.begin());
+      }
       for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
         const double dp = std::max(0.0, port[k] + wl), ds = std::max(0.0, stbd[k] + wl);
         b.depth_port[k] = against ? ds : dp;

@@ -403,6 +403,11 @@ CanalSection::Station CanalSection::project(double x, double y) const {
 }
 
 double CanalSection::bed_at_offset(double e) const {
+  return bed_from(
+      e, static_cast<std::size_t>(std::lower_bound(pe_.begin(), pe_.end(), e) - pe_.begin()));
+}
+
+double CanalSection::bed_from(double e, std::size_t k) const {
   const std::size_t n = pe_.size();
   auto extend = [&](std::size_t a, std::size_t b) {  // extend segment a-b linearly, or land
     if (pe_[b] == pe_[a]) return kLand;
@@ -410,9 +415,7 @@ double CanalSection::bed_at_offset(double e) const {
   };
   if (e < pe_.front()) return extend(0, 1);
   if (e > pe_.back()) return extend(n - 2, n - 1);
-  // first point with offset >= e (at a vertical step the deeper side wins at the step itself)
-  std::size_t k =
-      static_cast<std::size_t>(std::lower_bound(pe_.begin(), pe_.end(), e) - pe_.begin());
+  // k = first point with offset >= e (at a vertical step the deeper side wins at the step itself)
   if (k == 0) return pb_[0];
   if (pe_[k] == e) {
     double v = pb_[k];
@@ -421,6 +424,83 @@ double CanalSection::bed_at_offset(double e) const {
   }
   const double f = (e - pe_[k - 1]) / (pe_[k] - pe_[k - 1]);
   return pb_[k - 1] + f * (pb_[k] - pb_[k - 1]);
+}
+
+void CanalSection::profile_at(double e, const double* offsets, std::size_t n, double* port,
+                              double* starboard) const {
+  const std::size_t m = pe_.size();
+  const std::size_t k0 =
+      static_cast<std::size_t>(std::lower_bound(pe_.begin(), pe_.end(), e) - pe_.begin());
+  std::size_t k = k0;  // lower_bound of the offset, moved along as the offsets grow
+  for (std::size_t i = 0; i < n; ++i) {
+    const double es = e + offsets[i];
+    while (k < m && pe_[k] < es) ++k;
+    starboard[i] = bed_from(es, k);
+  }
+  k = k0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ep = e - offsets[i];
+    while (k > 0 && pe_[k - 1] >= ep) --k;
+    port[i] = bed_from(ep, k);
+  }
+}
+
+double CanalSection::first_below(double e0, int dir, double level, double range) const {
+  // Walk the profile's vertices from e0 in direction dir (mirrored coordinates E = dir * e, so
+  // E grows); between vertices the bed is linear, so the crossing of `level` is interpolated.
+  const std::size_t n = pe_.size();
+  auto idx = [&](std::size_t i) { return dir > 0 ? i : n - 1 - i; };
+  auto E = [&](std::size_t i) { return dir * pe_[idx(i)]; };
+  auto B = [&](std::size_t i) { return pb_[idx(i)]; };
+  const double inf = std::numeric_limits<double>::infinity();
+  const double E0 = dir * e0;
+  double prev_o = 0.0, prev_v = bed_at_offset(e0);
+  if (prev_v < level) return 0.0;
+  auto cross = [&](double o, double v) {  // linear crossing in (prev_o, o]
+    const double oc = prev_o + (prev_v - level) / (prev_v - v) * (o - prev_o);
+    return oc <= range ? oc : inf;
+  };
+  std::size_t i = 0;
+  while (i < n && E(i) <= E0) ++i;
+  while (i < n) {
+    const double o = E(i) - E0;
+    const double v_in = B(i);  // approaching the vertex
+    if (v_in < level) return cross(o, v_in);
+    if (o > range) return inf;
+    std::size_t j = i;
+    while (j + 1 < n && E(j + 1) == E(i)) ++j;  // a vertical step: leave it at its far point
+    const double v_out = B(j);
+    if (v_out < level) return o;
+    prev_o = o;
+    prev_v = v_out;
+    i = j + 1;
+  }
+  // Beyond the last vertex: the end segment extended (if sloped), else land.
+  const double Ea = E(n - 2), Eb = E(n - 1), Ba = B(n - 2), Bb = B(n - 1);
+  if (Ea == Eb) return prev_o <= range ? prev_o : inf;
+  const double slope = (Bb - Ba) / (Eb - Ea);
+  if (!(slope < 0) || !(level > kLand)) return inf;
+  const double oc = Ea + (level - Ba) / slope - E0;
+  return oc <= range ? std::max(oc, prev_o) : inf;
+}
+
+LateralBanks CanalSection::banks_at(double e, double bed_threshold, double range) const {
+  LateralBanks b;
+  const double centre = bed_at_offset(e);
+  const double toe_level = centre - 1e-9 * std::abs(centre);  // bed risen this much
+  for (int dir : {+1, -1}) {
+    const double line = first_below(e, dir, bed_threshold, range);
+    const double toe = first_below(e, dir, toe_level, range);
+    double slope = 0.0;
+    if (std::isfinite(line) && std::isfinite(toe) && line > toe) {
+      const double rise = bed_at_offset(e + dir * toe) - bed_at_offset(e + dir * line);
+      slope = rise > 1e-9 ? (line - toe) / rise : 0.0;
+    }
+    (dir > 0 ? b.line_starboard : b.line_port) = line;
+    (dir > 0 ? b.toe_starboard : b.toe_port) = toe;
+    (dir > 0 ? b.slope_starboard : b.slope_port) = slope;
+  }
+  return b;
 }
 
 BedQuery CanalSection::bed(double x, double y) const {
@@ -435,24 +515,14 @@ std::optional<double> CanalSection::axis_heading(double x, double y) const {
 void CanalSection::lateral_profile(double x, double y, double, const std::vector<double>& offsets,
                                    std::vector<double>& port,
                                    std::vector<double>& starboard) const {
-  const double e = project(x, y).lateral;
   port.resize(offsets.size());
   starboard.resize(offsets.size());
-  for (std::size_t k = 0; k < offsets.size(); ++k) {
-    starboard[k] = bed_at_offset(e + offsets[k]);
-    port[k] = bed_at_offset(e - offsets[k]);
-  }
+  profile_at(project(x, y).lateral, offsets.data(), offsets.size(), port.data(), starboard.data());
 }
 
-LateralBanks CanalSection::banks(double x, double y, double, double bed_threshold, double step,
+LateralBanks CanalSection::banks(double x, double y, double, double bed_threshold, double,
                                  double range) const {
-  const double e = project(x, y).lateral;
-  LateralBanks b;
-  side_banks([&](double o) { return bed_at_offset(e + o); }, bed_threshold, step, range,
-             b.line_starboard, b.toe_starboard, b.slope_starboard, 1e-9);
-  side_banks([&](double o) { return bed_at_offset(e - o); }, bed_threshold, step, range,
-             b.line_port, b.toe_port, b.slope_port, 1e-9);
-  return b;
+  return banks_at(project(x, y).lateral, bed_threshold, range);
 }
 
 }  // namespace ftsim

@@ -26,13 +26,34 @@ void validate_axis(const Axis& a, const SourceLocation& where) {
   }
 }
 
-Bracket locate(const Axis& a, double x) {
+Bracket locate(const Axis& a, double x) { return locate(a, AxisIndex{}, x); }
+
+AxisIndex AxisIndex::of(const Axis& a) {
+  AxisIndex ix;
+  const auto& b = a.breakpoints;
+  if (b.size() < 3) return ix;
+  const double h = (b.back() - b.front()) / static_cast<double>(b.size() - 1);
+  for (std::size_t i = 1; i < b.size(); ++i)
+    if (std::abs((b[i] - b[i - 1]) - h) > 1e-9 * h) return ix;
+  ix.uniform = true;
+  ix.b0 = b.front();
+  ix.inv_step = 1.0 / h;
+  return ix;
+}
+
+bool same_axis(const Axis& a, const Axis& b) {
+  return a.breakpoints == b.breakpoints && a.edge == b.edge && a.period == b.period;
+}
+
+Bracket locate(const Axis& a, const AxisIndex& ix, double x) {
   const auto& b = a.breakpoints;
   const std::size_t n = b.size();
   if (n == 1) return {0, 0.0};
   if (a.edge == EdgePolicy::Periodic) {
     // Map into [b0, b0 + period); the wrap segment joins the last breakpoint to b0 + period.
-    double xp = b.front() + std::fmod(x - b.front(), a.period);
+    // (fmod is exact, and the identity inside the first period: skip it there.)
+    const double d = x - b.front();
+    double xp = b.front() + (d >= 0 && d < a.period ? d : std::fmod(d, a.period));
     if (xp < b.front()) xp += a.period;
     if (xp >= b.back()) {
       const double span = b.front() + a.period - b.back();
@@ -50,9 +71,19 @@ Bracket locate(const Axis& a, double x) {
     if (x < b.front()) return {0, (x - b[0]) / (b[1] - b[0])};
     return {n - 2, (x - b[n - 2]) / (b[n - 1] - b[n - 2])};
   }
-  auto it = std::upper_bound(b.begin(), b.end(), x);
-  std::size_t i = static_cast<std::size_t>(it - b.begin());
-  i = i == 0 ? 0 : std::min(i - 1, n - 2);
+  std::size_t i;
+  if (ix.uniform && x >= b.front() && x <= b.back()) {
+    // Guess from the uniform spacing, then settle on the binary search's segment: the last
+    // breakpoint <= x (the segment n-2 at the upper end).
+    const double g = (x - ix.b0) * ix.inv_step;
+    i = std::min(static_cast<std::size_t>(g > 0 ? g : 0), n - 2);
+    while (i > 0 && b[i] > x) --i;
+    while (i + 2 < n && b[i + 1] <= x) ++i;
+  } else {
+    auto it = std::upper_bound(b.begin(), b.end(), x);
+    i = static_cast<std::size_t>(it - b.begin());
+    i = i == 0 ? 0 : std::min(i - 1, n - 2);
+  }
   return {i, (x - b[i]) / (b[i + 1] - b[i])};
 }
 
@@ -66,6 +97,7 @@ std::size_t next(const Axis& a, std::size_t i) {
 Table1D::Table1D(Axis axis, std::vector<double> values, const SourceLocation& where)
     : axis_(std::move(axis)), values_(std::move(values)) {
   validate_axis(axis_, where);
+  index_ = AxisIndex::of(axis_);
   if (values_.size() != axis_.breakpoints.size())
     throw InputError(where, "table has " + std::to_string(values_.size()) + " values for " +
                                 std::to_string(axis_.breakpoints.size()) + " breakpoints");
@@ -76,7 +108,15 @@ Table1D::Table1D(Axis axis, std::vector<double> values, const SourceLocation& wh
 
 double Table1D::operator()(double x) const {
   if (values_.size() == 1) return values_[0];
-  const Bracket br = locate(axis_, x);
+  return at(locate(axis_, index_, x));
+}
+
+Bracket Table1D::bracket(double x) const {
+  return values_.size() == 1 ? Bracket{} : locate(axis_, index_, x);
+}
+
+double Table1D::at(const Bracket& br) const {
+  if (values_.size() == 1) return values_[0];
   const double v0 = values_[br.i], v1 = values_[next(axis_, br.i)];
   return v0 + br.frac * (v1 - v0);
 }
@@ -86,6 +126,8 @@ Table2D::Table2D(Axis x, Axis y, std::vector<std::vector<double>> values,
     : x_(std::move(x)), y_(std::move(y)), values_(std::move(values)) {
   validate_axis(x_, where);
   validate_axis(y_, where);
+  ix_ = AxisIndex::of(x_);
+  iy_ = AxisIndex::of(y_);
   if (values_.size() != x_.breakpoints.size())
     throw InputError(where, "table has " + std::to_string(values_.size()) + " rows for " +
                                 std::to_string(x_.breakpoints.size()) + " breakpoints of " +
@@ -102,9 +144,16 @@ Table2D::Table2D(Axis x, Axis y, std::vector<std::vector<double>> values,
   }
 }
 
-double Table2D::operator()(double x, double y) const {
-  const Bracket bx = x_.breakpoints.size() == 1 ? Bracket{} : locate(x_, x);
-  const Bracket by = y_.breakpoints.size() == 1 ? Bracket{} : locate(y_, y);
+double Table2D::operator()(double x, double y) const { return at(bracket_x(x), bracket_y(y)); }
+
+Bracket Table2D::bracket_x(double x) const {
+  return x_.breakpoints.size() == 1 ? Bracket{} : locate(x_, ix_, x);
+}
+Bracket Table2D::bracket_y(double y) const {
+  return y_.breakpoints.size() == 1 ? Bracket{} : locate(y_, iy_, y);
+}
+
+double Table2D::at(const Bracket& bx, const Bracket& by) const {
   const std::size_t i1 = x_.breakpoints.size() == 1 ? 0 : next(x_, bx.i);
   const std::size_t j1 = y_.breakpoints.size() == 1 ? 0 : next(y_, by.i);
   const double v00 = values_[bx.i][by.i], v01 = values_[bx.i][j1];

@@ -23,6 +23,19 @@ void TabularHull::bind(const ShipModel& m) {
   lpp_ = m.particulars.lpp;
   draft_ = m.particulars.draft;
   volume_ = m.particulars.volume;
+  lpp3_ = std::pow(lpp_, 3);
+  for (int k = 0; k < 3; ++k) {
+    angle_ref_[k] = -1;
+    for (int d = 0; d < 6; ++d) {
+      const auto& t = tables[d][k];
+      if (t.empty()) continue;
+      if (angle_ref_[k] < 0) angle_ref_[k] = d;
+      if (th_ref_dof_ < 0) th_ref_dof_ = d, th_ref_angle_ = k;
+      shares_angle_[d][k] = math::same_axis(t.table().x_axis(), tables[angle_ref_[k]][k].table().x_axis());
+      shares_th_[d][k] = math::same_axis(
+          t.table().y_axis(), tables[th_ref_dof_][th_ref_angle_].table().y_axis());
+    }
+  }
 }
 
 double TabularHull::t_over_h(const EnvironmentSample& env) const {
@@ -31,7 +44,7 @@ double TabularHull::t_over_h(const EnvironmentSample& env) const {
 
 void TabularHull::add_mass(const ForceInput& in, Mat6& M) const {
   const double th = t_over_h(*in.env);
-  const double k3 = 0.5 * in.env->rho * std::pow(lpp_, 3);
+  const double k3 = 0.5 * in.env->rho * lpp3_;
   const double k4 = k3 * lpp_, k5 = k4 * lpp_;
   auto a = [&](int i) { return added_mass[i].empty() ? 0.0 : added_mass[i](th); };
   // thesis (3.45)-(3.50): hydrodynamic inertia X_udot u_dot, ... moved to the left-hand side.
@@ -61,9 +74,22 @@ Vec6 TabularHull::forces(const ForceInput& in, ForceScratch&) const {
   const double rl = 0.5 * r * L;
   const double wgt[3] = {u * u + v * v, u * u + rl * rl, v * v + rl * rl};
   const double arg[3] = {ang.beta, ang.gamma, ang.chi};
+  // Locate each angle and T/h once for all tables (bind()); a table with other breakpoints
+  // locates for itself.
+  math::Bracket b_arg[3], b_th;
+  for (int k = 0; k < 3; ++k)
+    if (angle_ref_[k] >= 0) b_arg[k] = tables[angle_ref_[k]][k].table().bracket_x(arg[k]);
+  if (th_ref_dof_ >= 0) b_th = tables[th_ref_dof_][th_ref_angle_].table().bracket_y(th);
+  auto value = [&](int dof, int k) {
+    const DepthTable& t = tables[dof][k];
+    if (t.empty()) return 0.0;
+    const math::Table2D& tab = t.table();
+    return tab.at(shares_angle_[dof][k] ? b_arg[k] : tab.bracket_x(arg[k]),
+                  shares_th_[dof][k] ? b_th : tab.bracket_y(th));
+  };
   auto sum = [&](int dof, int first_angle) {
     double s = 0.0;
-    for (int k = first_angle; k < 3; ++k) s += wgt[k] * tables[dof][k](arg[k], th);
+    for (int k = first_angle; k < 3; ++k) s += wgt[k] * value(dof, k);
     return s;
   };
   const double q_lt = 0.5 * rho * L * T;
@@ -76,8 +102,8 @@ Vec6 TabularHull::forces(const ForceInput& in, ForceScratch&) const {
   // thesis (3.59), (3.61).
   const double delta = rho * env.g * volume_;
   const double tuh = tuck_parameter(std::hypot(u, v), env.depth, env.g);
-  f[kHeave] = delta * tuh * tables[kHeave][kBeta](ang.beta, th) + q_lt * sum(kHeave, 1);
-  f[kPitch] = delta * L * tuh * tables[kPitch][kBeta](ang.beta, th) + q_lt * T * sum(kPitch, 1);
+  f[kHeave] = delta * tuh * value(kHeave, kBeta) + q_lt * sum(kHeave, 1);
+  f[kPitch] = delta * L * tuh * value(kPitch, kBeta) + q_lt * T * sum(kPitch, 1);
   return f;
 }
 

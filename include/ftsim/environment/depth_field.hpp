@@ -142,12 +142,23 @@ class CanalSection : public DepthField {
   Station project(double x, double y) const;
   /// Bed depth at lateral offset e from the axis.
   double bed_at_offset(double e) const;
+  /// What banks() finds, in closed form for the piecewise-linear section: from lateral offset e
+  /// outwards on each side, the first offset where the bed is shallower than `bed_threshold`
+  /// (keel-level line), where it first rises from the bed at e (toe), and the slope between them;
+  /// infinity beyond `range`.
+  LateralBanks banks_at(double e, double bed_threshold, double range) const;
+  /// Bed depths at e + offsets[k] (starboard) and e - offsets[k] (port) for ascending offsets,
+  /// one walk over the profile per side (the values of bed_at_offset).
+  void profile_at(double e, const double* offsets, std::size_t n, double* port,
+                  double* starboard) const;
   double fairway_depth() const { return fairway_; }
 
  private:
   CanalSectionSpec s_;
   std::vector<double> pe_, pb_;  // profile
   double fairway_ = 0;           // deepest bed of the profile
+  double bed_from(double e, std::size_t k) const;  // bed_at_offset given k = lower_bound(e)
+  double first_below(double e0, int dir, double level, double range) const;
   std::vector<double> cum_;      // cumulative length at each vertex
 };
 

@@ -34,17 +34,34 @@ struct Bracket {
 };
 Bracket locate(const Axis& axis, double x);
 
+/// What a table precomputes about an axis to locate arguments fast: on a uniform axis the
+/// segment comes from one multiplication (checked against the neighbouring breakpoints, so the
+/// bracket is exactly the one of the binary search).
+struct AxisIndex {
+  bool uniform = false;
+  double b0 = 0, inv_step = 0;
+  static AxisIndex of(const Axis& axis);
+};
+/// locate() with the precomputed index; the same bracket, bit for bit.
+Bracket locate(const Axis& axis, const AxisIndex& index, double x);
+
+/// Same breakpoints, edge policy and period: a bracket located on one serves the other.
+bool same_axis(const Axis& a, const Axis& b);
+
 class Table1D {
  public:
   Table1D() = default;
   Table1D(Axis axis, std::vector<double> values, const SourceLocation& where = {});
   double operator()(double x) const;
+  Bracket bracket(double x) const;       // locate x on the axis
+  double at(const Bracket& b) const;     // value at a bracket located on this (or an equal) axis
   const Axis& axis() const { return axis_; }
   const std::vector<double>& values() const { return values_; }
   bool empty() const { return values_.empty(); }
 
  private:
   Axis axis_;
+  AxisIndex index_;
   std::vector<double> values_;
 };
 
@@ -55,6 +72,12 @@ class Table2D {
   Table2D(Axis x, Axis y, std::vector<std::vector<double>> values,
           const SourceLocation& where = {});
   double operator()(double x, double y) const;
+  /// Locate once, evaluate many: brackets on the x / y axis, and the value at given brackets
+  /// (located on this table's axes or on equal ones, see same_axis); at(bracket_x(x),
+  /// bracket_y(y)) == operator()(x, y) exactly.
+  Bracket bracket_x(double x) const;
+  Bracket bracket_y(double y) const;
+  double at(const Bracket& bx, const Bracket& by) const;
   const Axis& x_axis() const { return x_; }
   const Axis& y_axis() const { return y_; }
   const std::vector<std::vector<double>>& values() const { return values_; }
@@ -62,6 +85,7 @@ class Table2D {
 
  private:
   Axis x_, y_;
+  AxisIndex ix_, iy_;
   std::vector<std::vector<double>> values_;
 };
 

@@ -51,7 +51,12 @@ class TabularHull : public ForceComponent {
   double t_over_h(const EnvironmentSample& env) const;
 
  private:
-  double lpp_ = 0, draft_ = 0, volume_ = 0;
+  double lpp_ = 0, draft_ = 0, volume_ = 0, lpp3_ = 0;
+  // Shared brackets (bind()): each angle is located once, on the axis of the first table of that
+  // angle, and T/h once; tables whose axis equals the shared one reuse the bracket.
+  std::array<int, 3> angle_ref_{-1, -1, -1};
+  int th_ref_dof_ = -1, th_ref_angle_ = -1;
+  std::array<std::array<bool, 3>, 6> shares_angle_{}, shares_th_{};
 };
 
 std::unique_ptr<TabularHull> read_tabular_hull(const io::XmlSection& sec, const ShipModel& m);
