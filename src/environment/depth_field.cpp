@@ -377,13 +377,67 @@ CanalSection::CanalSection(CanalSectionSpec spec, const SourceLocation& where)
                                   std::to_string(k + 1) + " coincide");
     cum_[k] = cum_[k - 1] + l;
   }
+  build_index();
+}
+
+void CanalSection::build_index() {
+  const std::size_t nseg = s_.x.size() - 1;
+  const auto [xmin, xmax] = std::minmax_element(s_.x.begin(), s_.x.end());
+  const auto [ymin, ymax] = std::minmax_element(s_.y.begin(), s_.y.end());
+  const double margin = std::max(2000.0, 0.05 * std::max(*xmax - *xmin, *ymax - *ymin));
+  gx0_ = *xmin - margin;
+  gy0_ = *ymin - margin;
+  const double wx = *xmax - *xmin + 2 * margin, wy = *ymax - *ymin + 2 * margin;
+  gcell_ = std::max(25.0, std::sqrt(wx * wy / 16384.0));
+  gnx_ = static_cast<std::size_t>(std::ceil(wx / gcell_));
+  gny_ = static_cast<std::size_t>(std::ceil(wy / gcell_));
+  auto seg_dist = [&](std::size_t k, double px, double py) {  // exact point-segment distance
+    const double dx = s_.x[k + 1] - s_.x[k], dy = s_.y[k + 1] - s_.y[k];
+    const double t = std::clamp(((px - s_.x[k]) * dx + (py - s_.y[k]) * dy) / (dx * dx + dy * dy),
+                                0.0, 1.0);
+    return std::hypot(px - (s_.x[k] + t * dx), py - (s_.y[k] + t * dy));
+  };
+  gstart_.assign(1, 0);
+  gseg_.clear();
+  const double half_diag = 0.5 * std::sqrt(2.0) * gcell_;
+  for (std::size_t i = 0; i < gnx_; ++i)
+    for (std::size_t j = 0; j < gny_; ++j) {
+      const double cx0 = gx0_ + static_cast<double>(i) * gcell_, cy0 = gy0_ + static_cast<double>(j) * gcell_;
+      // Every point of the cell is within `bound` of some segment...
+      double bound = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < nseg; ++k)
+        bound = std::min(bound, seg_dist(k, cx0 + 0.5 * gcell_, cy0 + 0.5 * gcell_) + half_diag);
+      bound = bound * (1 + 1e-9) + 1e-6;  // (rounding)
+      // ...so only segments whose bounding box comes that close to the cell can be nearest.
+      for (std::size_t k = 0; k < nseg; ++k) {
+        const double bx0 = std::min(s_.x[k], s_.x[k + 1]), bx1 = std::max(s_.x[k], s_.x[k + 1]);
+        const double by0 = std::min(s_.y[k], s_.y[k + 1]), by1 = std::max(s_.y[k], s_.y[k + 1]);
+        const double ddx = std::max({0.0, bx0 - (cx0 + gcell_), cx0 - bx1});
+        const double ddy = std::max({0.0, by0 - (cy0 + gcell_), cy0 - by1});
+        if (std::hypot(ddx, ddy) <= bound) gseg_.push_back(static_cast<std::uint32_t>(k));
+      }
+      gstart_.push_back(static_cast<std::uint32_t>(gseg_.size()));
+    }
 }
 
 CanalSection::Station CanalSection::project(double x, double y) const {
   Station best;
   double best_d2 = std::numeric_limits<double>::infinity();
   const std::size_t n = s_.x.size();
-  for (std::size_t k = 0; k + 1 < n; ++k) {
+  std::size_t best_k = n;
+  // Candidate segments from the index (all of them off the grid), in index order.
+  const double gi = std::floor((x - gx0_) / gcell_), gj = std::floor((y - gy0_) / gcell_);
+  std::uint32_t c0 = 0, c1 = 0;
+  const bool on_grid = gi >= 0 && gj >= 0 && gi < static_cast<double>(gnx_) &&
+                       gj < static_cast<double>(gny_);
+  if (on_grid) {
+    const std::size_t c = static_cast<std::size_t>(gi) * gny_ + static_cast<std::size_t>(gj);
+    c0 = gstart_[c];
+    c1 = gstart_[c + 1];
+  }
+  const std::size_t count = on_grid ? c1 - c0 : n - 1;
+  for (std::size_t m = 0; m < count; ++m) {
+    const std::size_t k = on_grid ? gseg_[c0 + m] : m;
     const double dx = s_.x[k + 1] - s_.x[k], dy = s_.y[k + 1] - s_.y[k];
     const double len = cum_[k + 1] - cum_[k];
     const double tr = ((x - s_.x[k]) * dx + (y - s_.y[k]) * dy) / (len * len);
@@ -395,10 +449,11 @@ CanalSection::Station CanalSection::project(double x, double y) const {
       best.along = cum_[k] + tr * len;
       // lateral offset, > 0 to starboard: starboard unit of the segment = (-dy, dx) / len
       best.lateral = ((x - s_.x[k]) * (-dy) + (y - s_.y[k]) * dx) / len;
-      best.heading = std::atan2(dy, dx);
+      best_k = k;
       best.inside = !((k == 0 && tr < 0.0) || (k + 2 == n && tr > 1.0));
     }
   }
+  if (best_k < n) best.heading = std::atan2(s_.y[best_k + 1] - s_.y[best_k], s_.x[best_k + 1] - s_.x[best_k]);
   return best;
 }
 

@@ -3,6 +3,7 @@
 // functions of kpi.hpp, and name the results with their units.
 #include "ftsim/manoeuvres/kpi_registry.hpp"
 
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -59,12 +60,7 @@ json zigzag(const Trajectory& tr, const io::XmlSection& f) {
           {"zero_crossing_times_s", k.zero_crossings}};
 }
 
-json turning(const Trajectory& tr, const io::XmlSection& f) {
-  const TurningCircleSpec s = read_turning_circle(f);
-  auto drift = deg_to_rad(tr.series("drift"));
-  const TurningKpis k =
-      turning_kpis(tr.series("time"), tr.series("x"), tr.series("y"), heading_rad(tr),
-                   water_speed(tr), drift, s.side, s.common.start_time);
+json turning_json(const TurningCircleSpec& s, const TurningKpis& k) {
   return {{"rudder_angle_deg", s.rudder * kDeg},
           {"side", s.side > 0 ? "starboard" : "port"},
           {"advance_m", opt(k.advance)},
@@ -80,6 +76,15 @@ json turning(const Trajectory& tr, const io::XmlSection& f) {
           {"steady_speed_kn", opt(k.steady_speed, 1.0 / units::knot)},
           {"steady_yaw_rate_degs", opt(k.steady_yaw_rate, kDeg)},
           {"steady_drift_deg", opt(k.steady_drift, kDeg)}};
+}
+
+json turning(const Trajectory& tr, const io::XmlSection& f) {
+  const TurningCircleSpec s = read_turning_circle(f);
+  auto drift = deg_to_rad(tr.series("drift"));
+  const TurningKpis k =
+      turning_kpis(tr.series("time"), tr.series("x"), tr.series("y"), heading_rad(tr),
+                   water_speed(tr), drift, s.side, s.common.start_time);
+  return turning_json(s, k);
 }
 
 json step(const Trajectory& tr, const io::XmlSection& f) {
@@ -169,9 +174,41 @@ class ChannelKpiSink : public KpiSink {
   const io::XmlSection& autopilot_;
   TrajectorySink keep_;
 };
+
+/// Turning circle on the fly (TurningKpiStream): memory independent of the run's length. The
+/// same series as turning(): heading in rad unwrapped, speed through the water, drift in rad.
+class TurningKpiSink : public KpiSink {
+ public:
+  explicit TurningKpiSink(const io::XmlSection& autopilot)
+      : spec_(read_turning_circle(autopilot)), stream_(spec_.side, spec_.common.start_time) {}
+  void begin(const std::vector<Column>& columns) override {
+    Trajectory header;
+    header.columns = columns;
+    for (std::size_t k = 0; k < kNames.size(); ++k) col_[k] = header.col(kNames[k]);
+  }
+  void row(std::span<const double> v) override {
+    const double a = units::deg(v[col_[3]]);
+    psi_ = rows_ == 0 ? a : psi_ + units::wrap_pi(a - a_prev_);  // heading_rad(): unwrap_angle
+    a_prev_ = a;
+    ++rows_;
+    stream_.push(v[col_[0]], v[col_[1]], v[col_[2]], psi_, std::hypot(v[col_[4]], v[col_[5]]),
+                 units::deg(v[col_[6]]));
+  }
+  json kpis() override { return rows_ == 0 ? json::object() : turning_json(spec_, stream_.finish()); }
+
+ private:
+  static constexpr std::array<const char*, 7> kNames = {"time",    "x",       "y",    "heading",
+                                                        "u_water", "v_water", "drift"};
+  TurningCircleSpec spec_;
+  TurningKpiStream stream_;
+  std::array<std::size_t, 7> col_{};
+  long rows_ = 0;
+  double psi_ = 0, a_prev_ = 0;
+};
 }  // namespace
 
 std::unique_ptr<KpiSink> make_kpi_sink(const io::XmlSection& autopilot) {
+  if (manoeuvre_type(autopilot) == "TURNINGCIRCLE") return std::make_unique<TurningKpiSink>(autopilot);
   return std::make_unique<ChannelKpiSink>(autopilot);
 }
 

@@ -3,6 +3,7 @@
 // y east, m). Water depth = bed depth + water level. Implementations: a constant depth, a
 // regular grid (ESRI ASCII .asc, or scattered x/y/depth points gridded by inverse-distance
 // weighting), and a trapezoidal canal section swept along a centreline polyline.
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -160,6 +161,14 @@ class CanalSection : public DepthField {
   double bed_from(double e, std::size_t k) const;  // bed_at_offset given k = lower_bound(e)
   double first_below(double e0, int dir, double level, double range) const;
   std::vector<double> cum_;      // cumulative length at each vertex
+  // Segment index for project(): a uniform grid over the centreline's bounding box (plus a
+  // margin); each cell lists, in index order, the segments that can be the nearest one to a point
+  // in the cell, so project() tests a few segments and still finds exactly the one a scan of all
+  // would (points off the grid scan all).
+  double gx0_ = 0, gy0_ = 0, gcell_ = 0;
+  std::size_t gnx_ = 0, gny_ = 0;
+  std::vector<std::uint32_t> gstart_, gseg_;
+  void build_index();
 };
 
 }  // namespace ftsim

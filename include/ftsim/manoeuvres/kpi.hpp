@@ -63,6 +63,43 @@ TurningKpis turning_kpis(const std::vector<double>& t, const std::vector<double>
                          const std::vector<double>& speed, const std::vector<double>& drift,
                          int side, double t_order);
 
+/// turning_kpis() on the fly, for runs too long to keep in memory: push the rows in time order,
+/// result() at the end gives the same KPIs, bit for bit. It keeps the rows up to the rudder order,
+/// the last two circles of heading change (the steady window of the last circle plus one circle
+/// of margin) and a few scalars. If the heading change ever fell back by more than that margin
+/// after the window moved on (not a turning circle), the steady values are left undefined rather
+/// than taken from a wrong window.
+class TurningKpiStream {
+ public:
+  TurningKpiStream(int side, double t_order, bool has_speed = true, bool has_drift = true);
+  void push(double t, double x, double y, double psi, double speed, double drift);
+  TurningKpis finish();  // once, after the last push
+
+ private:
+  struct Row {
+    double t, x, y, psi, speed, drift;
+    double change = 0, along = 0, across = 0, max_change = 0;
+  };
+  void set_reference(double psi0, double x0, double y0);
+  void process(Row r);
+  int side_;
+  double t_order_;
+  bool has_speed_, has_drift_;
+  long n_ = 0;
+  double raw_prev_ = 0, psi_prev_ = 0;  // unwrapping
+  std::vector<Row> pending_;            // rows until the reference at t_order is known
+  bool ref_ = false;
+  double psi0_ = 0, x0_ = 0, y0_ = 0, ca_ = 1, sa_ = 0;
+  bool have_prev_ = false;
+  Row prev_{};
+  std::optional<double> t90_, t180_;
+  Row r90a_{}, r90b_{}, r180a_{}, r180b_{};  // the rows around each crossing
+  double max_along_ = -1e300, max_across_ = -1e300, max_change_ = -1e300;
+  std::vector<Row> window_;  // rows for the steady circle; [window_start_, end) are kept
+  std::size_t window_start_ = 0;
+  bool dropped_ = false;
+};
+
 /// Least-squares circle through points (Kasa fit): centre and radius; nullopt if degenerate.
 struct Circle {
   double cx = 0, cy = 0, r = 0;
