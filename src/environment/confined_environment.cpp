@@ -15,6 +15,20 @@ double ConfinedEnvironment::level(double t) const {
 EnvironmentSample ConfinedEnvironment::sample(double t, const Vec6& eta, const Vec6& nu,
                                               const Particulars& ship) const {
   EnvironmentSample s;
+  fill(t, eta, nu, ship, nullptr, s);
+  return s;
+}
+
+EnvironmentSample ConfinedEnvironment::sample_holding_banks(double t, const Vec6& eta,
+                                                            const Vec6& nu, const Particulars& ship,
+                                                            const BankSample& banks) const {
+  EnvironmentSample s;
+  fill(t, eta, nu, ship, &banks, s);
+  return s;
+}
+
+void ConfinedEnvironment::fill(double t, const Vec6& eta, const Vec6& nu, const Particulars& ship,
+                               const BankSample* held, EnvironmentSample& s) const {
   s.rho = rho;
   s.wind_speed = wind_speed;
   s.wind_from = wind_from;
@@ -55,7 +69,9 @@ EnvironmentSample ConfinedEnvironment::sample(double t, const Vec6& eta, const V
     s.current_rate = q.dvdt + q.gradient * xdot;  // material rate seen by the ship
   }
 
-  if (depth->has_banks() && ship.beam > 0) {
+  if (held) {
+    s.bank = *held;
+  } else if (depth->has_banks() && ship.beam > 0) {
     BankSample& b = s.bank;
     const double range = bank_range_beams * ship.beam;
     const double step = 0.25 * ship.beam;
@@ -113,7 +129,6 @@ EnvironmentSample ConfinedEnvironment::sample(double t, const Vec6& eta, const V
       }
     }
   }
-  return s;
 }
 
 }  // namespace ftsim

@@ -24,13 +24,24 @@ double bank_inverse_distance(const BankSample& b, int side, double depth_ship, d
   if (!b.present || b.profile_step <= 0 || !(depth_ship > 0)) return 0.0;
   const auto& prof = side > 0 ? b.depth_starboard : b.depth_port;
   double sum = 0.0;
+  // A run of dry strips (beta = 1) telescopes: sum of (1/lo - 1/hi) = 1/lo_first - 1/hi_last.
+  double dry_from = 0.0;
+  bool dry = false;
+  double hi = 0.0;
   for (std::size_t k = 0; k < prof.size(); ++k) {
     const double lo = b.profile_start + static_cast<double>(k) * b.profile_step;
     if (lo >= y_infl) break;
-    const double hi = std::min(lo + b.profile_step, y_infl);
+    hi = std::min(lo + b.profile_step, y_infl);
+    if (prof[k] <= 0.0) {  // dry land blocks fully
+      if (!dry) dry_from = lo, dry = true;
+      continue;
+    }
+    if (dry) sum += 1.0 / dry_from - 1.0 / lo, dry = false;
+    if (prof[k] >= depth_ship) continue;  // as deep as at the ship: no blockage (beta = 0)
     const double beta = std::clamp(1.0 - prof[k] / depth_ship, 0.0, 1.0);  // (B2) blockage
     sum += beta * (1.0 / lo - 1.0 / hi);  // exact integral of 1/eta^2 over the strip
   }
+  if (dry) sum += 1.0 / dry_from - 1.0 / hi;
   return sum;
 }
 

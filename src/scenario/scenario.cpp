@@ -201,6 +201,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
   cfg.t_max = s.duration.value_or(3600.0);
   if (!(cfg.t_max > 0) || !std::isfinite(cfg.t_max)) throw InputError("duration must be positive");
   cfg.integrator = s.integrator;
+  cfg.bank_geometry_per_tick = s.bank_geometry_per_tick;
 
   o.approach = steady_approach(m, *env, s.speed, s.rps, s.heading, s.x0, s.y0);
   o.depth =

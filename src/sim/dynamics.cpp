@@ -20,7 +20,14 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
   xdot.head<3>() = R * nu.head<3>();
   xdot.segment<3>(3) = euler_rate_transform(phi, theta) * nu.tail<3>();
 
-  const EnvironmentSample env = env_.sample(t, eta, nu, model_.particulars);
+  const EnvironmentSample env =
+      hold_banks_ && !bd && have_banks_
+          ? env_.sample_holding_banks(t, eta, nu, model_.particulars, banks_)
+          : env_.sample(t, eta, nu, model_.particulars);
+  if (hold_banks_ && bd) {
+    banks_ = env.bank;
+    have_banks_ = true;
+  }
 
   // Velocity relative to the water; current given in the earth frame (flowing towards).
   Vec6 nu_c = Vec6::Zero();

@@ -93,6 +93,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
                      " propellers; the ship has " + std::to_string(nr) + " / " +
                      std::to_string(np));
   ShipDynamics dyn(m, env_);
+  dyn.hold_bank_geometry(cfg_.bank_geometry_per_tick);
   auto integrator = make_integrator(cfg_.integrator, cfg_.integrator_options);
   const double dt = cfg_.dt;
   const double draft = m.particulars.draft;

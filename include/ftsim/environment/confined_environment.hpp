@@ -28,6 +28,13 @@ class ConfinedEnvironment : public Environment {
   double level(double t) const;
   EnvironmentSample sample(double t, const Vec6& eta, const Vec6& nu,
                            const Particulars& ship) const override;
+  EnvironmentSample sample_holding_banks(double t, const Vec6& eta, const Vec6& nu,
+                                         const Particulars& ship,
+                                         const BankSample& banks) const override;
+
+ private:
+  void fill(double t, const Vec6& eta, const Vec6& nu, const Particulars& ship,
+            const BankSample* held, EnvironmentSample& s) const;
 };
 
 }  // namespace ftsim

@@ -16,6 +16,16 @@ class Environment {
   /// Sample at time t for a ship at eta moving with nu (body, over ground).
   virtual EnvironmentSample sample(double t, const Vec6& eta, const Vec6& nu,
                                    const Particulars& ship) const = 0;
+  /// sample() with the bank geometry (BankSample: bank lines, toes, slopes, lateral profile)
+  /// given instead of sampled: the run holds it over the stages of a tick (docs/environment.md).
+  /// Default: what sample() finds with the bank replaced.
+  virtual EnvironmentSample sample_holding_banks(double t, const Vec6& eta, const Vec6& nu,
+                                                 const Particulars& ship,
+                                                 const BankSample& banks) const {
+    EnvironmentSample s = sample(t, eta, nu, ship);
+    s.bank = banks;
+    return s;
+  }
 };
 
 /// Open water of constant depth (infinity = deep) with a uniform, steady current and wind.

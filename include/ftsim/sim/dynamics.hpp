@@ -47,6 +47,10 @@ class ShipDynamics {
   const ShipModel& model() const { return model_; }
   const Environment& environment() const { return env_; }
 
+  /// Bank geometry once per tick: an evaluation with a breakdown (the run's start-of-tick one)
+  /// samples the banks and every evaluation without one reuses them (docs/environment.md).
+  void hold_bank_geometry(bool on) { hold_banks_ = on; }
+
  private:
   const ShipModel& model_;
   const Environment& env_;
@@ -55,6 +59,9 @@ class ShipDynamics {
   // call), and M_RB + M_A factorised for the last added-mass matrix seen (it changes only with
   // T/h or depth, so the 6x6 LU is reused until M_A differs).
   mutable ForceScratch scratch_;
+  bool hold_banks_ = false;
+  mutable bool have_banks_ = false;
+  mutable BankSample banks_;
   mutable Mat6 m_a_last_ = Mat6::Constant(std::numeric_limits<double>::quiet_NaN());
   mutable Eigen::PartialPivLU<Mat6> lu_;
 };

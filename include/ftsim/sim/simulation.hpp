@@ -27,6 +27,9 @@ struct SimConfig {
   bool stop_on_bank_contact = true;
   bool stop_outside_domain = true;
   bool record_forces = true;  // named force terms in the output
+  /// Bank geometry (bank lines, toes, lateral profile) sampled once per tick at its start and
+  /// held over the integration stages (true), or at every stage (false). docs/environment.md.
+  bool bank_geometry_per_tick = true;
 };
 
 /// Choose the conventional tick for a ship: 0.005 s * sqrt(L_pp / m), so model and full scale
