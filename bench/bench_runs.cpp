@@ -58,15 +58,9 @@ void batch(benchmark::State& st) {
 // One right-hand side of a model, in deep water or in the Panama canal section with its banks.
 void rhs(benchmark::State& st, const std::string& name, bool canal) {
   const auto m = ship(name);
-  io::XmlSection env_sec;
-  env_sec.tag = "environment";
-  std::string base = ".";
-  if (canal) {
-    const Scenario s = load_scenario(src("config/scenarios/panama_canal.xml"));
-    env_sec = s.environment;
-    base = s.base_dir;
-  }
-  const auto env = make_environment(env_sec, base, m->particulars);
+  EnvironmentSpec spec;
+  if (canal) spec = load_scenario(src("config/scenarios/panama_canal.xml")).environment;
+  const auto env = make_environment(spec, m->particulars);
   ShipDynamics dyn(*m, *env);
   RigidState s;
   s.eta << 19000, 4500, 0, 0, 0, units::deg(232);  // in the canal near WP2 (Panama scenario)
