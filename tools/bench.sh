@@ -3,10 +3,11 @@
 #   tools/bench.sh [FTSIM...]        default: build/ftsim
 # With several executables (e.g. a "before" build and build/ftsim) every case runs with each of
 # them in the same session, so the columns compare under the same machine load. Times are CPU
-# seconds (user + sys, best of $BENCH_REPEAT runs, default 3): on a shared machine they are far
-# steadier than wall-clock times. "x real time" = sailed time / CPU time. Peak RSS from
-# /usr/bin/time. Then the Google Benchmark programs (one RHS per model, batch on 1 vs 2 threads)
-# of the last executable's build folder, if built.
+# seconds of the ftsim process (user + sys, tools/cpu_time.py; best of $BENCH_REPEAT runs, default
+# 3): on a shared machine they are far steadier than wall-clock times, which are shown too.
+# "x real time" = sailed time / CPU time. Peak RSS of the process. Then the Google Benchmark
+# programs (whole runs in-process, batch on 1 vs 2 threads, one RHS per model) of the last
+# executable's build folder, if built.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$here"
@@ -16,30 +17,29 @@ repeat="${BENCH_REPEAT:-3}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-# name | command (FTSIM and OUT are substituted)
+# name | command (FTSIM and OUT are substituted) [| runs, default $BENCH_REPEAT]
 cases=(
   "help|FTSIM --help"
   "panama transit|FTSIM run config/scenarios/panama_canal.xml --out OUT"
   "default zigzag 20/20|FTSIM run config/scenarios/default.xml --out OUT"
   "L7 turn 400 s, dt 0.01, row/step|FTSIM turn --ship config/ships/kvlcc2_l7 --speed-kn 2.29 --rudder 35 --dt 0.01 --output-period 0.01 --duration 400 --end-heading 1e9 --out OUT"
-  "1e6-row turn (50000 s, dt 0.05)|FTSIM turn --ship config/ships/kvlcc2 --speed-kn 15.5 --rudder 35 --dt 0.05 --output-period 0.05 --duration 50000 --end-heading 1e9 --out OUT"
+  "1e6-row turn (50000 s, dt 0.05)|FTSIM turn --ship config/ships/kvlcc2 --speed-kn 15.5 --rudder 35 --dt 0.05 --output-period 0.05 --duration 50000 --end-heading 1e9 --out OUT|1"
 )
 
 # Best CPU time (s), its wall time and peak RSS (MB) of `repeat` runs; sailed time from the summary.
 measure() {
-  local cmd="$1" best="" wall="" rss="" sailed="-"
-  for _ in $(seq "$repeat"); do
+  local cmd="$1" runs="$2" best="" wall="" rss="" sailed="-"
+  for _ in $(seq "$runs"); do
     rm -rf "$tmp/out"
-    /usr/bin/time -f "%U %S %e %M" -o "$tmp/time" bash -c "$cmd" >/dev/null 2>"$tmp/err" || {
+    # shellcheck disable=SC2086
+    "$here/tools/cpu_time.py" $cmd >"$tmp/time" 2>"$tmp/err" || {
       echo "FAILED: $cmd" >&2
       cat "$tmp/err" >&2
       return 1
     }
-    read -r u s e m <"$tmp/time"
-    local cpu
-    cpu=$(awk -v u="$u" -v s="$s" 'BEGIN{printf "%.3f", u+s}')
+    read -r cpu e m <"$tmp/time"
     if [ -z "$best" ] || awk -v a="$cpu" -v b="$best" 'BEGIN{exit !(a<b)}'; then
-      best=$cpu wall=$e rss=$(awk -v m="$m" 'BEGIN{printf "%.1f", m/1024}')
+      best=$cpu wall=$e rss=$m
     fi
   done
   if [ -f "$tmp/out/summary.json" ]; then
@@ -57,11 +57,16 @@ echo
 for c in "${cases[@]}"; do
   name="${c%%|*}"
   tpl="${c#*|}"
+  runs="$repeat"
+  if [[ "$tpl" == *"|"* ]]; then
+    runs="${tpl##*|}"
+    tpl="${tpl%|*}"
+  fi
   printf "%-36s" "$name"
   for b in "${bins[@]}"; do
     cmd="${tpl//FTSIM/$b}"
     cmd="${cmd//OUT/$tmp/out}"
-    read -r cpu wall rss sailed < <(measure "$cmd")
+    read -r cpu wall rss sailed < <(measure "$cmd" "$runs")
     rt="-"
     [ "$sailed" != "-" ] && rt=$(awk -v s="$sailed" -v c="$cpu" 'BEGIN{printf "%.0f", c>0 ? s/c : 0}')
     printf " | %9s %8s %9s %14s" "$cpu" "$wall" "$rss" "$rt"

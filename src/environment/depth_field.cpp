@@ -486,17 +486,29 @@ void CanalSection::profile_at(double e, const double* offsets, std::size_t n, do
   const std::size_t m = pe_.size();
   const std::size_t k0 =
       static_cast<std::size_t>(std::lower_bound(pe_.begin(), pe_.end(), e) - pe_.begin());
+  // Beyond an end of the profile the bed is the end segment extended (or land at a vertical
+  // end); where it falls away outward, once it reaches land it stays land.
+  const bool land_beyond_right = pe_[m - 1] == pe_[m - 2] || pb_[m - 1] <= pb_[m - 2];
+  const bool land_beyond_left = pe_[1] == pe_[0] || pb_[0] <= pb_[1];
   std::size_t k = k0;  // lower_bound of the offset, moved along as the offsets grow
   for (std::size_t i = 0; i < n; ++i) {
     const double es = e + offsets[i];
     while (k < m && pe_[k] < es) ++k;
     starboard[i] = bed_from(es, k);
+    if (land_beyond_right && es > pe_[m - 1] && starboard[i] == kLand) {
+      std::fill(starboard + i + 1, starboard + n, kLand);
+      break;
+    }
   }
   k = k0;
   for (std::size_t i = 0; i < n; ++i) {
     const double ep = e - offsets[i];
     while (k > 0 && pe_[k - 1] >= ep) --k;
     port[i] = bed_from(ep, k);
+    if (land_beyond_left && ep < pe_[0] && port[i] == kLand) {
+      std::fill(port + i + 1, port + n, kLand);
+      break;
+    }
   }
 }
 

@@ -12,6 +12,8 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/model/ship_loader.hpp"
+#include "ftsim/record/csv_sink.hpp"
+#include "ftsim/record/output_folder.hpp"
 
 namespace ftsim {
 
@@ -80,8 +82,20 @@ std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs
       try {
         auto it = ships.find(c.scenario.ship);
         if (it == ships.end()) throw InputError(ship_errors.at(c.scenario.ship));
-        const RunOutput out = run_scenario(c.scenario, it->second);
-        if (!out_dir.empty()) write_run(out, (std::filesystem::path(out_dir) / c.id).string());
+        // Rows stream to the case's trajectory.csv inside a fresh folder renamed into place when
+        // the case is complete (record/output_folder.hpp); nothing is kept in memory.
+        RunOutput out;
+        if (out_dir.empty()) {
+          out = run_scenario(c.scenario, it->second, RunRecording{nullptr, false});
+        } else {
+          OutputFolder folder((std::filesystem::path(out_dir) / c.id).string());
+          {
+            CsvSink csv(folder.file("trajectory.csv"));
+            out = run_scenario(c.scenario, it->second, RunRecording{&csv, false});
+          }
+          write_run_files(out, folder.path());
+          folder.commit();
+        }
         r.ok = true;
         r.end_reason = out.result.end_reason;
         r.sailed_time = out.result.sailed_time;

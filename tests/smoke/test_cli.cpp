@@ -187,3 +187,38 @@ TEST(Cli, BadInputExitsNonZeroWithAClearMessage) {
   const auto csv = ftsim("plot no_such.csv -o " + (out_dir("badplot") / "x.png").string());
   EXPECT_NE(csv.rc, 0);
 }
+
+// Outputs that cannot mix (issue 8 item 6): an output failure is "output error" with exit code 3,
+// leaves no temporary files or folders, and a previous result folder stays whole; a folder of
+// other files is never replaced.
+TEST(Cli, OutputErrorsHaveTheirOwnExitCodeAndNeverMixResults) {
+  const fs::path root = out_dir("mix");
+  fs::create_directories(root);
+  const std::string run = "run config/scenarios/default.xml --duration 20 --out ";
+  const Result bad = ftsim(run + "/proc/ftsim_no_such/run");
+  EXPECT_EQ(bad.rc, 3) << bad.err;
+  EXPECT_NE(bad.err.find("output error"), std::string::npos) << bad.err;
+  const fs::path target = root / "run";
+  const Result ok = ftsim(run + target.string());
+  ASSERT_EQ(ok.rc, 0) << ok.err;
+  const std::string summary = slurp(target / "summary.json");
+  ASSERT_FALSE(summary.empty());
+  // A second run that fails on its input leaves the first run's folder as it was.
+  const Result failed = ftsim("run config/scenarios/no_such.xml --out " + target.string());
+  EXPECT_EQ(failed.rc, 2);
+  EXPECT_EQ(slurp(target / "summary.json"), summary);
+  // A folder holding the user's own files is not replaced.
+  std::ofstream(target / "notes.txt") << "mine";
+  const Result refuse = ftsim(run + target.string());
+  EXPECT_EQ(refuse.rc, 3) << refuse.err;
+  EXPECT_NE(refuse.err.find("not an ftsim result file"), std::string::npos) << refuse.err;
+  EXPECT_TRUE(fs::exists(target / "notes.txt"));
+  EXPECT_EQ(slurp(target / "summary.json"), summary);
+  // Nothing temporary is left anywhere.
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    const std::string n = e.path().filename().string();
+    EXPECT_EQ(n.find(".part"), std::string::npos) << e.path();
+    EXPECT_EQ(n.find(".tmp"), std::string::npos) << e.path();
+    EXPECT_EQ(n.find(".old"), std::string::npos) << e.path();
+  }
+}

@@ -164,7 +164,6 @@ Scenario turn_scenario(double duration, double dt) {
       "<coeff name=\"rudder_angle\" unit=\"deg\" value=\"35\"/>"
       "<coeff name=\"end_heading_change\" unit=\"deg\" value=\"1e9\"/></autopilot>",
       "<test>");
-  s.environment.tag = "environment";
   return s;
 }
 }  // namespace
