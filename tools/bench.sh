@@ -68,7 +68,7 @@ for c in "${cases[@]}"; do
     cmd="${cmd//OUT/$tmp/out}"
     read -r cpu wall rss sailed < <(measure "$cmd" "$runs")
     rt="-"
-    [ "$sailed" != "-" ] && rt=$(awk -v s="$sailed" -v c="$cpu" 'BEGIN{printf "%.0f", c>0 ? s/c : 0}')
+    [ "$sailed" != "-" ] && rt=$(awk -v s="$sailed" -v c="$cpu" 'BEGIN{printf "%.0f", (c > 0 ? s / c : 0)}')
     printf " | %9s %8s %9s %14s" "$cpu" "$wall" "$rss" "$rt"
   done
   echo

@@ -112,7 +112,8 @@ void run(const Common& c, const ftsim::Scenario& s) {
     xml += "  <coeff name=\"" + k.name + "\"" + (k.unit.empty() ? "" : " unit=\"" + k.unit + "\"") +
            (k.type.empty() ? "" : " type=\"" + k.type + "\"") + " value=\"" + k.value + "\"/>\n";
   xml += "</autopilot>\n";
-  ftsim::cli::run_and_finish(s, c.out, {{std::filesystem::path(s.autopilot_file).filename().string(), xml}});
+  const std::string name = std::filesystem::path(s.autopilot_file).filename().string();
+  ftsim::cli::run_and_finish(s, c.out, {{name, xml}});
 }
 
 std::string side_name(const std::string& s) {

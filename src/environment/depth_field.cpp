@@ -402,7 +402,8 @@ void CanalSection::build_index() {
   const double half_diag = 0.5 * std::sqrt(2.0) * gcell_;
   for (std::size_t i = 0; i < gnx_; ++i)
     for (std::size_t j = 0; j < gny_; ++j) {
-      const double cx0 = gx0_ + static_cast<double>(i) * gcell_, cy0 = gy0_ + static_cast<double>(j) * gcell_;
+      const double cx0 = gx0_ + static_cast<double>(i) * gcell_;
+      const double cy0 = gy0_ + static_cast<double>(j) * gcell_;
       // Every point of the cell is within `bound` of some segment...
       double bound = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < nseg; ++k)
@@ -453,7 +454,8 @@ CanalSection::Station CanalSection::project(double x, double y) const {
       best.inside = !((k == 0 && tr < 0.0) || (k + 2 == n && tr > 1.0));
     }
   }
-  if (best_k < n) best.heading = std::atan2(s_.y[best_k + 1] - s_.y[best_k], s_.x[best_k + 1] - s_.x[best_k]);
+  if (best_k < n)
+    best.heading = std::atan2(s_.y[best_k + 1] - s_.y[best_k], s_.x[best_k + 1] - s_.x[best_k]);
   return best;
 }
 

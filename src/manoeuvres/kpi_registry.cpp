@@ -194,7 +194,9 @@ class TurningKpiSink : public KpiSink {
     stream_.push(v[col_[0]], v[col_[1]], v[col_[2]], psi_, std::hypot(v[col_[4]], v[col_[5]]),
                  units::deg(v[col_[6]]));
   }
-  json kpis() override { return rows_ == 0 ? json::object() : turning_json(spec_, stream_.finish()); }
+  json kpis() override {
+    return rows_ == 0 ? json::object() : turning_json(spec_, stream_.finish());
+  }
 
  private:
   static constexpr std::array<const char*, 7> kNames = {"time",    "x",       "y",    "heading",
@@ -208,7 +210,8 @@ class TurningKpiSink : public KpiSink {
 }  // namespace
 
 std::unique_ptr<KpiSink> make_kpi_sink(const io::XmlSection& autopilot) {
-  if (manoeuvre_type(autopilot) == "TURNINGCIRCLE") return std::make_unique<TurningKpiSink>(autopilot);
+  if (manoeuvre_type(autopilot) == "TURNINGCIRCLE")
+    return std::make_unique<TurningKpiSink>(autopilot);
   return std::make_unique<ChannelKpiSink>(autopilot);
 }
 

@@ -153,7 +153,10 @@ void TurningKpiStream::process(Row r) {
     cross(units::deg(90.0), t90_, r90a_, r90b_);
     cross(units::deg(180.0), t180_, r180a_, r180b_);
   }
-  if (r.t >= t_order_) max_along_ = std::max(max_along_, r.along), max_across_ = std::max(max_across_, r.across);
+  if (r.t >= t_order_) {
+    max_along_ = std::max(max_along_, r.along);
+    max_across_ = std::max(max_across_, r.across);
+  }
   // Steady window: a row may go once the row after it never reached (change now - 2 circles):
   // the last circle's start lies after it unless the change falls back by a circle (checked).
   window_.push_back(r);

@@ -31,7 +31,8 @@ void TabularHull::bind(const ShipModel& m) {
       if (t.empty()) continue;
       if (angle_ref_[k] < 0) angle_ref_[k] = d;
       if (th_ref_dof_ < 0) th_ref_dof_ = d, th_ref_angle_ = k;
-      shares_angle_[d][k] = math::same_axis(t.table().x_axis(), tables[angle_ref_[k]][k].table().x_axis());
+      shares_angle_[d][k] =
+          math::same_axis(t.table().x_axis(), tables[angle_ref_[k]][k].table().x_axis());
       shares_th_[d][k] = math::same_axis(
           t.table().y_axis(), tables[th_ref_dof_][th_ref_angle_].table().y_axis());
     }

@@ -130,7 +130,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     me.act = act;
     me.env = bd.env;
     me.model = &m;
-    };
+  };
 
   std::vector<double> row;
   row.reserve(ncols + 8);

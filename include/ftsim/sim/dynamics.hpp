@@ -34,8 +34,8 @@ struct DynamicsBreakdown {
   ForceScratch scratch;
 };
 
-/// One per run (or per thread): derivative() keeps per-object scratch (force scratch, the factorised
-/// mass matrix), so one object must not be used by two threads at once.
+/// One per run or thread: derivative() keeps per-object scratch (force scratch, factorised mass
+/// matrix, held bank geometry), so one object must not be used by two threads at once.
 class ShipDynamics {
  public:
   ShipDynamics(const ShipModel& model, const Environment& env);
