@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "command.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/plot/run_plot.hpp"
@@ -35,6 +36,15 @@ void run_and_finish(const Scenario& s, const OutputOptions& opt,
                    folder.file("plot.png"));
   }
   folder.commit();
+  for (const auto& w : run.result.warnings) std::cerr << "ftsim: warning: " << w << "\n";
+  if (!run.result.failure.empty()) {
+    // The run went wrong: its outputs are written (status "failed" in summary.json) but it
+    // reports no KPIs and the command exits 4.
+    std::cerr << "ftsim: run failed: " << run.result.failure << "\n";
+    exit_code() = 4;
+    if (opt.json) std::cout << run.summary.dump(2) << "\n";
+    return;
+  }
   if (opt.json) {
     std::cout << run.summary.dump(2) << "\n";
     return;

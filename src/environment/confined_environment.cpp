@@ -44,17 +44,18 @@ void ConfinedEnvironment::fill(double t, const Vec6& eta, const Vec6& nu, const 
   const auto* canal = dynamic_cast<const CanalSection*>(depth.get());
   CanalSection::Station st[3];
   double d[3];
-  bool inside = true;
+  bool inside = true, station_inside[3];
   for (int k = 0; k < 3; ++k) {
     if (canal) {
       st[k] = canal->project(px[k], py[k]);
-      inside = inside && st[k].inside;
+      station_inside[k] = st[k].inside;
       d[k] = canal->bed_at_offset(st[k].lateral) + wl;
     } else {
       const BedQuery q = depth->bed(px[k], py[k]);
-      inside = inside && q.inside;
+      station_inside[k] = q.inside;
       d[k] = q.depth + wl;
     }
+    inside = inside && station_inside[k];
   }
   s.depth = d[0];
   s.depth_bow = d[1];
@@ -83,6 +84,9 @@ void ConfinedEnvironment::fill(double t, const Vec6& eta, const Vec6& nu, const 
     rel = std::remainder(rel, 2.0 * std::numbers::pi);
     b.heading_rel = axis ? rel : 0.0;
     for (int k = 0; k < 3; ++k) {
+      // A station beyond the field's edge sees no bank there (the edge of the data is not a
+      // bank): the run reports outside_domain instead.
+      if (!station_inside[k]) continue;
       const LateralBanks lb =
           canal ? canal->banks_at(st[k].lateral, bed_threshold, range)
                 : depth->banks(px[k], py[k], lat_heading, bed_threshold, step, range);

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ftsim/sim/simulation.hpp"
+#include "ftsim/record/record.hpp"
 
 namespace ftsim::io {
 

@@ -31,6 +31,7 @@ struct DynamicsBreakdown {
   std::vector<Vec6> component_forces;  // in model component order
   Vec6 total = Vec6::Zero();
   Vec6 nu_dot = Vec6::Zero();
+  Mat6 added_mass = Mat6::Zero();  // sum of the components' added-mass matrices
   ForceScratch scratch;
 };
 
@@ -55,10 +56,12 @@ class ShipDynamics {
   const ShipModel& model_;
   const Environment& env_;
   Mat6 m_rb_;
-  // Scratch of derivative(): the propeller results passed to later components (cleared at every
-  // call), and M_RB + M_A factorised for the last added-mass matrix seen (it changes only with
-  // T/h or depth, so the 6x6 LU is reused until M_A differs).
+  // Values one component hands to a later one within an evaluation (propeller loading for the
+  // rudders). Owned by this run's dynamics, reset every evaluation; components run in the
+  // model's dependency order (ShipModel::components()).
   mutable ForceScratch scratch_;
+  // M_RB + M_A factorised for the last added-mass matrix seen (it changes only with T/h or
+  // depth, so the 6x6 LU is reused until M_A differs), and the held bank geometry.
   bool hold_banks_ = false;
   mutable bool have_banks_ = false;
   mutable BankSample banks_;
