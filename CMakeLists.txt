@@ -53,14 +53,17 @@ list(FILTER FTSIM_LIB_SOURCES EXCLUDE REGEX "/src/(cli|plot)/")
 # OBJECT library: every object (and its static registrations) is linked into each program.
 add_library(ftsim_lib OBJECT ${FTSIM_LIB_SOURCES})
 target_include_directories(ftsim_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_include_directories(ftsim_lib SYSTEM PUBLIC ${SUNDIALS_INCLUDE_DIR})
+target_include_directories(ftsim_lib SYSTEM PUBLIC ${SUNDIALS_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 target_compile_options(ftsim_lib PRIVATE ${FTSIM_WARNINGS})
 target_compile_definitions(ftsim_lib PUBLIC FTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ftsim_lib PUBLIC Eigen3::Eigen pugixml::pugixml nlohmann_json::nlohmann_json
-  NLopt::nlopt Ceres::ceres ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB})
+  NLopt::nlopt Ceres::ceres ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB} opencv_core
+  opencv_imgproc PNG::PNG)
 
-# Plotting (OpenCV drawing + libpng) in its own library, linked only into the programs that plot:
-# the simulator itself starts without loading OpenCV (issue 9: `ftsim --help` in a few ms).
+# Plotting in its own library, linked only into the programs that plot. Images are drawn with
+# OpenCV core/imgproc (also used by planning) and read/written as PNG through libpng
+# (io/png.hpp), never through imgcodecs, whose ~140 codec libraries would load with every
+# command (issue 9: `ftsim --help` in a few ms). imgcodecs is linked into the tests only.
 file(GLOB FTSIM_PLOT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/plot/*.cpp)
 add_library(ftsim_plot OBJECT ${FTSIM_PLOT_SOURCES})
 target_include_directories(ftsim_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -15,6 +14,7 @@
 #include "ftsim/environment/depth_field.hpp"
 #include "ftsim/environment/environment_spec.hpp"
 #include "ftsim/environment/environment_loader.hpp"
+#include "ftsim/io/png.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 
 namespace ftsim::planning {
@@ -37,8 +37,9 @@ GridMap load_image_map(const std::string& path, double resolution, int threshold
     throw InputError({path, 0, "--resolution"}, "resolution must be a positive number of metres "
                                                 "per pixel");
   if (!fs::exists(path)) throw InputError({path, 0, "--map"}, "map image not found");
-  const cv::Mat img = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (img.empty()) throw InputError({path, 0, "--map"}, "not an image OpenCV can read");
+  io::GreyImage grey = io::read_png_grey(path);  // PNG through libpng (io/png.hpp)
+  const cv::Mat img(grey.height, grey.width, CV_8U, grey.pixels.data());
+  if (img.empty()) throw InputError({path, 0, "--map"}, "empty map image");
   if (img.rows < 2 || img.cols < 2)
     throw InputError({path, 0, "--map"}, "map image must be at least 2 x 2 pixels");
   GridMap m;

@@ -5,11 +5,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/io/csv.hpp"
+#include "ftsim/io/png.hpp"
 
 namespace ftsim::planning {
 
@@ -138,10 +139,8 @@ void write_plan_png(const GridMap& m, const PlanResult& r, const Point& start, c
     panels[static_cast<std::size_t>(k)].second.copyTo(
         page(cv::Rect(x, y + title, sz.width, sz.height)));
   }
-  // Written under a temporary name and renamed: never half a picture.
-  const std::string tmp = path + ".tmp.png";
-  if (!cv::imwrite(tmp, page)) throw InputError({path, 0, "plan.png"}, "cannot write image");
-  std::filesystem::rename(tmp, path);
+  // Written under a temporary name and renamed: never half a picture (PNG through libpng).
+  io::write_file_atomic(path, io::encode_png_bgr(page.data, page.cols, page.rows, page.step[0]));
 }
 
 }  // namespace ftsim::planning

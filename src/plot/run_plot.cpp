@@ -12,7 +12,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
-#include "png.hpp"
+#include "ftsim/io/png.hpp"
 
 namespace ftsim::plot {
 
@@ -398,7 +398,7 @@ void plot_run(const Trajectory& tr, const PlotInfo& info, const std::string& png
   }
 
   CV_Assert(img.type() == CV_8UC3);
-  io::write_file_atomic(png_path, encode_png_bgr(img.data, img.cols, img.rows, img.step[0]));
+  io::write_file_atomic(png_path, io::encode_png_bgr(img.data, img.cols, img.rows, img.step[0]));
 }
 
 }  // namespace ftsim::plot
