@@ -79,12 +79,12 @@ void rhs(benchmark::State& st, const std::string& name, bool canal) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(scenario_run, panama_transit, std::string("panama_canal.xml"), true)
+BENCHMARK_CAPTURE(scenario_run, panama_transit, std::string("panama_canal.xml"), false)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(scenario_run, panama_transit_banks_per_stage, std::string("panama_canal.xml"),
-                  false)
+BENCHMARK_CAPTURE(scenario_run, panama_transit_banks_per_tick, std::string("panama_canal.xml"),
+                  true)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(scenario_run, default_zigzag, std::string("default.xml"), true)
+BENCHMARK_CAPTURE(scenario_run, default_zigzag, std::string("default.xml"), false)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(batch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(rhs, kvlcc2_tabular_deep, std::string("kvlcc2"), false);

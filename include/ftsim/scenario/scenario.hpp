@@ -32,7 +32,7 @@ struct Scenario {
   std::optional<double> output_period;   // s; nullopt = the multiple of dt closest to 1 s
   std::string integrator = "rk4";
   std::optional<double> duration;  // run time limit (s); nullopt = 3600 s
-  bool bank_geometry_per_tick = true;  // SimConfig::bank_geometry_per_tick (docs/environment.md)
+  bool bank_geometry_per_tick = false;  // SimConfig::bank_geometry_per_tick (docs/environment.md)
 };
 
 /// Read a scenario file; relative paths resolve against the scenario's folder. Every field is

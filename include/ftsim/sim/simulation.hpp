@@ -28,8 +28,9 @@ struct SimConfig {
   bool stop_outside_domain = true;
   bool record_forces = true;  // named force terms in the output
   /// Bank geometry (bank lines, toes, lateral profile) sampled once per tick at its start and
-  /// held over the integration stages (true), or at every stage (false). docs/environment.md.
-  bool bank_geometry_per_tick = true;
+  /// held over the integration stages (true), or at every stage (false, the default: holding it
+  /// moved the Panama MTE by 2 %, docs/environment.md).
+  bool bank_geometry_per_tick = false;
   /// Guards (docs/bad_inputs.md): a run longer than max_ticks steps or max_rows output rows is
   /// refused before it starts; an explicit step (rk4) above the stability bound is refused.
   long max_ticks = 50'000'000;
