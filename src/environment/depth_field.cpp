@@ -382,13 +382,68 @@ CanalSection::CanalSection(CanalSectionSpec spec, const SourceLocation& where)
                                   std::to_string(k + 1) + " coincide");
     cum_[k] = cum_[k - 1] + l;
   }
+  build_index();
+}
+
+void CanalSection::build_index() {
+  const std::size_t nseg = s_.x.size() - 1;
+  const auto [xmin, xmax] = std::minmax_element(s_.x.begin(), s_.x.end());
+  const auto [ymin, ymax] = std::minmax_element(s_.y.begin(), s_.y.end());
+  const double margin = std::max(2000.0, 0.05 * std::max(*xmax - *xmin, *ymax - *ymin));
+  gx0_ = *xmin - margin;
+  gy0_ = *ymin - margin;
+  const double wx = *xmax - *xmin + 2 * margin, wy = *ymax - *ymin + 2 * margin;
+  gcell_ = std::max(25.0, std::sqrt(wx * wy / 16384.0));
+  gnx_ = static_cast<std::size_t>(std::ceil(wx / gcell_));
+  gny_ = static_cast<std::size_t>(std::ceil(wy / gcell_));
+  auto seg_dist = [&](std::size_t k, double px, double py) {  // exact point-segment distance
+    const double dx = s_.x[k + 1] - s_.x[k], dy = s_.y[k + 1] - s_.y[k];
+    const double t = std::clamp(((px - s_.x[k]) * dx + (py - s_.y[k]) * dy) / (dx * dx + dy * dy),
+                                0.0, 1.0);
+    return std::hypot(px - (s_.x[k] + t * dx), py - (s_.y[k] + t * dy));
+  };
+  gstart_.assign(1, 0);
+  gseg_.clear();
+  const double half_diag = 0.5 * std::sqrt(2.0) * gcell_;
+  for (std::size_t i = 0; i < gnx_; ++i)
+    for (std::size_t j = 0; j < gny_; ++j) {
+      const double cx0 = gx0_ + static_cast<double>(i) * gcell_;
+      const double cy0 = gy0_ + static_cast<double>(j) * gcell_;
+      // Every point of the cell is within `bound` of some segment...
+      double bound = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < nseg; ++k)
+        bound = std::min(bound, seg_dist(k, cx0 + 0.5 * gcell_, cy0 + 0.5 * gcell_) + half_diag);
+      bound = bound * (1 + 1e-9) + 1e-6;  // (rounding)
+      // ...so only segments whose bounding box comes that close to the cell can be nearest.
+      for (std::size_t k = 0; k < nseg; ++k) {
+        const double bx0 = std::min(s_.x[k], s_.x[k + 1]), bx1 = std::max(s_.x[k], s_.x[k + 1]);
+        const double by0 = std::min(s_.y[k], s_.y[k + 1]), by1 = std::max(s_.y[k], s_.y[k + 1]);
+        const double ddx = std::max({0.0, bx0 - (cx0 + gcell_), cx0 - bx1});
+        const double ddy = std::max({0.0, by0 - (cy0 + gcell_), cy0 - by1});
+        if (std::hypot(ddx, ddy) <= bound) gseg_.push_back(static_cast<std::uint32_t>(k));
+      }
+      gstart_.push_back(static_cast<std::uint32_t>(gseg_.size()));
+    }
 }
 
 CanalSection::Station CanalSection::project(double x, double y) const {
   Station best;
   double best_d2 = std::numeric_limits<double>::infinity();
   const std::size_t n = s_.x.size();
-  for (std::size_t k = 0; k + 1 < n; ++k) {
+  std::size_t best_k = n;
+  // Candidate segments from the index (all of them off the grid), in index order.
+  const double gi = std::floor((x - gx0_) / gcell_), gj = std::floor((y - gy0_) / gcell_);
+  std::uint32_t c0 = 0, c1 = 0;
+  const bool on_grid = gi >= 0 && gj >= 0 && gi < static_cast<double>(gnx_) &&
+                       gj < static_cast<double>(gny_);
+  if (on_grid) {
+    const std::size_t c = static_cast<std::size_t>(gi) * gny_ + static_cast<std::size_t>(gj);
+    c0 = gstart_[c];
+    c1 = gstart_[c + 1];
+  }
+  const std::size_t count = on_grid ? c1 - c0 : n - 1;
+  for (std::size_t m = 0; m < count; ++m) {
+    const std::size_t k = on_grid ? gseg_[c0 + m] : m;
     const double dx = s_.x[k + 1] - s_.x[k], dy = s_.y[k + 1] - s_.y[k];
     const double len = cum_[k + 1] - cum_[k];
     const double tr = ((x - s_.x[k]) * dx + (y - s_.y[k]) * dy) / (len * len);
@@ -400,14 +455,21 @@ CanalSection::Station CanalSection::project(double x, double y) const {
       best.along = cum_[k] + tr * len;
       // lateral offset, > 0 to starboard: starboard unit of the segment = (-dy, dx) / len
       best.lateral = ((x - s_.x[k]) * (-dy) + (y - s_.y[k]) * dx) / len;
-      best.heading = std::atan2(dy, dx);
+      best_k = k;
       best.inside = !((k == 0 && tr < 0.0) || (k + 2 == n && tr > 1.0));
     }
   }
+  if (best_k < n)
+    best.heading = std::atan2(s_.y[best_k + 1] - s_.y[best_k], s_.x[best_k + 1] - s_.x[best_k]);
   return best;
 }
 
 double CanalSection::bed_at_offset(double e) const {
+  return bed_from(
+      e, static_cast<std::size_t>(std::lower_bound(pe_.begin(), pe_.end(), e) - pe_.begin()));
+}
+
+double CanalSection::bed_from(double e, std::size_t k) const {
   const std::size_t n = pe_.size();
   auto extend = [&](std::size_t a, std::size_t b) {  // extend segment a-b linearly, or land
     if (pe_[b] == pe_[a]) return kLand;
@@ -415,9 +477,7 @@ double CanalSection::bed_at_offset(double e) const {
   };
   if (e < pe_.front()) return extend(0, 1);
   if (e > pe_.back()) return extend(n - 2, n - 1);
-  // first point with offset >= e (at a vertical step the deeper side wins at the step itself)
-  std::size_t k =
-      static_cast<std::size_t>(std::lower_bound(pe_.begin(), pe_.end(), e) - pe_.begin());
+  // k = first point with offset >= e (at a vertical step the deeper side wins at the step itself)
   if (k == 0) return pb_[0];
   if (pe_[k] == e) {
     double v = pb_[k];
@@ -426,6 +486,95 @@ double CanalSection::bed_at_offset(double e) const {
   }
   const double f = (e - pe_[k - 1]) / (pe_[k] - pe_[k - 1]);
   return pb_[k - 1] + f * (pb_[k] - pb_[k - 1]);
+}
+
+void CanalSection::profile_at(double e, const double* offsets, std::size_t n, double* port,
+                              double* starboard) const {
+  const std::size_t m = pe_.size();
+  const std::size_t k0 =
+      static_cast<std::size_t>(std::lower_bound(pe_.begin(), pe_.end(), e) - pe_.begin());
+  // Beyond an end of the profile the bed is the end segment extended (or land at a vertical
+  // end); where it falls away outward, once it reaches land it stays land.
+  const bool land_beyond_right = pe_[m - 1] == pe_[m - 2] || pb_[m - 1] <= pb_[m - 2];
+  const bool land_beyond_left = pe_[1] == pe_[0] || pb_[0] <= pb_[1];
+  std::size_t k = k0;  // lower_bound of the offset, moved along as the offsets grow
+  for (std::size_t i = 0; i < n; ++i) {
+    const double es = e + offsets[i];
+    while (k < m && pe_[k] < es) ++k;
+    starboard[i] = bed_from(es, k);
+    if (land_beyond_right && es > pe_[m - 1] && starboard[i] == kLand) {
+      std::fill(starboard + i + 1, starboard + n, kLand);
+      break;
+    }
+  }
+  k = k0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ep = e - offsets[i];
+    while (k > 0 && pe_[k - 1] >= ep) --k;
+    port[i] = bed_from(ep, k);
+    if (land_beyond_left && ep < pe_[0] && port[i] == kLand) {
+      std::fill(port + i + 1, port + n, kLand);
+      break;
+    }
+  }
+}
+
+double CanalSection::first_below(double e0, int dir, double level, double range) const {
+  // Walk the profile's vertices from e0 in direction dir (mirrored coordinates E = dir * e, so
+  // E grows); between vertices the bed is linear, so the crossing of `level` is interpolated.
+  const std::size_t n = pe_.size();
+  auto idx = [&](std::size_t i) { return dir > 0 ? i : n - 1 - i; };
+  auto E = [&](std::size_t i) { return dir * pe_[idx(i)]; };
+  auto B = [&](std::size_t i) { return pb_[idx(i)]; };
+  const double inf = std::numeric_limits<double>::infinity();
+  const double E0 = dir * e0;
+  double prev_o = 0.0, prev_v = bed_at_offset(e0);
+  if (prev_v < level) return 0.0;
+  auto cross = [&](double o, double v) {  // linear crossing in (prev_o, o]
+    const double oc = prev_o + (prev_v - level) / (prev_v - v) * (o - prev_o);
+    return oc <= range ? oc : inf;
+  };
+  std::size_t i = 0;
+  while (i < n && E(i) <= E0) ++i;
+  while (i < n) {
+    const double o = E(i) - E0;
+    const double v_in = B(i);  // approaching the vertex
+    if (v_in < level) return cross(o, v_in);
+    if (o > range) return inf;
+    std::size_t j = i;
+    while (j + 1 < n && E(j + 1) == E(i)) ++j;  // a vertical step: leave it at its far point
+    const double v_out = B(j);
+    if (v_out < level) return o;
+    prev_o = o;
+    prev_v = v_out;
+    i = j + 1;
+  }
+  // Beyond the last vertex: the end segment extended (if sloped), else land.
+  const double Ea = E(n - 2), Eb = E(n - 1), Ba = B(n - 2), Bb = B(n - 1);
+  if (Ea == Eb) return prev_o <= range ? prev_o : inf;
+  const double slope = (Bb - Ba) / (Eb - Ea);
+  if (!(slope < 0) || !(level > kLand)) return inf;
+  const double oc = Ea + (level - Ba) / slope - E0;
+  return oc <= range ? std::max(oc, prev_o) : inf;
+}
+
+LateralBanks CanalSection::banks_at(double e, double bed_threshold, double range) const {
+  LateralBanks b;
+  const double centre = bed_at_offset(e);
+  const double toe_level = centre - 1e-9 * std::abs(centre);  // bed risen this much
+  for (int dir : {+1, -1}) {
+    const double line = first_below(e, dir, bed_threshold, range);
+    const double toe = first_below(e, dir, toe_level, range);
+    double slope = 0.0;
+    if (std::isfinite(line) && std::isfinite(toe) && line > toe) {
+      const double rise = bed_at_offset(e + dir * toe) - bed_at_offset(e + dir * line);
+      slope = rise > 1e-9 ? (line - toe) / rise : 0.0;
+    }
+    (dir > 0 ? b.line_starboard : b.line_port) = line;
+    (dir > 0 ? b.toe_starboard : b.toe_port) = toe;
+    (dir > 0 ? b.slope_starboard : b.slope_port) = slope;
+  }
+  return b;
 }
 
 BedQuery CanalSection::bed(double x, double y) const {
@@ -440,24 +589,14 @@ std::optional<double> CanalSection::axis_heading(double x, double y) const {
 void CanalSection::lateral_profile(double x, double y, double, const std::vector<double>& offsets,
                                    std::vector<double>& port,
                                    std::vector<double>& starboard) const {
-  const double e = project(x, y).lateral;
   port.resize(offsets.size());
   starboard.resize(offsets.size());
-  for (std::size_t k = 0; k < offsets.size(); ++k) {
-    starboard[k] = bed_at_offset(e + offsets[k]);
-    port[k] = bed_at_offset(e - offsets[k]);
-  }
+  profile_at(project(x, y).lateral, offsets.data(), offsets.size(), port.data(), starboard.data());
 }
 
-LateralBanks CanalSection::banks(double x, double y, double, double bed_threshold, double step,
+LateralBanks CanalSection::banks(double x, double y, double, double bed_threshold, double,
                                  double range) const {
-  const double e = project(x, y).lateral;
-  LateralBanks b;
-  side_banks([&](double o) { return bed_at_offset(e + o); }, bed_threshold, step, range,
-             b.line_starboard, b.toe_starboard, b.slope_starboard, 1e-9);
-  side_banks([&](double o) { return bed_at_offset(e - o); }, bed_threshold, step, range,
-             b.line_port, b.toe_port, b.slope_port, 1e-9);
-  return b;
+  return banks_at(project(x, y).lateral, bed_threshold, range);
 }
 
 }  // namespace ftsim

@@ -3,7 +3,9 @@
 // functions of kpi.hpp, and name the results with their units.
 #include "ftsim/manoeuvres/kpi_registry.hpp"
 
+#include <array>
 #include <cmath>
+#include <map>
 
 #include "ftsim/core/units.hpp"
 #include "ftsim/manoeuvres/kpi.hpp"
@@ -58,12 +60,7 @@ json zigzag(const Trajectory& tr, const io::XmlSection& f) {
           {"zero_crossing_times_s", k.zero_crossings}};
 }
 
-json turning(const Trajectory& tr, const io::XmlSection& f) {
-  const TurningCircleSpec s = read_turning_circle(f);
-  auto drift = deg_to_rad(tr.series("drift"));
-  const TurningKpis k =
-      turning_kpis(tr.series("time"), tr.series("x"), tr.series("y"), heading_rad(tr),
-                   water_speed(tr), drift, s.side, s.common.start_time);
+json turning_json(const TurningCircleSpec& s, const TurningKpis& k) {
   return {{"rudder_angle_deg", s.rudder * kDeg},
           {"side", s.side > 0 ? "starboard" : "port"},
           {"advance_m", opt(k.advance)},
@@ -79,6 +76,15 @@ json turning(const Trajectory& tr, const io::XmlSection& f) {
           {"steady_speed_kn", opt(k.steady_speed, 1.0 / units::knot)},
           {"steady_yaw_rate_degs", opt(k.steady_yaw_rate, kDeg)},
           {"steady_drift_deg", opt(k.steady_drift, kDeg)}};
+}
+
+json turning(const Trajectory& tr, const io::XmlSection& f) {
+  const TurningCircleSpec s = read_turning_circle(f);
+  auto drift = deg_to_rad(tr.series("drift"));
+  const TurningKpis k =
+      turning_kpis(tr.series("time"), tr.series("x"), tr.series("y"), heading_rad(tr),
+                   water_speed(tr), drift, s.side, s.common.start_time);
+  return turning_json(s, k);
 }
 
 json step(const Trajectory& tr, const io::XmlSection& f) {
@@ -128,6 +134,85 @@ json extract_kpis(const Trajectory& traj, const io::XmlSection& autopilot) {
   const std::string type = manoeuvre_type(autopilot);
   if (!KpiRegistry::instance().has(type) || traj.rows.empty()) return json::object();
   return KpiRegistry::instance().get(type, "KPI extractor")(traj, autopilot);
+}
+
+}  // namespace ftsim::manoeuvres
+
+namespace ftsim::manoeuvres {
+
+std::vector<std::string> kpi_channels(const io::XmlSection& autopilot) {
+  static const std::map<std::string, std::vector<std::string>> channels = {
+      {"ZIGZAG", {"time", "heading", "x", "y"}},
+      {"TURNINGCIRCLE", {"time", "x", "y", "heading", "u_water", "v_water", "drift"}},
+      {"RUDDERSTEP", {"time", "r"}},
+      {"ACCELERATION", {"time", "x", "y", "heading", "u_water"}},
+      {"STOP", {"time", "x", "y", "heading", "u_water"}},
+      // the controller metrics of thesis 5.10.2 (autopilot/kpi_extractors.cpp)
+      {"COURSECONTROL", {"time", "cross_track", "heading_error", "rudder1"}},
+      {"TRACKCONTROL", {"time", "cross_track", "heading_error", "rudder1"}},
+      {"VOLG_BAAN", {"time", "cross_track", "heading_error", "rudder1"}},
+  };
+  const auto it = channels.find(manoeuvre_type(autopilot));
+  return it == channels.end() ? std::vector<std::string>{} : it->second;
+}
+
+namespace {
+/// Keeps the extractor's channels, extracts at the end.
+class ChannelKpiSink : public KpiSink {
+ public:
+  explicit ChannelKpiSink(const io::XmlSection& autopilot)
+      : autopilot_(autopilot), keep_(make_keep(autopilot)) {}
+  void begin(const std::vector<Column>& columns) override { keep_.begin(columns); }
+  void row(std::span<const double> values) override { keep_.row(values); }
+  nlohmann::json kpis() override { return extract_kpis(keep_.trajectory(), autopilot_); }
+
+ private:
+  static TrajectorySink make_keep(const io::XmlSection& autopilot) {
+    auto ch = kpi_channels(autopilot);
+    return ch.empty() ? TrajectorySink() : TrajectorySink(std::move(ch));
+  }
+  const io::XmlSection& autopilot_;
+  TrajectorySink keep_;
+};
+
+/// Turning circle on the fly (TurningKpiStream): memory independent of the run's length. The
+/// same series as turning(): heading in rad unwrapped, speed through the water, drift in rad.
+class TurningKpiSink : public KpiSink {
+ public:
+  explicit TurningKpiSink(const io::XmlSection& autopilot)
+      : spec_(read_turning_circle(autopilot)), stream_(spec_.side, spec_.common.start_time) {}
+  void begin(const std::vector<Column>& columns) override {
+    Trajectory header;
+    header.columns = columns;
+    for (std::size_t k = 0; k < kNames.size(); ++k) col_[k] = header.col(kNames[k]);
+  }
+  void row(std::span<const double> v) override {
+    const double a = units::deg(v[col_[3]]);
+    psi_ = rows_ == 0 ? a : psi_ + units::wrap_pi(a - a_prev_);  // heading_rad(): unwrap_angle
+    a_prev_ = a;
+    ++rows_;
+    stream_.push(v[col_[0]], v[col_[1]], v[col_[2]], psi_, std::hypot(v[col_[4]], v[col_[5]]),
+                 units::deg(v[col_[6]]));
+  }
+  json kpis() override {
+    return rows_ == 0 ? json::object() : turning_json(spec_, stream_.finish());
+  }
+
+ private:
+  static constexpr std::array<const char*, 7> kNames = {"time",    "x",       "y",    "heading",
+                                                        "u_water", "v_water", "drift"};
+  TurningCircleSpec spec_;
+  TurningKpiStream stream_;
+  std::array<std::size_t, 7> col_{};
+  long rows_ = 0;
+  double psi_ = 0, a_prev_ = 0;
+};
+}  // namespace
+
+std::unique_ptr<KpiSink> make_kpi_sink(const io::XmlSection& autopilot) {
+  if (manoeuvre_type(autopilot) == "TURNINGCIRCLE")
+    return std::make_unique<TurningKpiSink>(autopilot);
+  return std::make_unique<ChannelKpiSink>(autopilot);
 }
 
 }  // namespace ftsim::manoeuvres

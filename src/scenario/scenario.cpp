@@ -14,6 +14,8 @@
 #include "ftsim/manoeuvres/kpi_registry.hpp"
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
 #include "ftsim/model/ship_loader.hpp"
+#include "ftsim/record/csv_sink.hpp"
+#include "ftsim/record/output_folder.hpp"
 #include "ftsim/sim/integrator.hpp"
 #include "ftsim/sim/pilot_registry.hpp"
 
@@ -171,7 +173,8 @@ nlohmann::json build_summary(const Scenario& s, const RunOutput& o) {
 
 }  // namespace
 
-RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship) {
+RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
+                       const RunRecording& rec) {
   RunOutput o;
   o.ship = ship ? std::move(ship) : load_ship(s.ship);
   const ShipModel& m = *o.ship;
@@ -235,6 +238,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   if (!(cfg.t_max > 0) || !std::isfinite(cfg.t_max)) throw InputError("duration must be positive");
   cfg.integrator = s.integrator;
   cfg.stop_on_bank_contact = s.stop_on_bank_contact;
+  cfg.bank_geometry_per_tick = s.bank_geometry_per_tick;
 
   o.approach = steady_approach(m, *env, s.speed, s.rps, heading, s.x0, s.y0);
   o.depth =
@@ -267,28 +271,48 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship)
   io::check_consumed(autopilot);
 
   Simulation sim(m, *env, cfg);
-  o.result = sim.run(o.approach.init, *pilot);
-  for (const auto& w : pilot->warnings()) o.result.warnings.push_back(w);
   // A run that went wrong reports no KPIs (its numbers would look like results).
-  o.kpis = o.result.failure.empty() ? manoeuvres::extract_kpis(o.result.trajectory, s.autopilot)
-                                    : nlohmann::json::object();
+  if (rec.keep_trajectory) {
+    TrajectorySink all;
+    TeeSink tee({&all, rec.sink});
+    o.result = sim.run(o.approach.init, *pilot, tee);
+    o.result.trajectory = all.take();
+    o.kpis = o.result.failure.empty() ? manoeuvres::extract_kpis(o.result.trajectory, s.autopilot)
+                                      : nlohmann::json::object();
+  } else {
+    auto kpi = manoeuvres::make_kpi_sink(s.autopilot);
+    TeeSink tee({kpi.get(), rec.sink});
+    o.result = sim.run(o.approach.init, *pilot, tee);
+    o.kpis = o.result.failure.empty() ? kpi->kpis() : nlohmann::json::object();
+  }
+  for (const auto& w : pilot->warnings()) o.result.warnings.push_back(w);
   o.summary = build_summary(s, o);
   return o;
 }
 
-void write_run(const RunOutput& out, const std::string& dir) {
-  io::write_trajectory_csv((fs::path(dir) / "trajectory.csv").string(), out.result.trajectory);
+void write_run_files(const RunOutput& out, const std::string& dir) {
+  if (!out.result.trajectory.columns.empty())
+    io::write_trajectory_csv((fs::path(dir) / "trajectory.csv").string(), out.result.trajectory);
   io::write_file_atomic((fs::path(dir) / "summary.json").string(), out.summary.dump(2) + "\n");
-  std::ostringstream ev;
-  ev << "t [s],kind,detail,x [m],y [m]\n";
-  ev.precision(17);  // round-trip, whatever the magnitude (no fixed-size buffer)
+  std::string ev = "t [s],kind,detail,x [m],y [m]\n";
   for (const auto& e : out.result.events) {
     std::string detail = e.detail;
     for (char& c : detail)
       if (c == ',' || c == '\n') c = ';';  // keep the CSV one line per event, no quoting needed
-    ev << e.t << "," << e.kind << "," << detail << "," << e.x << "," << e.y << "\n";
+    append_number(ev, e.t);  // shortest round-trip, whatever the magnitude
+    ev += "," + e.kind + "," + detail + ",";
+    append_number(ev, e.x);
+    ev += ',';
+    append_number(ev, e.y);
+    ev += '\n';
   }
-  io::write_file_atomic((fs::path(dir) / "events.csv").string(), ev.str());
+  io::write_file_atomic((fs::path(dir) / "events.csv").string(), ev);
+}
+
+void write_run(const RunOutput& out, const std::string& dir) {
+  OutputFolder folder(dir);
+  write_run_files(out, folder.path());
+  folder.commit();
 }
 
 }  // namespace ftsim

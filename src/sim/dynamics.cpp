@@ -31,7 +31,14 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
   xdot.head<3>() = R * nu.head<3>();
   xdot.segment<3>(3) = T * nu.tail<3>();
 
-  const EnvironmentSample env = env_.sample(t, eta, nu, model_.particulars);
+  const EnvironmentSample env =
+      hold_banks_ && !bd && have_banks_
+          ? env_.sample_holding_banks(t, eta, nu, model_.particulars, banks_)
+          : env_.sample(t, eta, nu, model_.particulars);
+  if (hold_banks_ && bd) {
+    banks_ = env.bank;
+    have_banks_ = true;
+  }
 
   // Velocity relative to the water; current given in the earth frame (flowing towards).
   Vec6 nu_c = Vec6::Zero();
@@ -62,9 +69,12 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
     if (bd) bd->component_forces.push_back(f);
   }
 
-  const Mat6 M = m_rb_ + m_a;
+  if (m_a != m_a_last_) {  // factorise only when the added mass changed (depth, T/h)
+    lu_.compute(m_rb_ + m_a);
+    m_a_last_ = m_a;
+  }
   const Vec6 rhs = tau - model_.rigid_body_coriolis(nu) + m_a * nu_c_dot;
-  const Vec6 nu_dot = M.partialPivLu().solve(rhs);
+  const Vec6 nu_dot = lu_.solve(rhs);
   xdot.tail<6>() = nu_dot;
 
   if (bd) {

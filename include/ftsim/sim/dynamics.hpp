@@ -6,6 +6,8 @@
 // and nu_c_dot the body-frame rate of the current (added-mass term for current gradients and
 // unsteady currents). For a uniform steady current this is exactly Galilean: the track relative
 // to the water is the same as without current.
+#include <Eigen/LU>
+#include <limits>
 #include <vector>
 
 #include "ftsim/environment/environment.hpp"
@@ -33,6 +35,8 @@ struct DynamicsBreakdown {
   ForceScratch scratch;
 };
 
+/// One per run or thread: derivative() keeps per-object scratch (force scratch, factorised mass
+/// matrix, held bank geometry), so one object must not be used by two threads at once.
 class ShipDynamics {
  public:
   ShipDynamics(const ShipModel& model, const Environment& env);
@@ -44,6 +48,10 @@ class ShipDynamics {
   const ShipModel& model() const { return model_; }
   const Environment& environment() const { return env_; }
 
+  /// Bank geometry once per tick: an evaluation with a breakdown (the run's start-of-tick one)
+  /// samples the banks and every evaluation without one reuses them (docs/environment.md).
+  void hold_bank_geometry(bool on) { hold_banks_ = on; }
+
  private:
   const ShipModel& model_;
   const Environment& env_;
@@ -52,6 +60,13 @@ class ShipDynamics {
   // rudders). Owned by this run's dynamics, reset every evaluation; components run in the
   // model's dependency order (ShipModel::components()).
   mutable ForceScratch scratch_;
+  // M_RB + M_A factorised for the last added-mass matrix seen (it changes only with T/h or
+  // depth, so the 6x6 LU is reused until M_A differs), and the held bank geometry.
+  bool hold_banks_ = false;
+  mutable bool have_banks_ = false;
+  mutable BankSample banks_;
+  mutable Mat6 m_a_last_ = Mat6::Constant(std::numeric_limits<double>::quiet_NaN());
+  mutable Eigen::PartialPivLU<Mat6> lu_;
 };
 
 }  // namespace ftsim

@@ -9,6 +9,7 @@
 
 #include "ftsim/environment/environment.hpp"
 #include "ftsim/model/ship_model.hpp"
+#include "ftsim/record/record.hpp"
 #include "ftsim/sim/dynamics.hpp"
 #include "ftsim/sim/integrator.hpp"
 #include "ftsim/sim/pilot.hpp"
@@ -26,6 +27,10 @@ struct SimConfig {
   bool stop_on_bank_contact = true;
   bool stop_outside_domain = true;
   bool record_forces = true;  // named force terms in the output
+  /// Bank geometry (bank lines, toes, lateral profile) sampled once per tick at its start and
+  /// held over the integration stages (true), or at every stage (false, the default: holding it
+  /// moved the Panama MTE by 2 %, docs/environment.md).
+  bool bank_geometry_per_tick = false;
   /// Guards (docs/bad_inputs.md): a run longer than max_ticks steps or max_rows output rows is
   /// refused before it starts; an explicit step (rk4) above the stability bound is refused.
   long max_ticks = 50'000'000;
@@ -48,15 +53,8 @@ double default_dt(const Particulars& p);
 /// Validated rates: throws InputError if a period is not a positive whole multiple of dt.
 int ticks_for_period(double period, double dt, const std::string& what);
 
-struct Trajectory {
-  std::vector<Column> columns;
-  std::vector<std::vector<double>> rows;
-  std::size_t col(const std::string& name) const;  // index; SimulationError if missing
-  std::vector<double> series(const std::string& name) const;
-};
-
 struct RunResult {
-  Trajectory trajectory;
+  Trajectory trajectory;  // every row (run() without a sink); empty when the rows were streamed
   std::vector<Event> events;
   std::string end_reason;
   /// Why the run went wrong (non-finite state, ...), empty for a run that ended properly
@@ -79,7 +77,11 @@ class Simulation {
  public:
   Simulation(const ShipModel& model, const Environment& env, SimConfig cfg);
   /// Run from `init` with `pilot` until the pilot finishes, an event stops the run, or t_max.
+  /// The rows are kept in RunResult::trajectory.
   RunResult run(const InitialCondition& init, Pilot& pilot) const;
+  /// The same, streaming every row to `sink` as it is produced (begin, row..., end); nothing is
+  /// kept in RunResult::trajectory, so memory does not grow with the run's length.
+  RunResult run(const InitialCondition& init, Pilot& pilot, RowSink& sink) const;
 
   const ShipModel& model() const { return model_; }
   const SimConfig& config() const { return cfg_; }
