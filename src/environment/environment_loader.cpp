@@ -244,7 +244,16 @@ void EnvironmentSpec::set_uniform_depth(std::optional<double> depth_m,
   ukc = ukc_pct ? std::optional<double>(*ukc_pct / 100.0) : std::nullopt;
 }
 
+namespace {
+EnvironmentSpec read_environment_fields(const io::XmlSection& sec, const std::string& base_dir);
+}  // namespace
+
 EnvironmentSpec read_environment(const io::XmlSection& sec, const std::string& base_dir) {
+  return io::reading(sec, [&] { return read_environment_fields(sec, base_dir); });
+}
+
+namespace {
+EnvironmentSpec read_environment_fields(const io::XmlSection& sec, const std::string& base_dir) {
   EnvironmentSpec e;
   e.where = sec.where();
   sec.used = true;
@@ -304,6 +313,7 @@ EnvironmentSpec read_environment(const io::XmlSection& sec, const std::string& b
   io::check_consumed(sec);
   return e;
 }
+}  // namespace
 
 std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec,
                                               const Particulars& ship) {

@@ -537,6 +537,41 @@ std::string nearest_name(const std::string& name, const std::set<std::string>& c
   return best;
 }
 
+namespace {
+void misspellings(const XmlSection& s) {
+  // Candidates: names the reader asked for that the section lacks (short names excluded: too
+  // many real fields are one edit apart, Yv / Nv).
+  std::set<std::string> missing;
+  for (const auto& a : s.asked) {
+    bool present = false;
+    for (const auto& c : s.coeffs) present = present || iequal(c.name, a);
+    if (!present && a.size() >= 4) missing.insert(a);
+  }
+  // The closest (unread coeff, missing name) pair: reading stopped early, so later real fields
+  // are unread too and must not be blamed.
+  const XmlCoeff* worst = nullptr;
+  std::string worst_near;
+  std::size_t worst_d = std::string::npos;
+  for (const auto& c : s.coeffs)
+    if (!c.used && !is_documentation(c.name)) {
+      const std::string near = nearest_name(c.name, missing);
+      if (near.empty()) continue;
+      const std::size_t d = edit_distance(lower(c.name), lower(near));
+      if (d < worst_d) {
+        worst_d = d;
+        worst = &c;
+        worst_near = near;
+      }
+    }
+  if (worst)
+    throw InputError(s.where(*worst), "unknown field '" + worst->name + "' in <" + s.tag +
+                                          "> (did you mean '" + worst_near + "'?)");
+  for (const auto& sub : s.sections) misspellings(sub);
+}
+}  // namespace
+
+void check_misspellings(const XmlSection& root) { misspellings(root); }
+
 void check_consumed(const XmlSection& root) {
   root.used = true;
   check_section(root);

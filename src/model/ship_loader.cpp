@@ -138,50 +138,52 @@ std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
   if (!fs::is_regular_file(file)) throw InputError({file.string(), 0, ""}, "ship file not found");
   const io::XmlSection root = io::load_xml(file.string());
   io::expect_root(root, {"ship"});
-  auto model = std::make_shared<ShipModel>();
-  model->source_dir = file.parent_path().string();
-  model->provenance = root.string_or("provenance", "");
-  model->particulars = read_particulars(root.require_section("particulars"));
-  model->particulars.name = root.attribute("name").value_or(file.parent_path().filename().string());
-  if (const auto* e = root.find_section("engine"))
-    model->telegraph = read_engine(*e, model->particulars.scale);
-  for (const auto* s : root.sections_named("rudder")) model->rudders.push_back(read_rudder(*s));
-  for (const auto* s : root.sections_named("propeller"))
-    model->propellers.push_back(read_propeller(*s));
-  for (std::size_t i = 0; i < model->rudders.size(); ++i)
-    if (model->rudders[i].id != static_cast<int>(i + 1))
-      throw InputError(root.where(), "rudder ids must be 1, 2, ... in order");
-  for (std::size_t i = 0; i < model->propellers.size(); ++i)
-    if (model->propellers[i].id != static_cast<int>(i + 1))
-      throw InputError(root.where(), "propeller ids must be 1, 2, ... in order");
-  for (const auto* s : root.sections_named("component")) {
-    const auto type = s->attribute("type");
-    if (!type) throw InputError(s->where(), "component without type attribute");
-    const auto& factory = ComponentRegistry::instance().get(*type, "component type", s->where());
-    if (const auto ext = s->attribute("file")) {
-      if (!s->coeffs.empty() || !s->tables.empty() || !s->sections.empty())
-        throw InputError(s->where(), "component with file=\"" + *ext +
-                                         "\" has content of its own: put it in the file");
-      io::XmlSection sub = io::load_xml((file.parent_path() / *ext).string());
-      io::expect_root(sub, {"component"});
-      if (const auto sub_type = sub.attribute("type"); sub_type && *sub_type != *type)
-        throw InputError(sub.where(), "component file has type '" + *sub_type +
-                                          "', the ship file references it as '" + *type + "'");
-      // The referencing element's attributes (e.g. propeller="1") apply to the loaded section.
-      for (const auto& a : s->attributes)
-        if (!sub.attribute(a.first)) sub.attributes.push_back(a);
-      sub.attribute("type");
-      sub.attribute("file");
-      model->add_component(factory(sub, *model));
-      io::check_consumed(sub);
-      s->mark_used();  // its attributes were handed to the file's section and checked there
-    } else {
-      model->add_component(factory(*s, *model));
+  return io::reading(root, [&] {
+    auto model = std::make_shared<ShipModel>();
+    model->source_dir = file.parent_path().string();
+    model->provenance = root.string_or("provenance", "");
+    model->particulars = read_particulars(root.require_section("particulars"));
+    model->particulars.name = root.attribute("name").value_or(file.parent_path().filename().string());
+    if (const auto* e = root.find_section("engine"))
+      model->telegraph = read_engine(*e, model->particulars.scale);
+    for (const auto* s : root.sections_named("rudder")) model->rudders.push_back(read_rudder(*s));
+    for (const auto* s : root.sections_named("propeller"))
+      model->propellers.push_back(read_propeller(*s));
+    for (std::size_t i = 0; i < model->rudders.size(); ++i)
+      if (model->rudders[i].id != static_cast<int>(i + 1))
+        throw InputError(root.where(), "rudder ids must be 1, 2, ... in order");
+    for (std::size_t i = 0; i < model->propellers.size(); ++i)
+      if (model->propellers[i].id != static_cast<int>(i + 1))
+        throw InputError(root.where(), "propeller ids must be 1, 2, ... in order");
+    for (const auto* s : root.sections_named("component")) {
+      const auto type = s->attribute("type");
+      if (!type) throw InputError(s->where(), "component without type attribute");
+      const auto& factory = ComponentRegistry::instance().get(*type, "component type", s->where());
+      if (const auto ext = s->attribute("file")) {
+        if (!s->coeffs.empty() || !s->tables.empty() || !s->sections.empty())
+          throw InputError(s->where(), "component with file=\"" + *ext +
+                                           "\" has content of its own: put it in the file");
+        io::XmlSection sub = io::load_xml((file.parent_path() / *ext).string());
+        io::expect_root(sub, {"component"});
+        if (const auto sub_type = sub.attribute("type"); sub_type && *sub_type != *type)
+          throw InputError(sub.where(), "component file has type '" + *sub_type +
+                                            "', the ship file references it as '" + *type + "'");
+        // The referencing element's attributes (e.g. propeller="1") apply to the loaded section.
+        for (const auto& a : s->attributes)
+          if (!sub.attribute(a.first)) sub.attributes.push_back(a);
+        sub.attribute("type");
+        sub.attribute("file");
+        model->add_component(factory(sub, *model));
+        io::check_consumed(sub);
+        s->mark_used();  // its attributes were handed to the file's section and checked there
+      } else {
+        model->add_component(factory(*s, *model));
+      }
     }
-  }
-  if (model->components().empty()) throw InputError(root.where(), "ship has no force components");
-  io::check_consumed(root);
-  return model;
+    if (model->components().empty()) throw InputError(root.where(), "ship has no force components");
+    io::check_consumed(root);
+    return std::shared_ptr<const ShipModel>(model);
+  });
 }
 
 }  // namespace ftsim

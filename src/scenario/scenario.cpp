@@ -36,79 +36,81 @@ Scenario load_scenario(const std::string& path) {
   if (!fs::is_regular_file(path)) throw InputError({path, 0, ""}, "scenario file not found");
   const io::XmlSection x = io::load_xml(path);
   io::expect_root(x, {"scenario"});
-  Scenario s;
-  s.file = path;
-  s.base_dir = fs::path(path).parent_path().string();
-  if (s.base_dir.empty()) s.base_dir = ".";
-  x.find("description");  // free text, accepted
+  return io::reading(x, [&] {
+    Scenario s;
+    s.file = path;
+    s.base_dir = fs::path(path).parent_path().string();
+    if (s.base_dir.empty()) s.base_dir = ".";
+    x.find("description");  // free text, accepted
 
-  const auto name_attr = x.attribute("name");
-  if (name_attr && x.has("name"))
-    throw InputError(x.where(*x.find("name")), "name given both as attribute and as a field");
-  s.name = name_attr ? *name_attr : x.string_or("name", fs::path(path).stem().string());
-  const auto& ship = x.require("ship");
-  s.ship = resolve(s.base_dir, ship.value);
-  if (!fs::exists(s.ship))
-    throw InputError(x.where(ship), "ship folder/file '" + s.ship + "' does not exist");
+    const auto name_attr = x.attribute("name");
+    if (name_attr && x.has("name"))
+      throw InputError(x.where(*x.find("name")), "name given both as attribute and as a field");
+    s.name = name_attr ? *name_attr : x.string_or("name", fs::path(path).stem().string());
+    const auto& ship = x.require("ship");
+    s.ship = resolve(s.base_dir, ship.value);
+    if (!fs::exists(s.ship))
+      throw InputError(x.where(ship), "ship folder/file '" + s.ship + "' does not exist");
 
-  const auto* ap = x.find("autopilot");
-  const auto* ap_sec = x.find_section("autopilot");
-  if (ap && ap_sec)
-    throw InputError(x.where(*ap), "give the autopilot either as a file or as a section, not both");
-  if (ap) {
-    s.autopilot_file = resolve(s.base_dir, ap->value);
-    if (!fs::is_regular_file(s.autopilot_file))
-      throw InputError(x.where(*ap), "autopilot file '" + s.autopilot_file + "' does not exist");
-    s.autopilot = io::load_xml(s.autopilot_file);
-    io::expect_root(s.autopilot, {"autopilot"});
-  } else if (ap_sec) {
-    s.autopilot = *ap_sec;
-    s.autopilot_file = path;
-    ap_sec->mark_used();  // checked when the pilot is made from it (run_scenario)
-  } else {
-    throw InputError(x.where(), "missing required field 'autopilot' (file) or <autopilot> section");
-  }
-  s.autopilot.require("type_auto");
+    const auto* ap = x.find("autopilot");
+    const auto* ap_sec = x.find_section("autopilot");
+    if (ap && ap_sec)
+      throw InputError(x.where(*ap), "give the autopilot either as a file or as a section, not both");
+    if (ap) {
+      s.autopilot_file = resolve(s.base_dir, ap->value);
+      if (!fs::is_regular_file(s.autopilot_file))
+        throw InputError(x.where(*ap), "autopilot file '" + s.autopilot_file + "' does not exist");
+      s.autopilot = io::load_xml(s.autopilot_file);
+      io::expect_root(s.autopilot, {"autopilot"});
+    } else if (ap_sec) {
+      s.autopilot = *ap_sec;
+      s.autopilot_file = path;
+      ap_sec->mark_used();  // checked when the pilot is made from it (run_scenario)
+    } else {
+      throw InputError(x.where(), "missing required field 'autopilot' (file) or <autopilot> section");
+    }
+    s.autopilot.require("type_auto");
 
-  if (const auto* env = x.find_section("environment")) {
-    s.environment = read_environment(*env, s.base_dir);
-  } else {
-    s.environment.where = x.where();
-  }
+    if (const auto* env = x.find_section("environment")) {
+      s.environment = read_environment(*env, s.base_dir);
+    } else {
+      s.environment.where = x.where();
+    }
 
-  s.speed = x.real("speed", "m/s");
-  if (s.speed < 0)
-    throw InputError(x.where(x.require("speed")), "speed must be >= 0 (through the water)");
-  if (x.has("rps") && x.has("rpm"))
-    throw InputError(x.where(x.require("rpm")), "give either rps or rpm, not both");
-  if (x.has("rps")) s.rps = x.real("rps", "1/s", "rps");
-  if (x.has("rpm")) s.rps = x.real("rpm", "1/s", "rpm");
-  s.x0 = x.real_or("x0", 0.0, "m");
-  s.y0 = x.real_or("y0", 0.0, "m");
-  s.heading = x.real_or("heading", 0.0, "rad", "deg");
-  if (x.has("dt")) s.dt = x.real("dt", "s", "s");
-  if (x.has("control_period")) s.control_period = x.real("control_period", "s", "s");
-  if (x.has("output_period")) s.output_period = x.real("output_period", "s", "s");
-  if (x.has("duration")) s.duration = x.real("duration", "s", "s");
-  if (s.dt && !(*s.dt > 0)) throw InputError(x.where(x.require("dt")), "dt must be positive");
-  if (s.duration && !(*s.duration > 0))
-    throw InputError(x.where(x.require("duration")), "duration must be positive");
-  if (x.has("stop_on_bank_contact")) {
-    const long v = x.integer("stop_on_bank_contact");
-    if (v != 0 && v != 1)
-      throw InputError(x.where(x.require("stop_on_bank_contact")),
-                       "stop_on_bank_contact must be 0 or 1");
-    s.stop_on_bank_contact = v == 1;
-  }
-  if (x.has("start_time"))
-    s.start_time = parse_utc(x.string("start_time"), x.where(x.require("start_time")));
-  s.integrator = lower(x.string_or("integrator", "rk4"));
-  bool known = false;
-  for (const auto& n : integrator_names()) known = known || n == s.integrator;
-  if (!known)
-    throw InputError(x.where(x.require("integrator")), "unknown integrator '" + s.integrator + "'");
-  io::check_consumed(x);
-  return s;
+    s.speed = x.real("speed", "m/s");
+    if (s.speed < 0)
+      throw InputError(x.where(x.require("speed")), "speed must be >= 0 (through the water)");
+    if (x.has("rps") && x.has("rpm"))
+      throw InputError(x.where(x.require("rpm")), "give either rps or rpm, not both");
+    if (x.has("rps")) s.rps = x.real("rps", "1/s", "rps");
+    if (x.has("rpm")) s.rps = x.real("rpm", "1/s", "rpm");
+    s.x0 = x.real_or("x0", 0.0, "m");
+    s.y0 = x.real_or("y0", 0.0, "m");
+    s.heading = x.real_or("heading", 0.0, "rad", "deg");
+    if (x.has("dt")) s.dt = x.real("dt", "s", "s");
+    if (x.has("control_period")) s.control_period = x.real("control_period", "s", "s");
+    if (x.has("output_period")) s.output_period = x.real("output_period", "s", "s");
+    if (x.has("duration")) s.duration = x.real("duration", "s", "s");
+    if (s.dt && !(*s.dt > 0)) throw InputError(x.where(x.require("dt")), "dt must be positive");
+    if (s.duration && !(*s.duration > 0))
+      throw InputError(x.where(x.require("duration")), "duration must be positive");
+    if (x.has("stop_on_bank_contact")) {
+      const long v = x.integer("stop_on_bank_contact");
+      if (v != 0 && v != 1)
+        throw InputError(x.where(x.require("stop_on_bank_contact")),
+                         "stop_on_bank_contact must be 0 or 1");
+      s.stop_on_bank_contact = v == 1;
+    }
+    if (x.has("start_time"))
+      s.start_time = parse_utc(x.string("start_time"), x.where(x.require("start_time")));
+    s.integrator = lower(x.string_or("integrator", "rk4"));
+    bool known = false;
+    for (const auto& n : integrator_names()) known = known || n == s.integrator;
+    if (!known)
+      throw InputError(x.where(x.require("integrator")), "unknown integrator '" + s.integrator + "'");
+    io::check_consumed(x);
+    return s;
+  });
 }
 
 EnvironmentSpec uniform_environment(std::optional<double> depth, std::optional<double> ukc_pct,

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "ftsim/core/error.hpp"
 #include "ftsim/io/csv.hpp"
+#include "ftsim/io/png.hpp"
 #include "ftsim/study/pmtc_study.hpp"
 
 namespace ftsim::study {
@@ -75,9 +75,7 @@ double quantile(std::vector<double> v, double q) {
 }
 
 void write_png(const cv::Mat& img, const std::string& path) {
-  std::vector<uchar> buf;
-  if (!cv::imencode(".png", img, buf)) throw SimulationError("could not encode " + path);
-  io::write_file_atomic(path, std::string(buf.begin(), buf.end()));
+  io::write_file_atomic(path, io::encode_png_bgr(img.data, img.cols, img.rows, img.step));
 }
 
 }  // namespace

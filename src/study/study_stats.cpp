@@ -7,11 +7,11 @@
 #include <limits>
 #include <numbers>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "ftsim/core/datetime.hpp"
 #include "ftsim/io/csv.hpp"
+#include "ftsim/io/png.hpp"
 
 namespace ftsim::study {
 
@@ -53,9 +53,23 @@ struct Band {
 
 /// Percentile bands against x: min-max and 5-95 % shaded, 25-75 % darker, the median a line;
 /// optional horizontal rule (e.g. the UKC limit).
+void write_png(const cv::Mat& img, const std::string& path) {
+  io::write_file_atomic(path, io::encode_png_bgr(img.data, img.cols, img.rows, img.step));
+}
+
+cv::Mat render_bands(const Band& b, const std::string& title, const std::string& xlabel,
+                     const std::string& ylabel, std::optional<double> rule, bool x_is_time,
+                     bool legend);
+
 void plot_bands(const Band& b, const std::string& title, const std::string& xlabel,
                 const std::string& ylabel, std::optional<double> rule, const std::string& path,
                 bool x_is_time, bool legend = true) {
+  write_png(render_bands(b, title, xlabel, ylabel, rule, x_is_time, legend), path);
+}
+
+cv::Mat render_bands(const Band& b, const std::string& title, const std::string& xlabel,
+                     const std::string& ylabel, std::optional<double> rule, bool x_is_time,
+                     bool legend) {
   const int W = 1400, H = 700, L = 110, R = 30, T = 60, B = 80;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
   double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
@@ -134,9 +148,7 @@ void plot_bands(const Band& b, const std::string& title, const std::string& xlab
   else if (rule)
     cv::putText(img, "red: the rule; strip: green admissible, red not, grey failed", {W - 560, 35},
                 font, 0.5, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", img, png)) throw SimulationError("PNG encoding failed");
-  io::write_file_atomic(path, std::string(png.begin(), png.end()));
+  return img;
 }
 
 /// Admissible departures as a strip: green = allowed, red = not, grey = failed case.
@@ -149,12 +161,8 @@ void plot_windows(const std::vector<double>& dep, const std::vector<int>& state,
     b.y.push_back({v, v, v, v, v, v, v});
   }
   // Reuse the band plot for the min UKC line, then mark the states along the bottom.
-  const std::string tmp = path + ".base.png";
-  plot_bands(b, "Min gross UKC per departure, windows (rule " + fmt(rule) + " %)",
-             "departure (UTC)", "min UKC [% of draft]", rule, tmp, true, false);
-  cv::Mat img = cv::imread(tmp);
-  fs::remove(tmp);
-  if (img.empty()) return;
+  cv::Mat img = render_bands(b, "Min gross UKC per departure, windows (rule " + fmt(rule) + " %)",
+                             "departure (UTC)", "min UKC [% of draft]", rule, true, false);
   const int W = img.cols, H = img.rows, L = 110, R = 30;
   double x0 = kInf, x1 = -kInf;
   for (double d : dep) {
@@ -169,9 +177,7 @@ void plot_windows(const std::vector<double>& dep, const std::vector<int>& state,
                                                         : cv::Scalar(150, 150, 150));
     cv::rectangle(img, {x - 4, H - 55}, {x + 4, H - 45}, c, -1);
   }
-  std::vector<unsigned char> png;
-  cv::imencode(".png", img, png);
-  io::write_file_atomic(path, std::string(png.begin(), png.end()));
+  write_png(img, path);
 }
 
 }  // namespace

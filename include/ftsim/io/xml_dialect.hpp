@@ -124,6 +124,22 @@ class XmlSection {
 /// reader (and every factory it fed) is done with the file.
 void check_consumed(const XmlSection& root);
 
+/// A reader failed on `root`: if an unread coeff below it is a near miss of a name the reader
+/// asked for, that misspelling is the likelier cause, and this throws it ("unknown field
+/// 'PMTC_Settingg' ... (did you mean 'PMTC_Setting'?)"); otherwise it returns.
+void check_misspellings(const XmlSection& root);
+
+/// Run `read` on `root`; an InputError it throws is first checked for a misspelling below root.
+template <class F>
+auto reading(const XmlSection& root, F&& read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const InputError&) {
+    check_misspellings(root);
+    throw;
+  }
+}
+
 /// The root element must be one of `tags` (case-insensitive); InputError naming the file otherwise.
 void expect_root(const XmlSection& root, const std::vector<std::string>& tags);
 
