@@ -12,38 +12,15 @@
 #include <regex>
 #include <sstream>
 
+#include "../support/cli_runner.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int rc = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Result ftsim(const std::string& args) {
-  static int n = 0;
-  const fs::path err = fs::temp_directory_path() /
-                       ("ftsim_bad_err_" + std::to_string(getpid()) + "_" + std::to_string(++n));
-  const std::string cmd = std::string(FTSIM_BINARY_DIR) + "/ftsim " + args + " 2>" + err.string();
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t k;
-  while ((k = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), k);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err);
-  fs::remove(err);
-  return r;
-}
+using Result = ftsim::test::CliResult;
+using ftsim::test::slurp_file;
+Result ftsim(const std::string& args) { return ftsim::test::run_ftsim(args); }
+std::string slurp(const fs::path& p) { return slurp_file(p); }
 
 /// A scratch folder under the system temp folder, removed when the test program exits.
 struct Scratch {
