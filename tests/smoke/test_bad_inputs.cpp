@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 using Result = ftsim::test::CliResult;
 using ftsim::test::slurp_file;
-Result ftsim(const std::string& args) { return ftsim::test::run_ftsim(args); }
+Result run_cli(const std::string& args) { return ftsim::test::run_ftsim(args); }
 std::string slurp(const fs::path& p) { return slurp_file(p); }
 
 /// A scratch folder under the system temp folder, removed when the test program exits.
@@ -84,7 +84,7 @@ TEST(BadInputs, MisspeltEnvironmentFieldIsNamed) {
   const auto f = d.write("s.xml", scenario_xml(kKvlcc2, kZigzag,
                                                "<environment><coeff name=\"depht\" unit=\"m\" "
                                                "value=\"25\"/></environment>"));
-  const Result r = ftsim("run " + f.string() + " --out " + (d.dir / "o").string());
+  const Result r = run_cli("run " + f.string() + " --out " + (d.dir / "o").string());
   expect_error(r, 2, "s.xml:1");
   expect_error(r, 2, "unknown field 'depht' in <environment> (did you mean 'depth'?)");
   EXPECT_FALSE(fs::exists(d.dir / "o" / "summary.json"));
@@ -113,8 +113,8 @@ TEST(BadInputs, MisspeltShipFieldsAreNamed) {
       std::ofstream(ship / "ship.xml") << s;
     }
     const Result r =
-        ftsim("zigzag --ship " + ship.string() + " --speed-kn 10 --rudder 20 --heading 20 --out " +
-              (d.dir / "o").string());
+        run_cli("zigzag --ship " + ship.string() +
+                " --speed-kn 10 --rudder 20 --heading 20 --out " + (d.dir / "o").string());
     expect_error(r, 2, c.message);
     expect_error(r, 2, "ship.xml:");
     fs::remove_all(ship);
@@ -134,27 +134,27 @@ TEST(BadInputs, MisspeltAutopilotFieldsAreNamedAlsoByCheckAutopilot) {
     SCOPED_TRACE(to);
     const auto ap = d.write("ap.xml", edited(src, from, to));
     const auto sc = d.write("s.xml", scenario_xml(l7, ap.string(), "", "2.0"));
-    expect_error(ftsim("run " + sc.string() + " --out " + (d.dir / "o").string()), 2, msg);
-    expect_error(ftsim("check-autopilot " + ap.string() + " --ship " + l7), 2, msg);
+    expect_error(run_cli("run " + sc.string() + " --out " + (d.dir / "o").string()), 2, msg);
+    expect_error(run_cli("check-autopilot " + ap.string() + " --ship " + l7), 2, msg);
   }
 }
 
 TEST(BadInputs, WrongRootElementsAreNamed) {
   Scratch d("root");
   const auto sc = d.write("s.xml", "<scnario/>");
-  expect_error(ftsim("run " + sc.string() + " --out " + (d.dir / "o").string()), 2,
+  expect_error(run_cli("run " + sc.string() + " --out " + (d.dir / "o").string()), 2,
                "wrong root element <scnario>: expected <scenario> (did you mean 'scenario'?)");
   const auto ap = d.write("ap.xml",
                           "<scenario><coeff name=\"type_auto\" type=\"string\" "
                           "value=\"ZIGZAG\"/></scenario>");
   const auto s2 = d.write("s2.xml", scenario_xml(kKvlcc2, ap.string(), ""));
-  expect_error(ftsim("run " + s2.string() + " --out " + (d.dir / "o").string()), 2,
+  expect_error(run_cli("run " + s2.string() + " --out " + (d.dir / "o").string()), 2,
                "wrong root element <scenario>: expected <autopilot>");
 }
 
 TEST(BadInputs, BatchUkcOnACanalIsAnErrorAndTheOtherCasesRun) {
   Scratch d("batch");
-  const Result r = ftsim(
+  const Result r = run_cli(
       "batch config/scenarios/panama_canal.xml config/scenarios/default.xml "
       "missing.xml --ukc 20 --jobs 2 --out " +
       (d.dir / "b").string());
@@ -173,9 +173,9 @@ TEST(BadInputs, StepsBeyondTheBoundsAreRefused) {
       "zigzag --ship config/ships/kvlcc2 --speed-kn 15.5 --rudder 20 "
       "--heading 20 --out " +
       (d.dir / "o").string();
-  expect_error(ftsim(base + " --dt 100 --output-period 100"), 2, "RK4 stability bound");
-  expect_error(ftsim(base + " --dt 1e-9 --output-period 1e-9"), 2, "more than the bound");
-  expect_error(ftsim(base + " --duration 1e9"), 2, "more than the bound");
+  expect_error(run_cli(base + " --dt 100 --output-period 100"), 2, "RK4 stability bound");
+  expect_error(run_cli(base + " --dt 1e-9 --output-period 1e-9"), 2, "more than the bound");
+  expect_error(run_cli(base + " --duration 1e9"), 2, "more than the bound");
   EXPECT_FALSE(fs::exists(d.dir / "o" / "summary.json"));
 }
 
@@ -193,8 +193,8 @@ TEST(BadInputs, ADivergingRunExitsNonZeroNamesTheTermAndHasNoKpis) {
   hull.replace(at, hull.find(';', at + 8) - at, "<row>10; 1e300");
   std::ofstream(ship / "hull.xml") << hull;
   const Result r =
-      ftsim("zigzag --ship " + ship.string() +
-            " --speed-kn 15.5 --rudder 20 --heading 20 --json --out " + (d.dir / "o").string());
+      run_cli("zigzag --ship " + ship.string() +
+              " --speed-kn 15.5 --rudder 20 --heading 20 --json --out " + (d.dir / "o").string());
   expect_error(r, 4, "became non-finite");
   expect_error(r, 4, "force term 'hull'");
   const auto j = nlohmann::json::parse(slurp(d.dir / "o" / "summary.json"));
@@ -207,13 +207,14 @@ TEST(BadInputs, ValuesOutsideWhatTheModelCoversAreRefused) {
   Scratch d("range");
   const std::string o = " --out " + (d.dir / "o").string();
   const std::string zz = "zigzag --ship config/ships/kvlcc2 --rudder 20 --heading 20";
-  expect_error(ftsim(zz + " --speed-kn 15.5 --ukc 10" + o), 2, "shallower than the ship's tables");
-  expect_error(ftsim(zz + " --speed-kn 15.5 --rps 5" + o), 2, "above the ship's max_rps");
-  expect_error(ftsim(zz + " --speed-kn 0" + o), 2, "needs headway");
-  expect_error(ftsim(zz + " --speed-kn 15.5 --initial-heading 1e20" + o), 2, "is not an angle");
+  expect_error(run_cli(zz + " --speed-kn 15.5 --ukc 10" + o), 2,
+               "shallower than the ship's tables");
+  expect_error(run_cli(zz + " --speed-kn 15.5 --rps 5" + o), 2, "above the ship's max_rps");
+  expect_error(run_cli(zz + " --speed-kn 0" + o), 2, "needs headway");
+  expect_error(run_cli(zz + " --speed-kn 15.5 --initial-heading 1e20" + o), 2, "is not an angle");
   const auto sc = d.write(
       "s.xml", scenario_xml(kKvlcc2, kZigzag, "<coeff name=\"x0\" unit=\"m\" value=\"1e60\"/>"));
-  expect_error(ftsim("run " + sc.string() + o), 2, "beyond any waterway");
+  expect_error(run_cli("run " + sc.string() + o), 2, "beyond any waterway");
   EXPECT_FALSE(fs::exists(d.dir / "o" / "summary.json"));
 }
 
@@ -227,7 +228,7 @@ TEST(BadInputs, StartingAgroundIsAnError) {
       d.write("s.xml", scenario_xml(fs::absolute("config/ships/kvlcc2_mmg").string(), kZigzag,
                                     "<environment><bathymetry type=\"grid\" "
                                     "file=\"g.asc\"/></environment>"));
-  expect_error(ftsim("run " + sc.string() + " --out " + (d.dir / "o").string()), 2,
+  expect_error(run_cli("run " + sc.string() + " --out " + (d.dir / "o").string()), 2,
                "the run starts with grounding");
 }
 
@@ -244,7 +245,7 @@ TEST(BadInputs, LeavingAGridIsOutsideDomainNotGrounding) {
   const auto sc = d.write("s.xml", scenario_xml(kKvlcc2, kZigzag,
                                                 "<environment><bathymetry type=\"grid\" "
                                                 "file=\"g.asc\"/></environment>"));
-  const Result r = ftsim("run " + sc.string() + " --json --out " + (d.dir / "o").string());
+  const Result r = run_cli("run " + sc.string() + " --json --out " + (d.dir / "o").string());
   EXPECT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["end_reason"], "outside domain");
