@@ -7,7 +7,7 @@
 # Exits non-zero when a target finds a crash (its reproducer is left in the corpus folder).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
-build="${1:-$here/build-asan}"
+build="$(cd "${1:-$here/build-asan}" && pwd)"
 seconds="${2:-10}"
 shift 2 || true
 work="$build/fuzz-corpus"

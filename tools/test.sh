@@ -20,6 +20,6 @@ if [ "${FTSIM_SANITIZERS:-1}" = 1 ]; then
   echo "== the test suite under ASan + UBSan"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --output-on-failure -j"$(nproc)" --timeout 1800 -E 'Slow'
-  echo "== fuzz smoke"
-  "$here/tools/fuzz.sh" "$asan" "${FTSIM_FUZZ_SECONDS:-20}"
+  echo "== fuzz smoke (fixed seed, a fixed number of runs: repeatable)"
+  "$here/tools/fuzz.sh" "$asan" 0 -seed=1 -runs="${FTSIM_FUZZ_RUNS:-15000}"
 fi
