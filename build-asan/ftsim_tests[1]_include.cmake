@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build-asan/ftsim_tests[1]_tests.cmake")
-  include("/work/main/build-asan/ftsim_tests[1]_tests.cmake")
-else()
-  add_test(ftsim_tests_NOT_BUILT ftsim_tests_NOT_BUILT)
-endif()
