@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../support/cli_runner.hpp"
 #include "ftsim/autopilot/io/track.hpp"
 #include "ftsim/planning/grid_map.hpp"
 #include "ftsim/planning/planner.hpp"
@@ -18,34 +19,13 @@
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int rc = -1;
-  std::string out, err;
-};
+using Result = ftsim::test::CliResult;
+using ftsim::test::run_ftsim;
 
 fs::path tmp(const std::string& name) {
   return fs::temp_directory_path() / ("ftsim_plan_" + std::to_string(getpid()) + "_" + name);
 }
 
-Result run_ftsim(const std::string& args) {
-  static int n = 0;
-  const fs::path err = tmp("err" + std::to_string(++n));
-  const std::string cmd = std::string(FTSIM_BINARY_DIR) + "/ftsim " + args + " 2>" + err.string();
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t k;
-  while ((k = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), k);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
-  fs::remove(err);
-  return r;
-}
 
 const std::string kTank =
     "plan --map config/maps/towing_tank.png --resolution 0.2 --start 4.5,4.5 --goal 58.1,4.5 ";
