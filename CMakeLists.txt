@@ -10,8 +10,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(FTSIM_WERROR "Treat warnings as errors" ON)
-set(FTSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-    -Wno-restrict -Wno-array-bounds -Wno-stringop-overflow)  # GCC 12 false positives (PR105651)
+set(FTSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # GCC 12 false positives (PR105651); clang lacks them
+  list(APPEND FTSIM_WARNINGS -Wno-restrict -Wno-array-bounds -Wno-stringop-overflow)
+endif()
 if(FTSIM_WERROR)
   list(APPEND FTSIM_WARNINGS -Werror)
 endif()

@@ -16,14 +16,18 @@ namespace fuzz {
 
 namespace fs = std::filesystem;
 
-/// <tmp>/ftsim_fuzz_<pid>/: config/<each folder of the project's config> and bathymetry, tracks
-/// as symlinks, and config/fuzz/ where the inputs are written (so ../ships/... resolves).
+/// <tmp>/ftsim_fuzz_<pid>/project/: config/<each folder of the project's config> and bathymetry,
+/// tracks as symlinks, and config/fuzz/ where the inputs are written (so ../ships/... resolves).
 inline const fs::path& sandbox() {
   static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("ftsim_fuzz_" + std::to_string(getpid()));
+    // <tmp>/ftsim_fuzz_<pid>/project mirrors the project, <tmp>/ftsim_fuzz_<pid>/shared its
+    // ../shared, so that the shipped files' paths to the shared data (../../../shared/...) resolve.
+    const fs::path top = fs::temp_directory_path() / ("ftsim_fuzz_" + std::to_string(getpid()));
+    const fs::path d = top / "project";
     const fs::path src(FTSIM_SOURCE_DIR);
     fs::create_directories(d / "config" / "fuzz");
     std::error_code ec;
+    fs::create_directory_symlink(fs::weakly_canonical(src / ".." / "shared"), top / "shared", ec);
     for (const auto& e : fs::directory_iterator(src / "config"))
       if (e.is_directory())
         fs::create_directory_symlink(e.path(), d / "config" / e.path().filename(), ec);

@@ -24,6 +24,7 @@ seed fuzz_scenario config/scenarios/*.xml
 seed fuzz_track tracks/*
 seed fuzz_calibration config/calibration/*.xml
 seed fuzz_grid bathymetry/*.asc
+seed fuzz_study config/studies/*.xml
 seed fuzz_environment
 printf '<environment><coeff name="depth" unit="m" value="25"/><coeff name="current_speed" unit="m/s" value="1"/></environment>' > "$work/fuzz_environment/uniform.xml"
 printf '<environment><bathymetry type="canal" file="../../bathymetry/panama_canal_section.xml"/><coeff name="water_level" unit="m" value="0.5"/></environment>' > "$work/fuzz_environment/canal.xml"

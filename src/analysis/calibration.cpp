@@ -23,6 +23,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/io/xml_writer.hpp"
+#include "ftsim/manoeuvres/manoeuvre_spec.hpp"
 #include "ftsim/model/ship_loader.hpp"
 #include "ftsim/scenario/scenario.hpp"
 
@@ -306,23 +307,20 @@ struct ZigzagOutcome {
   double o1 = NAN, o2 = NAN, K = NAN, T = NAN;  // deg, deg, 1/s, s (full scale)
 };
 
-io::XmlSection zigzag_autopilot(double a_deg, double b_deg, int side, int executes) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "<autopilot><coeff name=\"type_auto\" type=\"string\" value=\"ZIGZAG\"/>"
-                "<coeff name=\"rudder_angle\" unit=\"deg\" value=\"%.10g\"/>"
-                "<coeff name=\"heading_change\" unit=\"deg\" value=\"%.10g\"/>"
-                "<coeff name=\"side\" type=\"string\" value=\"%s\"/>"
-                "<coeff name=\"executes\" type=\"integer\" value=\"%d\"/></autopilot>",
-                a_deg, b_deg, side > 0 ? "starboard" : "port", executes);
-  return io::parse_xml(buf, "<calibration zigzag>");
+PilotSpecPtr zigzag_spec(double a_deg, double b_deg, int side, int executes) {
+  auto z = std::make_shared<manoeuvres::ZigzagSpec>();
+  z->rudder = units::deg(a_deg);
+  z->heading_change = units::deg(b_deg);
+  z->side = side > 0 ? +1 : -1;
+  z->executes = executes;
+  return z;
 }
 
 ZigzagOutcome run_zigzag(const std::shared_ptr<const ShipModel>& ship, const CalibrationSpec& spec,
                          double ukc, const CalibrationTarget& t) {
   Scenario s;
   s.name = "calibration zigzag";
-  s.autopilot = zigzag_autopilot(t.rudder_deg, t.heading_deg, t.side, spec.zigzag_executes);
+  s.pilot = zigzag_spec(t.rudder_deg, t.heading_deg, t.side, spec.zigzag_executes);
   s.environment = uniform_environment(std::nullopt, ukc, "calibration");
   s.speed = t.speed_kn * units::knot;
   s.dt = spec.dt;

@@ -8,6 +8,7 @@
 #include "ftsim/autopilot/controllers/tuning.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
+#include "ftsim/manoeuvres/manoeuvre_spec.hpp"
 #include "ftsim/scenario/batch.hpp"
 
 namespace ftsim::analysis {
@@ -22,16 +23,11 @@ SweepResult sweep_gains(const SweepRequest& q) {
   std::vector<BatchCase> cases;
   for (double u : q.speeds) {
     if (!(u > 0) || !std::isfinite(u)) throw InputError("--speeds-kn must be positive");
-    char body[600];
-    std::snprintf(body, sizeof body,
-                  "<autopilot>\n"
-                  "  <coeff name=\"type_auto\" type=\"string\" value=\"ZIGZAG\"/>\n"
-                  "  <coeff name=\"rudder_angle\" unit=\"deg\" type=\"real\" value=\"%.17g\"/>\n"
-                  "  <coeff name=\"side\" type=\"string\" value=\"starboard\"/>\n"
-                  "  <coeff name=\"heading_change\" unit=\"deg\" type=\"real\" value=\"%.17g\"/>\n"
-                  "  <coeff name=\"executes\" unit=\"-\" type=\"integer\" value=\"5\"/>\n"
-                  "</autopilot>\n",
-                  q.rudder_deg, q.heading_deg);
+    auto z = std::make_shared<manoeuvres::ZigzagSpec>();
+    z->rudder = units::deg(q.rudder_deg);
+    z->heading_change = units::deg(q.heading_deg);
+    z->side = +1;
+    z->executes = 5;
     BatchCase c;
     char id[64];
     std::snprintf(id, sizeof id, "zigzag_%.4gkn", units::to_kn(u));
@@ -40,7 +36,7 @@ SweepResult sweep_gains(const SweepRequest& q) {
     c.scenario.ship = q.ship;
     c.scenario.speed = u;
     c.scenario.environment = q.environment;
-    c.scenario.autopilot = io::parse_xml(body, "<tune --sweep>");
+    c.scenario.pilot = z;
     c.scenario.output_period = 1.0;
     cases.push_back(std::move(c));
   }

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "ftsim/autopilot/metrics.hpp"
-#include "ftsim/core/text.hpp"
 #include "ftsim/manoeuvres/kpi_registry.hpp"
 
 namespace ftsim::autopilot {
@@ -16,10 +15,10 @@ bool has_column(const Trajectory& t, const std::string& name) {
   return false;
 }
 
-nlohmann::json metrics_kpis(const Trajectory& traj, const io::XmlSection& file) {
+nlohmann::json metrics_kpis(const Trajectory& traj, const PilotSpec& spec) {
   nlohmann::json j;
   if (traj.rows.size() < 2 || !has_column(traj, "heading_error")) return j;
-  const std::string type = text::upper(file.string_or("type_auto", ""));
+  const std::string type = spec.type();
   const bool track = has_column(traj, "cross_track") && type != "COURSECONTROL";
   Trajectory t = traj;
   if (!track) {  // course control: no cross-track error defined

@@ -1,6 +1,6 @@
-// The standard-manoeuvre commands: ftsim zigzag | turn | step | accel | stop. Each builds an
-// autopilot file in the thesis dialect (written to DIR/autopilot.xml for reproducibility) and a
-// scenario in memory, then runs it exactly like `ftsim run` would.
+// The standard-manoeuvre commands: ftsim zigzag | turn | step | accel | stop. Each builds the
+// manoeuvre's typed spec and a scenario in memory, then runs it exactly like `ftsim run` would;
+// the spec is also written to DIR/autopilot.xml in the thesis dialect (for reproducibility).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -53,16 +53,6 @@ void add_common(CLI::App* s, Common& c, const char* rps_help) {
   s->add_flag("--plot", c.out.plot, "also write plot.png");
 }
 
-std::string coeff(const char* name, const char* unit, const char* type, double v) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "  <coeff name=\"%s\" unit=\"%s\" type=\"%s\" value=\"%.17g\"/>\n",
-                name, unit, type, v);
-  return buf;
-}
-std::string coeff_str(const char* name, const std::string& v) {
-  return "  <coeff name=\"" + std::string(name) + "\" type=\"string\" value=\"" + v + "\"/>\n";
-}
-
 /// Optional rate from --rps / --rpm (in 1/s).
 std::optional<double> rate(const Common& c) {
   if (c.o_rps->count()) return finite(c.rps, "--rps");
@@ -70,7 +60,7 @@ std::optional<double> rate(const Common& c) {
   return std::nullopt;
 }
 
-ftsim::Scenario scenario(const Common& c, const std::string& autopilot_body, bool rps_is_approach,
+ftsim::Scenario scenario(const Common& c, ftsim::PilotSpecPtr pilot, bool rps_is_approach,
                          std::optional<double> default_duration = std::nullopt) {
   namespace fs = std::filesystem;
   ftsim::Scenario s;
@@ -99,27 +89,21 @@ ftsim::Scenario scenario(const Common& c, const std::string& autopilot_body, boo
   } else {
     s.duration = default_duration;
   }
-  const std::string xml = "<autopilot>\n" + autopilot_body + "</autopilot>\n";
-  s.autopilot = ftsim::io::parse_xml(xml, "<command line>");
+  s.pilot = std::move(pilot);
   s.autopilot_file = (fs::path(c.out.out_dir) / "autopilot.xml").string();
   return s;
 }
 
 void run(const Common& c, const ftsim::Scenario& s) {
-  // Keep the generated autopilot file next to the results (same dialect as config/autopilots).
-  std::string xml = "<autopilot>\n";
-  for (const auto& k : s.autopilot.coeffs)
-    xml += "  <coeff name=\"" + k.name + "\"" + (k.unit.empty() ? "" : " unit=\"" + k.unit + "\"") +
-           (k.type.empty() ? "" : " type=\"" + k.type + "\"") + " value=\"" + k.value + "\"/>\n";
-  xml += "</autopilot>\n";
+  // Keep the spec next to the results (same dialect as config/autopilots).
   const std::string name = std::filesystem::path(s.autopilot_file).filename().string();
-  ftsim::cli::run_and_finish(s, c.out, {{name, xml}});
+  ftsim::cli::run_and_finish(s, c.out, {{name, s.pilot->to_xml()}});
 }
 
-std::string side_name(const std::string& s) {
-  return ftsim::manoeuvres::parse_side(s, {"<command line>", 0, "--first/--side"}) > 0 ? "starboard"
-                                                                                       : "port";
+int side(const std::string& s) {
+  return ftsim::manoeuvres::parse_side(s, {"<command line>", 0, "--first/--side"});
 }
+double deg(double v, const char* option) { return ftsim::units::deg(finite(v, option)); }
 
 const char* kApproachRps = "approach propeller rate (1/s); default: self-propulsion at the speed";
 
@@ -134,13 +118,12 @@ const ftsim::cli::Registrar zigzag_reg("zigzag", [](CLI::App& app) {
   s->add_option("--first", std::get<2>(*a), "first rudder side: starboard | port");
   s->add_option("--executes", std::get<3>(*a), "rudder reversals before the run ends (default 5)");
   s->callback([c, a] {
-    const std::string body =
-        coeff_str("type_auto", "ZIGZAG") +
-        coeff("rudder_angle", "deg", "real", finite(std::get<0>(*a), "--rudder")) +
-        coeff_str("side", side_name(std::get<2>(*a))) +
-        coeff("heading_change", "deg", "real", finite(std::get<1>(*a), "--heading")) +
-        coeff("executes", "-", "integer", std::get<3>(*a));
-    run(*c, scenario(*c, body, true));
+    auto z = std::make_shared<ftsim::manoeuvres::ZigzagSpec>();
+    z->rudder = deg(std::get<0>(*a), "--rudder");
+    z->side = side(std::get<2>(*a));
+    z->heading_change = deg(std::get<1>(*a), "--heading");
+    z->executes = std::get<3>(*a);
+    run(*c, scenario(*c, z, true));
   });
 });
 
@@ -154,12 +137,11 @@ const ftsim::cli::Registrar turn_reg("turn", [](CLI::App& app) {
   s->add_option("--end-heading", std::get<2>(*a),
                 "heading change at which the run ends (deg, default 540)");
   s->callback([c, a] {
-    const std::string body =
-        coeff_str("type_auto", "TURNINGCIRCLE") +
-        coeff("rudder_angle", "deg", "real", finite(std::get<0>(*a), "--rudder")) +
-        coeff_str("side", side_name(std::get<1>(*a))) +
-        coeff("end_heading_change", "deg", "real", finite(std::get<2>(*a), "--end-heading"));
-    run(*c, scenario(*c, body, true));
+    auto t = std::make_shared<ftsim::manoeuvres::TurningCircleSpec>();
+    t->rudder = deg(std::get<0>(*a), "--rudder");
+    t->side = side(std::get<1>(*a));
+    t->end_heading_change = deg(std::get<2>(*a), "--end-heading");
+    run(*c, scenario(*c, t, true));
   });
 });
 
@@ -173,10 +155,10 @@ const ftsim::cli::Registrar step_reg("step", [](CLI::App& app) {
   s->add_option("--rudder", a->first, "rudder angle (deg, default 10)");
   s->add_option("--side,--first", a->second, "starboard | port");
   s->callback([c, a] {
-    const std::string body = coeff_str("type_auto", "RUDDERSTEP") +
-                             coeff("rudder_angle", "deg", "real", finite(a->first, "--rudder")) +
-                             coeff_str("side", side_name(a->second));
-    run(*c, scenario(*c, body, true, 600.0));
+    auto p = std::make_shared<ftsim::manoeuvres::RudderStepSpec>();
+    p->rudder = deg(a->first, "--rudder");
+    p->side = side(a->second);
+    run(*c, scenario(*c, p, true, 600.0));
   });
 });
 
@@ -189,9 +171,9 @@ const ftsim::cli::Registrar accel_reg("accel", [](CLI::App& app) {
   s->callback([c] {
     const auto n = rate(*c);
     if (!n) throw InputError("accel needs the ordered propeller rate: --rps or --rpm");
-    const std::string body =
-        coeff_str("type_auto", "ACCELERATION") + coeff("rps", "rps", "real", *n);
-    run(*c, scenario(*c, body, false));
+    auto p = std::make_shared<ftsim::manoeuvres::SpeedChangeSpec>();
+    p->target_rps = *n;
+    run(*c, scenario(*c, p, false));
   });
 });
 
@@ -204,10 +186,11 @@ const ftsim::cli::Registrar stop_reg("stop", [](CLI::App& app) {
   add_common(s, *c, "propeller rate ordered at the start (1/s; default 0, negative = astern)");
   s->add_option("--end-speed", *end_speed, "speed (m/s) at which the ship counts as stopped");
   s->callback([c, end_speed] {
-    const std::string body = coeff_str("type_auto", "STOP") +
-                             coeff("rps", "rps", "real", rate(*c).value_or(0.0)) +
-                             coeff("end_speed", "m/s", "real", finite(*end_speed, "--end-speed"));
-    run(*c, scenario(*c, body, false));
+    auto p = std::make_shared<ftsim::manoeuvres::SpeedChangeSpec>();
+    p->stop = true;
+    p->target_rps = rate(*c).value_or(0.0);
+    p->end_speed = finite(*end_speed, "--end-speed");
+    run(*c, scenario(*c, p, false));
   });
 });
 

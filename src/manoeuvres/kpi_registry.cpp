@@ -37,8 +37,8 @@ std::vector<double> water_speed(const Trajectory& tr) {
   return s;
 }
 
-json zigzag(const Trajectory& tr, const io::XmlSection& f) {
-  const ZigzagSpec s = read_zigzag(f);
+json zigzag(const Trajectory& tr, const PilotSpec& spec) {
+  const ZigzagSpec& s = *as<ZigzagSpec>(spec);
   const auto t = tr.series("time");
   auto psi = heading_rad(tr);
   const double psi0 = interpolate(t, psi, s.common.start_time);
@@ -78,8 +78,8 @@ json turning_json(const TurningCircleSpec& s, const TurningKpis& k) {
           {"steady_drift_deg", opt(k.steady_drift, kDeg)}};
 }
 
-json turning(const Trajectory& tr, const io::XmlSection& f) {
-  const TurningCircleSpec s = read_turning_circle(f);
+json turning(const Trajectory& tr, const PilotSpec& spec) {
+  const TurningCircleSpec& s = *as<TurningCircleSpec>(spec);
   auto drift = deg_to_rad(tr.series("drift"));
   const TurningKpis k =
       turning_kpis(tr.series("time"), tr.series("x"), tr.series("y"), heading_rad(tr),
@@ -87,8 +87,8 @@ json turning(const Trajectory& tr, const io::XmlSection& f) {
   return turning_json(s, k);
 }
 
-json step(const Trajectory& tr, const io::XmlSection& f) {
-  const RudderStepSpec s = read_rudder_step(f);
+json step(const Trajectory& tr, const PilotSpec& spec) {
+  const RudderStepSpec& s = *as<RudderStepSpec>(spec);
   const StepKpis k = step_kpis(tr.series("time"), deg_to_rad(tr.series("r")), s.side * s.rudder,
                                s.common.start_time);
   return {{"rudder_angle_deg", s.rudder * kDeg},
@@ -98,7 +98,9 @@ json step(const Trajectory& tr, const io::XmlSection& f) {
           {"nomoto_t_s", opt(k.nomoto_t)}};
 }
 
-json speed_change(const Trajectory& tr, const SpeedChangeSpec& s, bool stop) {
+json speed_change(const Trajectory& tr, const PilotSpec& spec) {
+  const SpeedChangeSpec& s = *as<SpeedChangeSpec>(spec);
+  const bool stop = s.stop;
   const SpeedChangeKpis k = speed_change_kpis(
       tr.series("time"), tr.series("x"), tr.series("y"), heading_rad(tr), tr.series("u_water"),
       s.common.start_time, stop ? std::optional<double>(s.end_speed) : std::nullopt);
@@ -122,25 +124,21 @@ json speed_change(const Trajectory& tr, const SpeedChangeSpec& s, bool stop) {
 const KpiRegistrar kZigzag("ZIGZAG", zigzag);
 const KpiRegistrar kTurn("TURNINGCIRCLE", turning);
 const KpiRegistrar kStep("RUDDERSTEP", step);
-const KpiRegistrar kAccel("ACCELERATION", [](const Trajectory& tr, const io::XmlSection& f) {
-  return speed_change(tr, read_acceleration(f), false);
-});
-const KpiRegistrar kStop("STOP", [](const Trajectory& tr, const io::XmlSection& f) {
-  return speed_change(tr, read_stop(f), true);
-});
+const KpiRegistrar kAccel("ACCELERATION", speed_change);
+const KpiRegistrar kStop("STOP", speed_change);
 }  // namespace
 
-json extract_kpis(const Trajectory& traj, const io::XmlSection& autopilot) {
-  const std::string type = manoeuvre_type(autopilot);
+json extract_kpis(const Trajectory& traj, const PilotSpec& spec) {
+  const std::string type = spec.type();
   if (!KpiRegistry::instance().has(type) || traj.rows.empty()) return json::object();
-  return KpiRegistry::instance().get(type, "KPI extractor")(traj, autopilot);
+  return KpiRegistry::instance().get(type, "KPI extractor")(traj, spec);
 }
 
 }  // namespace ftsim::manoeuvres
 
 namespace ftsim::manoeuvres {
 
-std::vector<std::string> kpi_channels(const io::XmlSection& autopilot) {
+std::vector<std::string> kpi_channels(const PilotSpec& spec) {
   static const std::map<std::string, std::vector<std::string>> channels = {
       {"ZIGZAG", {"time", "heading", "x", "y"}},
       {"TURNINGCIRCLE", {"time", "x", "y", "heading", "u_water", "v_water", "drift"}},
@@ -152,7 +150,7 @@ std::vector<std::string> kpi_channels(const io::XmlSection& autopilot) {
       {"TRACKCONTROL", {"time", "cross_track", "heading_error", "rudder1"}},
       {"VOLG_BAAN", {"time", "cross_track", "heading_error", "rudder1"}},
   };
-  const auto it = channels.find(manoeuvre_type(autopilot));
+  const auto it = channels.find(spec.type());
   return it == channels.end() ? std::vector<std::string>{} : it->second;
 }
 
@@ -160,18 +158,17 @@ namespace {
 /// Keeps the extractor's channels, extracts at the end.
 class ChannelKpiSink : public KpiSink {
  public:
-  explicit ChannelKpiSink(const io::XmlSection& autopilot)
-      : autopilot_(autopilot), keep_(make_keep(autopilot)) {}
+  explicit ChannelKpiSink(PilotSpecPtr spec) : spec_(std::move(spec)), keep_(make_keep(*spec_)) {}
   void begin(const std::vector<Column>& columns) override { keep_.begin(columns); }
   void row(std::span<const double> values) override { keep_.row(values); }
-  nlohmann::json kpis() override { return extract_kpis(keep_.trajectory(), autopilot_); }
+  nlohmann::json kpis() override { return extract_kpis(keep_.trajectory(), *spec_); }
 
  private:
-  static TrajectorySink make_keep(const io::XmlSection& autopilot) {
-    auto ch = kpi_channels(autopilot);
+  static TrajectorySink make_keep(const PilotSpec& spec) {
+    auto ch = kpi_channels(spec);
     return ch.empty() ? TrajectorySink() : TrajectorySink(std::move(ch));
   }
-  const io::XmlSection& autopilot_;
+  PilotSpecPtr spec_;
   TrajectorySink keep_;
 };
 
@@ -179,8 +176,8 @@ class ChannelKpiSink : public KpiSink {
 /// same series as turning(): heading in rad unwrapped, speed through the water, drift in rad.
 class TurningKpiSink : public KpiSink {
  public:
-  explicit TurningKpiSink(const io::XmlSection& autopilot)
-      : spec_(read_turning_circle(autopilot)), stream_(spec_.side, spec_.common.start_time) {}
+  explicit TurningKpiSink(const TurningCircleSpec& spec)
+      : spec_(spec), stream_(spec_.side, spec_.common.start_time) {}
   void begin(const std::vector<Column>& columns) override {
     Trajectory header;
     header.columns = columns;
@@ -209,10 +206,10 @@ class TurningKpiSink : public KpiSink {
 };
 }  // namespace
 
-std::unique_ptr<KpiSink> make_kpi_sink(const io::XmlSection& autopilot) {
-  if (manoeuvre_type(autopilot) == "TURNINGCIRCLE")
-    return std::make_unique<TurningKpiSink>(autopilot);
-  return std::make_unique<ChannelKpiSink>(autopilot);
+std::unique_ptr<KpiSink> make_kpi_sink(PilotSpecPtr spec) {
+  if (const auto* turn = as<TurningCircleSpec>(*spec))
+    return std::make_unique<TurningKpiSink>(*turn);
+  return std::make_unique<ChannelKpiSink>(std::move(spec));
 }
 
 }  // namespace ftsim::manoeuvres

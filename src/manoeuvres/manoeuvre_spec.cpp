@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <set>
 
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
+#include "ftsim/io/xml_writer.hpp"
 
 namespace ftsim::manoeuvres {
 
@@ -274,6 +276,7 @@ SpeedChangeSpec read_stop(const io::XmlSection& f, const ShipModel* ship) {
   check_type(f, "STOP");
   check_fields(f, {"rps", "rpm", "propeller_rate", "end_speed"});
   SpeedChangeSpec s;
+  s.stop = true;
   s.common = read_common(f, ship);
   s.target_rps = target_rps(f, s.common).value_or(0.0);
   s.end_speed = f.real_or("end_speed", 0.1, "m/s");
@@ -285,6 +288,156 @@ SpeedChangeSpec read_stop(const io::XmlSection& f, const ShipModel* ship) {
                                         " rps exceeds the ship's maximum " +
                                         std::to_string(p.max_rps) + " rps");
   return s;
+}
+
+void check_against_ship(const CommonSpec& c, std::optional<double> rudder,
+                        std::optional<double> rps, const ShipModel& ship,
+                        const SourceLocation& where) {
+  if (!c.rps.empty() && !ship.propellers.empty() && c.rps.size() != ship.propellers.size())
+    throw InputError(where, std::to_string(c.rps.size()) + " propeller orders but the ship has " +
+                                std::to_string(ship.propellers.size()) + " propellers");
+  if (!c.initial_rudder.empty() && c.initial_rudder.size() != ship.rudders.size())
+    throw InputError(where, std::to_string(c.initial_rudder.size()) +
+                                " initial rudder angles but the ship has " +
+                                std::to_string(ship.rudders.size()) + " rudders");
+  if (rudder)
+    for (const auto& rs : ship.rudders)
+      if (*rudder > rs.max_angle + 1e-12)
+        throw InputError(where, "rudder angle " + std::to_string(units::to_deg(*rudder)) +
+                                    " deg exceeds the ship's maximum " +
+                                    std::to_string(units::to_deg(rs.max_angle)) + " deg");
+  if (rps)
+    for (const auto& p : ship.propellers)
+      if (std::abs(*rps) > p.max_rps * (1 + 1e-9))
+        throw InputError(where, "propeller rate " + std::to_string(*rps) +
+                                    " rps exceeds the ship's maximum " + std::to_string(p.max_rps) +
+                                    " rps");
+}
+
+// The range checks of the readers, for specs built by code (a reader has made them already, with
+// the file's line numbers).
+void check_ranges(const ZigzagSpec& s, const SourceLocation& where) {
+  check_rudder_magnitude(s.rudder, where);
+  if (!(s.heading_change > 0 && s.heading_change < units::pi))
+    throw InputError(where, "heading_change must be in (0, 180) deg");
+  if (s.executes < 1 || s.executes > 1000)
+    throw InputError(where, "number of rudder reversals must be 1..1000");
+}
+void check_ranges(const TurningCircleSpec& s, const SourceLocation& where) {
+  check_rudder_magnitude(s.rudder, where);
+  if (!(s.end_heading_change >= units::deg(180.0)))
+    throw InputError(where, "end_heading_change must be at least 180 deg (tactical diameter)");
+}
+void check_ranges(const RudderStepSpec& s, const SourceLocation& where) {
+  check_rudder_magnitude(s.rudder, where);
+}
+void check_ranges(const SpeedChangeSpec& s, const SourceLocation& where) {
+  if (!std::isfinite(s.target_rps)) throw InputError(where, "propeller rate must be finite");
+  if (s.stop && !(s.end_speed > 0)) throw InputError(where, "end_speed must be positive");
+  if (!s.stop && (!(s.steady_accel > 0) || !(s.steady_window > 0)))
+    throw InputError(where, "steady_accel and steady_window must be positive");
+}
+void check_rudder_magnitude(double rudder, const SourceLocation& where) {
+  if (!(rudder > 0) || !std::isfinite(rudder))
+    throw InputError(where, "rudder_angle is a magnitude > 0; the side goes in 'side'");
+}
+
+// ---- the specs in the file dialect (docs/manoeuvres.md) ----
+
+namespace {
+
+class SpecWriter {
+ public:
+  explicit SpecWriter(const std::string& type) {
+    root_.tag = "autopilot";
+    text("type_auto", type);
+  }
+  void text(const std::string& name, const std::string& value) {
+    root_.coeffs.push_back({name, "", "string", value, "", 0});
+  }
+  void real(const std::string& name, const std::string& unit, double value) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, value);  // shortest round trip
+    root_.coeffs.push_back({name, unit, "real", std::string(buf, r.ptr), "", 0});
+  }
+  void integer(const std::string& name, long value) {
+    root_.coeffs.push_back({name, "-", "integer", std::to_string(value), "", 0});
+  }
+  void common(const CommonSpec& c) {
+    if (c.start_time != 0) real("start_time", "s", c.start_time);
+    if (c.duration) real("duration", "s", *c.duration);
+    if (!c.rps.empty()) {
+      io::XmlTable t;
+      t.cols = {{"nr", "-", "integer", "", 0}, {"toeren", "rps", "real", "", 0}};
+      for (std::size_t k = 0; k < c.rps.size(); ++k)
+        t.cells.push_back({std::to_string(k + 1), num(c.rps[k])});
+      root_.tables.push_back(std::move(t));
+    }
+    if (!c.initial_rudder.empty()) {
+      io::XmlTable t;
+      t.cols = {{"nr_roer", "-", "integer", "", 0},
+                {"roerstand", "deg", "real", "", 0},
+                {"status", "-", "integer", "", 0}};
+      for (std::size_t k = 0; k < c.initial_rudder.size(); ++k)
+        t.cells.push_back({std::to_string(k + 1), num(-units::to_deg(c.initial_rudder[k])),
+                           std::to_string(k < c.rudder_status.size() ? c.rudder_status[k] : 2)});
+      root_.tables.push_back(std::move(t));
+    }
+  }
+  void rudder(double magnitude, int side) {
+    real("rudder_angle", "deg", units::to_deg(magnitude));
+    text("side", side > 0 ? "starboard" : "port");
+  }
+  std::string done() const {
+    return io::xml_document(root_, "Written by ftsim for the run beside it (docs/manoeuvres.md)");
+  }
+
+ private:
+  static std::string num(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+  }
+  io::XmlSection root_;
+};
+
+}  // namespace
+
+std::string ZigzagSpec::to_xml() const {
+  SpecWriter w(type());
+  w.common(common);
+  w.rudder(rudder, side);
+  w.real("heading_change", "deg", units::to_deg(heading_change));
+  w.integer("executes", executes);
+  return w.done();
+}
+
+std::string TurningCircleSpec::to_xml() const {
+  SpecWriter w(type());
+  w.common(common);
+  w.rudder(rudder, side);
+  w.real("end_heading_change", "deg", units::to_deg(end_heading_change));
+  return w.done();
+}
+
+std::string RudderStepSpec::to_xml() const {
+  SpecWriter w(type());
+  w.common(common);
+  w.rudder(rudder, side);
+  return w.done();
+}
+
+std::string SpeedChangeSpec::to_xml() const {
+  SpecWriter w(type());
+  w.common(common);
+  w.real("rps", "rps", target_rps);
+  if (stop) {
+    w.real("end_speed", "m/s", end_speed);
+  } else {
+    w.real("steady_accel", "m/s2", steady_accel);
+    w.real("steady_window", "s", steady_window);
+  }
+  return w.done();
 }
 
 }  // namespace ftsim::manoeuvres

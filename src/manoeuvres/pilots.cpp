@@ -136,21 +136,44 @@ void SpeedChangePilot::order(const Measurement& m, double dt, bool first, Comman
 }
 
 namespace {
-const PilotRegistrar kZigzag("ZIGZAG", [](const io::XmlSection& f, const PilotContext& ctx) {
-  return std::unique_ptr<Pilot>(new ZigzagPilot(read_zigzag(f, ctx.model)));
-});
-const PilotRegistrar kTurn("TURNINGCIRCLE", [](const io::XmlSection& f, const PilotContext& ctx) {
-  return std::unique_ptr<Pilot>(new TurningCirclePilot(read_turning_circle(f, ctx.model)));
-});
-const PilotRegistrar kStep("RUDDERSTEP", [](const io::XmlSection& f, const PilotContext& ctx) {
-  return std::unique_ptr<Pilot>(new RudderStepPilot(read_rudder_step(f, ctx.model)));
-});
-const PilotRegistrar kAccel("ACCELERATION", [](const io::XmlSection& f, const PilotContext& ctx) {
-  return std::unique_ptr<Pilot>(new SpeedChangePilot(read_acceleration(f, ctx.model), false));
-});
-const PilotRegistrar kStop("STOP", [](const io::XmlSection& f, const PilotContext& ctx) {
-  return std::unique_ptr<Pilot>(new SpeedChangePilot(read_stop(f, ctx.model), true));
-});
+/// Where a code-built spec's ship checks point to (a file-read spec was checked by its reader).
+SourceLocation spec_location(const PilotSpec& s) { return {"<" + s.type() + " spec>", 0, ""}; }
+}  // namespace
+
+std::unique_ptr<Pilot> ZigzagSpec::make(const PilotContext& ctx) const {
+  check_ranges(*this, spec_location(*this));
+  if (ctx.model) check_against_ship(common, rudder, std::nullopt, *ctx.model, spec_location(*this));
+  return std::make_unique<ZigzagPilot>(*this);
+}
+std::unique_ptr<Pilot> TurningCircleSpec::make(const PilotContext& ctx) const {
+  check_ranges(*this, spec_location(*this));
+  if (ctx.model) check_against_ship(common, rudder, std::nullopt, *ctx.model, spec_location(*this));
+  return std::make_unique<TurningCirclePilot>(*this);
+}
+std::unique_ptr<Pilot> RudderStepSpec::make(const PilotContext& ctx) const {
+  check_ranges(*this, spec_location(*this));
+  if (ctx.model) check_against_ship(common, rudder, std::nullopt, *ctx.model, spec_location(*this));
+  return std::make_unique<RudderStepPilot>(*this);
+}
+std::unique_ptr<Pilot> SpeedChangeSpec::make(const PilotContext& ctx) const {
+  check_ranges(*this, spec_location(*this));
+  if (ctx.model)
+    check_against_ship(common, std::nullopt, target_rps, *ctx.model, spec_location(*this));
+  return std::make_unique<SpeedChangePilot>(*this, stop);
+}
+
+namespace {
+template <class Spec>
+PilotReader reader(Spec (*read)(const io::XmlSection&, const ShipModel*)) {
+  return [read](const io::XmlSection& f, const PilotContext& ctx) -> PilotSpecPtr {
+    return std::make_shared<Spec>(read(f, ctx.model));
+  };
+}
+const PilotRegistrar kZigzag("ZIGZAG", reader(read_zigzag));
+const PilotRegistrar kTurn("TURNINGCIRCLE", reader(read_turning_circle));
+const PilotRegistrar kStep("RUDDERSTEP", reader(read_rudder_step));
+const PilotRegistrar kAccel("ACCELERATION", reader(read_acceleration));
+const PilotRegistrar kStop("STOP", reader(read_stop));
 }  // namespace
 
 }  // namespace ftsim::manoeuvres

@@ -55,7 +55,8 @@ Scenario load_scenario(const std::string& path) {
     const auto* ap = x.find("autopilot");
     const auto* ap_sec = x.find_section("autopilot");
     if (ap && ap_sec)
-      throw InputError(x.where(*ap), "give the autopilot either as a file or as a section, not both");
+      throw InputError(x.where(*ap),
+                       "give the autopilot either as a file or as a section, not both");
     if (ap) {
       s.autopilot_file = resolve(s.base_dir, ap->value);
       if (!fs::is_regular_file(s.autopilot_file))
@@ -67,7 +68,8 @@ Scenario load_scenario(const std::string& path) {
       s.autopilot_file = path;
       ap_sec->mark_used();  // checked when the pilot is made from it (run_scenario)
     } else {
-      throw InputError(x.where(), "missing required field 'autopilot' (file) or <autopilot> section");
+      throw InputError(x.where(),
+                       "missing required field 'autopilot' (file) or <autopilot> section");
     }
     s.autopilot.require("type_auto");
 
@@ -107,7 +109,8 @@ Scenario load_scenario(const std::string& path) {
     bool known = false;
     for (const auto& n : integrator_names()) known = known || n == s.integrator;
     if (!known)
-      throw InputError(x.where(x.require("integrator")), "unknown integrator '" + s.integrator + "'");
+      throw InputError(x.where(x.require("integrator")),
+                       "unknown integrator '" + s.integrator + "'");
     io::check_consumed(x);
     return s;
   });
@@ -202,7 +205,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
                          " rpm is above the ship's max_rps of propeller " + std::to_string(p.id) +
                          " (" + std::to_string(p.max_rps * 60) + " rpm)");
   }
-  const std::string type = manoeuvres::manoeuvre_type(s.autopilot);
+  const std::string type = s.pilot ? s.pilot->type() : manoeuvres::manoeuvre_type(s.autopilot);
   if (!(s.speed > 0) && type != "ACCELERATION")
     throw InputError("approach speed 0: a " + type +
                      " needs headway (only ACCELERATION may start from rest)");
@@ -217,7 +220,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
   // The autopilot's RunFreq (thesis Table 7.8) sets the control period unless the scenario does
   // (both: they must agree); the default step then divides that period.
   std::optional<double> control_period = s.control_period;
-  if (const auto* rf = s.autopilot.find("RunFreq")) {
+  if (const auto* rf = s.pilot ? nullptr : s.autopilot.find("RunFreq")) {
     const double f = s.autopilot.real("RunFreq", "1/s", "1/s");
     if (!(f > 0)) throw InputError(s.autopilot.where(*rf), "RunFreq must be > 0 Hz");
     if (control_period && std::abs(*control_period * f - 1.0) > 1e-9)
@@ -265,12 +268,22 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
   ctx.approach_speed = s.speed;
   ctx.approach_rps = o.approach.rps;
   ctx.initial_heading = heading;
-  // A private copy of the autopilot section: the pilot's readers mark what they read, and
-  // whatever is left is an unknown field (the scenario may be shared by several runs).
-  const io::XmlSection autopilot = s.autopilot;
-  auto pilot = make_pilot(autopilot, ctx);
-  o.manoeuvre = manoeuvres::manoeuvre_type(autopilot);
-  io::check_consumed(autopilot);
+  PilotSpecPtr spec = s.pilot;
+  std::unique_ptr<Pilot> pilot;
+  if (spec) {
+    pilot = spec->make(ctx);
+  } else {
+    // A private copy of the autopilot section: the reader marks what it read, and whatever is
+    // left is an unknown field (the scenario may be shared by several runs). The pilot is made
+    // inside the reading: a failed check against the ship may come from a misspelt field.
+    const io::XmlSection autopilot = s.autopilot;
+    io::reading(autopilot, [&] {
+      spec = read_pilot_spec(autopilot, ctx);
+      pilot = spec->make(ctx);
+    });
+    io::check_consumed(autopilot);
+  }
+  o.manoeuvre = spec->type();
 
   Simulation sim(m, *env, cfg);
   // A run that went wrong reports no KPIs (its numbers would look like results).
@@ -279,10 +292,10 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
     TeeSink tee({&all, rec.sink});
     o.result = sim.run(o.approach.init, *pilot, tee);
     o.result.trajectory = all.take();
-    o.kpis = o.result.failure.empty() ? manoeuvres::extract_kpis(o.result.trajectory, s.autopilot)
+    o.kpis = o.result.failure.empty() ? manoeuvres::extract_kpis(o.result.trajectory, *spec)
                                       : nlohmann::json::object();
   } else {
-    auto kpi = manoeuvres::make_kpi_sink(s.autopilot);
+    auto kpi = manoeuvres::make_kpi_sink(spec);
     TeeSink tee({kpi.get(), rec.sink});
     o.result = sim.run(o.approach.init, *pilot, tee);
     o.kpis = o.result.failure.empty() ? kpi->kpis() : nlohmann::json::object();
@@ -301,7 +314,7 @@ void write_run_files(const RunOutput& out, const std::string& dir) {
     std::string detail = e.detail;
     for (char& c : detail)
       if (c == ',' || c == '\n') c = ';';  // keep the CSV one line per event, no quoting needed
-    append_number(ev, e.t);  // shortest round-trip, whatever the magnitude
+    append_number(ev, e.t);                // shortest round-trip, whatever the magnitude
     ev += "," + e.kind + "," + detail + ",";
     append_number(ev, e.x);
     ev += ',';

@@ -4,12 +4,18 @@
 // documented in docs/manoeuvres.md. All values are SI / radians here; the rudder angle is a
 // magnitude and `side` says where it goes first (+1 starboard helm = internal delta > 0,
 // -1 port). The thesis's signed `roerstand` (positive to PORT) is converted at this boundary.
+// Each spec is a PilotSpec: the pilot and the KPI extractor are made from it, whether it was read
+// from a file or built by code (`ftsim zigzag ...`, calibration), and to_xml() writes it back in
+// the file dialect.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_model.hpp"
+#include "ftsim/sim/pilot_registry.hpp"
 
 namespace ftsim::manoeuvres {
 
@@ -25,35 +31,48 @@ struct CommonSpec {
   std::vector<int> rudder_status;
 };
 
-struct ZigzagSpec {
+struct ZigzagSpec final : PilotSpec {
   CommonSpec common;
   double rudder = 0;          // a (rad, magnitude)
   double heading_change = 0;  // b (rad, magnitude)
   int side = +1;              // first rudder order: +1 starboard, -1 port
   int executes = 5;           // rudder reversals before the run ends
+  std::string type() const override { return "ZIGZAG"; }
+  std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
+  std::string to_xml() const override;
 };
 
-struct TurningCircleSpec {
+struct TurningCircleSpec final : PilotSpec {
   CommonSpec common;
   double rudder = 0;  // rad, magnitude
   int side = +1;
-  double end_heading_change = 0;  // run ends at this heading change (rad), default 540 deg
+  double end_heading_change = units::deg(540.0);  // the run ends at this heading change (rad)
+  std::string type() const override { return "TURNINGCIRCLE"; }
+  std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
+  std::string to_xml() const override;
 };
 
-struct RudderStepSpec {
+struct RudderStepSpec final : PilotSpec {
   CommonSpec common;
   double rudder = 0;  // rad, magnitude
   int side = +1;
+  std::string type() const override { return "RUDDERSTEP"; }
+  std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
+  std::string to_xml() const override;
 };
 
 /// ACCELERATION: from the approach, set the propellers to `target_rps` and run to steady speed.
 /// STOP: the same with target 0 (or astern, < 0), ending when the speed has dropped to end_speed.
-struct SpeedChangeSpec {
+struct SpeedChangeSpec final : PilotSpec {
   CommonSpec common;
+  bool stop = false;            // STOP (else ACCELERATION)
   double target_rps = 0;        // 1/s (negative = astern)
-  double end_speed = 0.0;       // STOP: run ends when the speed through the water is below this
-  double steady_accel = 0.0;    // ACCELERATION: run ends when |du/dt| stays below this (m/s2)
+  double end_speed = 0.1;       // STOP: run ends when the speed through the water is below this
+  double steady_accel = 1e-4;   // ACCELERATION: run ends when |du/dt| stays below this (m/s2)
   double steady_window = 60.0;  // ... for this long (s)
+  std::string type() const override { return stop ? "STOP" : "ACCELERATION"; }
+  std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
+  std::string to_xml() const override;
 };
 
 /// The type_auto of a file, upper-case.
@@ -66,6 +85,26 @@ TurningCircleSpec read_turning_circle(const io::XmlSection& file, const ShipMode
 RudderStepSpec read_rudder_step(const io::XmlSection& file, const ShipModel* ship = nullptr);
 SpeedChangeSpec read_acceleration(const io::XmlSection& file, const ShipModel* ship = nullptr);
 SpeedChangeSpec read_stop(const io::XmlSection& file, const ShipModel* ship = nullptr);
+
+/// The checks of a spec that need the ship (numbers of propeller orders and initial rudder angles,
+/// the rudder magnitude against every rudder's limit, a propeller rate against max_rps), for specs
+/// built by code; the readers make the same checks with the file's line numbers.
+void check_against_ship(const CommonSpec& c, std::optional<double> rudder,
+                        std::optional<double> rps, const ShipModel& ship,
+                        const SourceLocation& where);
+
+/// The readers' range checks (rudder magnitude > 0, 0 < b < 180 deg, ...), for specs built by code.
+void check_ranges(const ZigzagSpec& s, const SourceLocation& where);
+void check_ranges(const TurningCircleSpec& s, const SourceLocation& where);
+void check_ranges(const RudderStepSpec& s, const SourceLocation& where);
+void check_ranges(const SpeedChangeSpec& s, const SourceLocation& where);
+void check_rudder_magnitude(double rudder, const SourceLocation& where);
+
+/// The spec of a standard manoeuvre behind a PilotSpec (nullptr if it is another kind).
+template <class Spec>
+const Spec* as(const PilotSpec& spec) {
+  return dynamic_cast<const Spec*>(&spec);
+}
 
 /// Parse a side name: starboard/sb/stuurboord/stbd -> +1, port/bb/bakboord -> -1.
 int parse_side(const std::string& text, const SourceLocation& where);

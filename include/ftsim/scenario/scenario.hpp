@@ -2,7 +2,8 @@
 // A scenario = one ship, one environment, one autopilot (standard manoeuvre or controller), the
 // approach (speed, optional propeller rate, position, heading) and the run settings. Read from a
 // scenario XML file (docs/scenario.md) or built in memory by the manoeuvre commands of the CLI.
-// run_scenario(): steady approach -> make_pilot(type_auto) -> Simulation -> KPIs + summary.
+// run_scenario(): steady approach -> the pilot's typed spec (read from the autopilot file, or
+// given) -> Simulation -> KPIs + summary.
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "ftsim/environment/environment_spec.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_model.hpp"
+#include "ftsim/sim/pilot_registry.hpp"
 #include "ftsim/sim/simulation.hpp"
 #include "ftsim/sim/steady_state.hpp"
 
@@ -18,14 +20,19 @@ namespace ftsim {
 
 struct Scenario {
   std::string name = "scenario";
-  std::string file;          // scenario file (empty when built in memory)
-  std::string ship;          // ship folder (absolute, or relative to the working directory)
-  io::XmlSection autopilot;  // the autopilot file's root section
-  std::string autopilot_file;
-  EnvironmentSpec environment;           // default: deep open water
-  std::string base_dir = ".";            // folder of the scenario file
-  double speed = 0;                      // approach speed through the water (m/s)
-  std::optional<double> rps;             // approach propeller rate (1/s); nullopt = self-propulsion
+  std::string file;  // scenario file (empty when built in memory)
+  std::string ship;  // ship folder (absolute, or relative to the working directory)
+  /// The pilot: either a typed spec built by code (the manoeuvre commands, calibration, sweeps),
+  /// or an autopilot file's root section, read into its spec at the start of each run (the study
+  /// and autotune axes edit the file's fields by name before that). The spec wins when both are
+  /// set.
+  PilotSpecPtr pilot;
+  io::XmlSection autopilot;
+  std::string autopilot_file;   // where the file is (or, for a spec, where its XML is written)
+  EnvironmentSpec environment;  // default: deep open water
+  std::string base_dir = ".";   // folder of the scenario file
+  double speed = 0;             // approach speed through the water (m/s)
+  std::optional<double> rps;    // approach propeller rate (1/s); nullopt = self-propulsion
   double x0 = 0, y0 = 0, heading = 0;    // m, m, rad
   std::optional<double> dt;              // s; nullopt = default_dt(ship)
   std::optional<double> control_period;  // s; nullopt = dt
@@ -39,7 +46,7 @@ struct Scenario {
   /// Field stop_on_bank_contact (1/0, default 1): whether bank contact ends the run (it is an
   /// event either way; grounding always ends it).
   bool stop_on_bank_contact = true;
-  int pilot_jobs = 1;              // threads the pilot may use (command line --jobs; not in XML)
+  int pilot_jobs = 1;  // threads the pilot may use (command line --jobs; not in XML)
   bool bank_geometry_per_tick = false;  // SimConfig::bank_geometry_per_tick (docs/environment.md)
 };
 

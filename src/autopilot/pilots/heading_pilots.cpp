@@ -175,20 +175,28 @@ GuidanceState TrackControlPilot::guide(const Measurement& m) {
   return g;
 }
 
+std::unique_ptr<Pilot> CourseControlSpec::make(const PilotContext& ctx) const {
+  return std::make_unique<CourseControlPilot>(config, ctx);
+}
+std::unique_ptr<Pilot> TrackControlSpec::make(const PilotContext& ctx) const {
+  return std::make_unique<TrackControlPilot>(config, ctx, track);
+}
+
 namespace {
 
 const PilotRegistrar kCourse("COURSECONTROL",
-                             [](const io::XmlSection& f,
-                                const PilotContext& ctx) -> std::unique_ptr<Pilot> {
-                               return std::make_unique<CourseControlPilot>(
-                                   read_autopilot_config(f, ctx.base_dir), ctx);
+                             [](const io::XmlSection& f, const PilotContext& ctx) -> PilotSpecPtr {
+                               auto spec = std::make_shared<CourseControlSpec>();
+                               spec->config = read_autopilot_config(f, ctx.base_dir);
+                               return spec;
                              });
-const PilotRegistrar kTrack(
-    "TRACKCONTROL", [](const io::XmlSection& f, const PilotContext& ctx) -> std::unique_ptr<Pilot> {
-      auto cfg = read_autopilot_config(f, ctx.base_dir);
-      Track t = load_config_track(cfg);
-      return std::make_unique<TrackControlPilot>(std::move(cfg), ctx, std::move(t));
-    });
+const PilotRegistrar kTrack("TRACKCONTROL",
+                            [](const io::XmlSection& f, const PilotContext& ctx) -> PilotSpecPtr {
+                              auto spec = std::make_shared<TrackControlSpec>();
+                              spec->config = read_autopilot_config(f, ctx.base_dir);
+                              spec->track = load_config_track(spec->config);
+                              return spec;
+                            });
 
 }  // namespace
 

@@ -345,13 +345,19 @@ std::vector<Event> VolgBaanPilot::take_events() {
   return out;
 }
 
+std::unique_ptr<Pilot> VolgBaanSpec::make(const PilotContext& ctx) const {
+  return std::make_unique<VolgBaanPilot>(config, ctx, track);
+}
+
 namespace {
-const PilotRegistrar kVolgBaan(
-    "VOLG_BAAN", [](const io::XmlSection& f, const PilotContext& ctx) -> std::unique_ptr<Pilot> {
-      auto cfg = read_autopilot_config(f, ctx.base_dir);
-      Track t = load_config_track(cfg);
-      return std::make_unique<VolgBaanPilot>(std::move(cfg), ctx, std::move(t));
-    });
+const PilotRegistrar kVolgBaan("VOLG_BAAN",
+                               [](const io::XmlSection& f,
+                                  const PilotContext& ctx) -> PilotSpecPtr {
+                                 auto spec = std::make_shared<VolgBaanSpec>();
+                                 spec->config = read_autopilot_config(f, ctx.base_dir);
+                                 spec->track = load_config_track(spec->config);
+                                 return spec;
+                               });
 }  // namespace
 
 }  // namespace ftsim::autopilot

@@ -140,3 +140,80 @@ TEST(ManoeuvreSpec, AcceptsTheThesisFileStyle) {
   EXPECT_NEAR(z.rudder, units::deg(10), 1e-12);
   EXPECT_NEAR(z.heading_change, units::deg(2.5), 1e-12);
 }
+
+// A spec built by code (the manoeuvre commands, calibration) is written to autopilot.xml beside
+// the results; reading that file back gives the same spec, value for value.
+TEST(ManoeuvreSpec, CodeBuiltSpecsRoundTripThroughTheirXml) {
+  ZigzagSpec z;
+  z.rudder = units::deg(20.0 / 3.0);  // not a short decimal: the XML must keep every bit
+  z.heading_change = units::deg(5);
+  z.side = -1;
+  z.executes = 7;
+  z.common.start_time = 12.5;
+  z.common.duration = 900;
+  z.common.rps = {1.25, 1.5};
+  z.common.initial_rudder = {units::deg(3), units::deg(-2)};
+  z.common.rudder_status = {2, 1};
+  const ZigzagSpec r = read_zigzag(io::parse_xml(z.to_xml(), "autopilot.xml"));
+  EXPECT_EQ(r.rudder, z.rudder);
+  EXPECT_EQ(r.heading_change, z.heading_change);
+  EXPECT_EQ(r.side, z.side);
+  EXPECT_EQ(r.executes, z.executes);
+  EXPECT_EQ(r.common.start_time, z.common.start_time);
+  EXPECT_EQ(r.common.duration, z.common.duration);
+  EXPECT_EQ(r.common.rps, z.common.rps);
+  ASSERT_EQ(r.common.initial_rudder.size(), 2u);
+  EXPECT_NEAR(r.common.initial_rudder[0], z.common.initial_rudder[0], 1e-15);
+  EXPECT_NEAR(r.common.initial_rudder[1], z.common.initial_rudder[1], 1e-15);
+  EXPECT_EQ(r.common.rudder_status, z.common.rudder_status);
+
+  TurningCircleSpec t;
+  t.rudder = units::deg(35);
+  t.side = +1;
+  t.end_heading_change = units::deg(400);
+  const TurningCircleSpec tr = read_turning_circle(io::parse_xml(t.to_xml(), "a.xml"));
+  EXPECT_EQ(tr.rudder, t.rudder);
+  EXPECT_EQ(tr.end_heading_change, t.end_heading_change);
+
+  SpeedChangeSpec s;
+  s.stop = true;
+  s.target_rps = -0.75;
+  s.end_speed = 0.2;
+  const SpeedChangeSpec sr = read_stop(io::parse_xml(s.to_xml(), "a.xml"));
+  EXPECT_TRUE(sr.stop);
+  EXPECT_EQ(sr.target_rps, s.target_rps);
+  EXPECT_EQ(sr.end_speed, s.end_speed);
+  EXPECT_EQ(sr.type(), "STOP");
+
+  SpeedChangeSpec a;
+  a.target_rps = 1.1;
+  const SpeedChangeSpec ar = read_acceleration(io::parse_xml(a.to_xml(), "a.xml"));
+  EXPECT_FALSE(ar.stop);
+  EXPECT_EQ(ar.target_rps, a.target_rps);
+  EXPECT_EQ(ar.steady_accel, a.steady_accel);
+  EXPECT_EQ(ar.steady_window, a.steady_window);
+}
+
+// The checks a reader makes with line numbers also hold for specs built by code.
+TEST(ManoeuvreSpec, CodeBuiltSpecsAreCheckedWhenThePilotIsMade) {
+  ShipModel m;
+  RudderSpec r;
+  r.id = 1;
+  r.max_angle = units::deg(35);
+  m.rudders.push_back(r);
+  PilotContext ctx;
+  ctx.model = &m;
+  ZigzagSpec z;
+  z.rudder = units::deg(40);
+  z.heading_change = units::deg(10);
+  EXPECT_NE(error_of([&] { z.make(ctx); }).find("exceeds the ship's maximum"), std::string::npos);
+  z.rudder = units::deg(20);
+  z.heading_change = units::deg(190);
+  EXPECT_NE(error_of([&] { z.make(ctx); }).find("heading_change must be in (0, 180)"),
+            std::string::npos);
+  z.heading_change = units::deg(10);
+  EXPECT_NO_THROW(z.make(ctx));
+  TurningCircleSpec t;
+  t.rudder = 0;
+  EXPECT_NE(error_of([&] { t.make(ctx); }).find("magnitude > 0"), std::string::npos);
+}

@@ -88,6 +88,19 @@ class TrackControlPilot : public HeadingPilot {
   LosGuidance los_;
 };
 
+/// Typed specs of the two (read once from the file by their registered readers).
+struct CourseControlSpec final : PilotSpec {
+  AutopilotConfig config;
+  std::string type() const override { return "COURSECONTROL"; }
+  std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
+};
+struct TrackControlSpec final : PilotSpec {
+  AutopilotConfig config;
+  Track track;
+  std::string type() const override { return "TRACKCONTROL"; }
+  std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
+};
+
 /// The output columns every autopilot pilot writes (see the header comment), in order.
 std::vector<Column> autopilot_columns();
 

@@ -33,6 +33,14 @@
 
 namespace ftsim::autopilot {
 
+/// The typed spec of a VOLG_BAAN file (read once by its registered reader).
+struct VolgBaanSpec final : PilotSpec {
+  AutopilotConfig config;
+  Track track;
+  std::string type() const override { return "VOLG_BAAN"; }
+  std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
+};
+
 class VolgBaanPilot : public Pilot {
  public:
   VolgBaanPilot(AutopilotConfig cfg, const PilotContext& ctx, Track track);
