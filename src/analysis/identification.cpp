@@ -19,11 +19,11 @@ SteeringModel parse_steering_model(const std::string& s) {
   if (l == "nomoto1") return SteeringModel::Nomoto1;
   if (l == "nomoto2") return SteeringModel::Nomoto2;
   if (l == "nonlinear") return SteeringModel::Nonlinear;
-  std::string hint = l.find('2') != std::string::npos ? "nomoto2"
+  std::string hint = l.find('2') != std::string::npos         ? "nomoto2"
                      : l.find('n') == 0 && l.find("non") == 0 ? "nonlinear"
-                                                               : "nomoto1";
-  throw InputError("--model: unknown model '" + s + "' (nomoto1 | nomoto2 | nonlinear); did you mean '" +
-                   hint + "'?");
+                                                              : "nomoto1";
+  throw InputError("--model: unknown model '" + s +
+                   "' (nomoto1 | nomoto2 | nonlinear); did you mean '" + hint + "'?");
 }
 
 IdentMethod parse_ident_method(const std::string& s) {
@@ -39,17 +39,23 @@ IdentMethod parse_ident_method(const std::string& s) {
 
 std::string to_string(SteeringModel m) {
   switch (m) {
-    case SteeringModel::Nomoto1: return "nomoto1";
-    case SteeringModel::Nomoto2: return "nomoto2";
-    case SteeringModel::Nonlinear: return "nonlinear";
+    case SteeringModel::Nomoto1:
+      return "nomoto1";
+    case SteeringModel::Nomoto2:
+      return "nomoto2";
+    case SteeringModel::Nonlinear:
+      return "nonlinear";
   }
   return "?";
 }
 std::string to_string(IdentMethod m) {
   switch (m) {
-    case IdentMethod::LeastSquares: return "ls";
-    case IdentMethod::NonlinearLeastSquares: return "nls";
-    case IdentMethod::NlssvmBas: return "nlssvm-bas";
+    case IdentMethod::LeastSquares:
+      return "ls";
+    case IdentMethod::NonlinearLeastSquares:
+      return "nls";
+    case IdentMethod::NlssvmBas:
+      return "nlssvm-bas";
   }
   return "?";
 }
@@ -81,7 +87,8 @@ SteeringRecord read_steering_record(const std::string& csv, const RecordColumns&
                     id = find(c.rudder, "--rudder");
   const std::string tu = text::lower(tr.columns[it].unit);
   if (!tu.empty() && tu != "s" && tu != "-")
-    throw InputError({csv, 1, "--time"}, "time column unit [" + tr.columns[it].unit + "], expected [s]");
+    throw InputError({csv, 1, "--time"},
+                     "time column unit [" + tr.columns[it].unit + "], expected [s]");
   const double fr = factor(ir, "--yaw-rate", "deg/s", "rad/s", "deg/s");
   const double fd = factor(id, "--rudder", "deg", "rad", "deg") * (c.rudder_positive_port ? -1 : 1);
   SteeringRecord rec;
@@ -128,7 +135,9 @@ std::vector<double> simulate_steering(SteeringModel m, const SteeringParams& p,
   r[0] = r0;
   if (m == SteeringModel::Nonlinear) {
     // (3.125): r' = (K (delta + delta0) - r - alpha r^3) / T
-    auto f = [&](double x, double d) { return (p.K * (d + p.delta0) - x - p.alpha * x * x * x) / p.T; };
+    auto f = [&](double x, double d) {
+      return (p.K * (d + p.delta0) - x - p.alpha * x * x * x) / p.T;
+    };
     double x = r0;
     for (std::size_t i = 1; i < t.size(); ++i) {
       x = rk4_interval(x, t[i] - t[i - 1], delta[i - 1], delta[i], p.T, f);
@@ -169,7 +178,8 @@ SteeringParams steering_to_full_scale(const SteeringParams& p, double lambda) {
 namespace {
 
 struct Derivs {
-  std::vector<double> r, r1, d;  // yaw rate, its derivative, rudder
+  std::vector<double> r, r1, d;        // yaw rate, its derivative, rudder
+  std::vector<double> r3;              // nonlinear: the cubic regressor (r^3 when empty)
   std::vector<double> psi, idelta, t;  // int r dt, int delta dt, t - t0 (nomoto2)
 };
 
@@ -198,8 +208,9 @@ SteeringParams equation_error(SteeringModel m, const Derivs& q) {
     p.delta0 = std::abs(p.K) > 0 ? c[4] * a / p.K : 0.0;
     const double disc = b * b - 4 * a;
     if (!(a > 0) || !(b > 0) || !(disc >= 0))
-      throw SimulationError("nomoto2: the least-squares fit gives no real positive T1, T2 (T1 T2 = " +
-                            std::to_string(a) + " s^2, T1 + T2 = " + std::to_string(b) + " s)");
+      throw SimulationError(
+          "nomoto2: the least-squares fit gives no real positive T1, T2 (T1 T2 = " +
+          std::to_string(a) + " s^2, T1 + T2 = " + std::to_string(b) + " s)");
     p.T1 = 0.5 * (b + std::sqrt(disc));
     p.T2 = 0.5 * (b - std::sqrt(disc));
     p.T = p.T1 + p.T2 - p.T3;
@@ -211,7 +222,7 @@ SteeringParams equation_error(SteeringModel m, const Derivs& q) {
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (nl)
-      A.row(i) << q.r[k], q.r[k] * q.r[k] * q.r[k], q.d[k], 1.0;
+      A.row(i) << q.r[k], q.r3.empty() ? q.r[k] * q.r[k] * q.r[k] : q.r3[k], q.d[k], 1.0;
     else
       A.row(i) << q.r[k], q.d[k], 1.0;
     y[i] = q.r1[k];
@@ -240,28 +251,108 @@ std::vector<double> cumulative(const std::vector<double>& t, const std::vector<d
   return c;
 }
 
-SteeringParams least_squares(SteeringModel m, const SteeringRecord& rec) {
+/// Zero-phase Gaussian smoothing, kernel exp(-(t - t_i)^2 / (2 s^2)) normalised over +-4 s. On
+/// uniform samples away from the ends it is a linear shift-invariant filter, so it commutes with
+/// d/dt and the integral: filtering the yaw rate and the rudder alike keeps a linear model exact
+/// between the filtered signals (the state-variable filter of equation-error identification),
+/// while the noise in the regressors drops with the bandwidth.
+std::vector<double> gauss_smooth(const std::vector<double>& t, const std::vector<double>& v,
+                                 double s) {
+  const std::size_t n = t.size();
+  std::vector<double> out(n);
+  const double h = (t.back() - t.front()) / static_cast<double>(n - 1);
+  bool uniform = true;
+  for (std::size_t i = 1; i < n && uniform; ++i) uniform = std::abs(t[i] - t[i - 1] - h) < 1e-6 * h;
+  std::vector<double> w;  // uniform samples: the weights by index offset
+  if (uniform) {
+    const auto m = static_cast<std::size_t>(std::ceil(4 * s / h));
+    for (std::size_t k = 0; k <= m; ++k)
+      w.push_back(std::exp(-0.5 * std::pow(static_cast<double>(k) * h / s, 2)));
+  }
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (t[i] - t[lo] > 4 * s) ++lo;
+    while (hi < n && t[hi] - t[i] <= 4 * s) ++hi;
+    double sw = 0, sv = 0;
+    for (std::size_t k = lo; k < hi; ++k) {
+      const double wk = uniform ? w[std::min(w.size() - 1, k > i ? k - i : i - k)]
+                                : std::exp(-0.5 * std::pow((t[k] - t[i]) / s, 2));
+      sw += wk;
+      sv += wk * v[k];
+    }
+    out[i] = sv / sw;
+  }
+  return out;
+}
+
+/// Equation-error least squares with r' from central differences, after the Gaussian prefilter
+/// of width s (0: none) on r and delta alike. Rows within 3 s of the ends, where the filter is
+/// one-sided, are left out. nonlinear: the cubic regressor is the filtered cube of the filtered
+/// r, so that the filter is applied to every term of (3.125).
+SteeringParams least_squares(SteeringModel m, const SteeringRecord& rec, double s) {
   Derivs q;
   const std::size_t n = rec.t.size();
-  const auto psi = cumulative(rec.t, rec.r), idelta = cumulative(rec.t, rec.delta);
+  const auto r = s > 0 ? gauss_smooth(rec.t, rec.r, s) : rec.r;
+  const auto d = s > 0 ? gauss_smooth(rec.t, rec.delta, s) : rec.delta;
+  std::vector<double> r3(n);
+  for (std::size_t i = 0; i < n; ++i) r3[i] = r[i] * r[i] * r[i];
+  if (s > 0 && m == SteeringModel::Nonlinear) r3 = gauss_smooth(rec.t, r3, s);
+  const auto psi = cumulative(rec.t, r), idelta = cumulative(rec.t, d);
   for (std::size_t i = 1; i + 1 < n; ++i) {
-    q.r.push_back(rec.r[i]);
-    q.r1.push_back((rec.r[i + 1] - rec.r[i - 1]) / (rec.t[i + 1] - rec.t[i - 1]));
-    q.d.push_back(rec.delta[i]);
+    if (rec.t[i] - rec.t.front() < 3 * s || rec.t.back() - rec.t[i] < 3 * s) continue;
+    q.r.push_back(r[i]);
+    q.r1.push_back((r[i + 1] - r[i - 1]) / (rec.t[i + 1] - rec.t[i - 1]));
+    q.r3.push_back(r3[i]);
+    q.d.push_back(d[i]);
     q.psi.push_back(psi[i]);
     q.idelta.push_back(idelta[i]);
     q.t.push_back(rec.t[i] - rec.t[0]);
   }
+  if (q.r.size() < 20) throw SimulationError("least squares: too few rows after the prefilter");
   return equation_error(m, q);
+}
+
+/// The prefilter width for ls: opt.ls_prefilter when given (>= 0), else the width (0, and a
+/// sqrt(2) ladder from 2 sample intervals to span/40) whose fit simulates the record best.
+struct LsChoice {
+  SteeringParams p;
+  double s = 0;
+};
+LsChoice least_squares_auto(SteeringModel m, const SteeringRecord& rec, double given) {
+  if (given >= 0) return {least_squares(m, rec, given), given};
+  const double span = rec.t.back() - rec.t.front();
+  const double h = span / static_cast<double>(rec.t.size() - 1);
+  std::vector<double> widths{0.0};
+  for (double s = 2 * h; s <= span / 40; s *= std::sqrt(2.0)) widths.push_back(s);
+  LsChoice best;
+  double best_rmse = 1e300;
+  std::string why;
+  for (double s : widths) {
+    try {
+      const SteeringParams p = least_squares(m, rec, s);
+      const double e = rmse_of(m, p, rec);
+      if (std::isfinite(e) && e < best_rmse) {
+        best_rmse = e;
+        best = {p, s};
+      }
+    } catch (const SimulationError& e) {
+      why = e.what();
+    }
+  }
+  if (!(best_rmse < 1e300)) throw SimulationError(why);
+  return best;
 }
 
 // ---- nls ----
 
 std::vector<std::string> param_names(SteeringModel m) {
   switch (m) {
-    case SteeringModel::Nomoto1: return {"K", "T", "delta0"};
-    case SteeringModel::Nonlinear: return {"K", "T", "alpha", "delta0"};
-    case SteeringModel::Nomoto2: return {"K", "T1", "T2", "T3", "delta0"};
+    case SteeringModel::Nomoto1:
+      return {"K", "T", "delta0"};
+    case SteeringModel::Nonlinear:
+      return {"K", "T", "alpha", "delta0"};
+    case SteeringModel::Nomoto2:
+      return {"K", "T1", "T2", "T3", "delta0"};
   }
   return {};
 }
@@ -271,9 +362,12 @@ std::vector<std::string> param_names(SteeringModel m) {
 // direction as numerically null.
 std::vector<double> pack(SteeringModel m, const SteeringParams& p, double a2) {
   switch (m) {
-    case SteeringModel::Nomoto1: return {p.K, p.T, p.delta0};
-    case SteeringModel::Nonlinear: return {p.K, p.T, p.alpha * a2, p.delta0};
-    case SteeringModel::Nomoto2: return {p.K, p.T1, p.T2, p.T3, p.delta0};
+    case SteeringModel::Nomoto1:
+      return {p.K, p.T, p.delta0};
+    case SteeringModel::Nonlinear:
+      return {p.K, p.T, p.alpha * a2, p.delta0};
+    case SteeringModel::Nomoto2:
+      return {p.K, p.T1, p.T2, p.T3, p.delta0};
   }
   return {};
 }
@@ -361,13 +455,17 @@ void nonlinear_least_squares(SteeringModel m, const SteeringRecord& rec, Steerin
 // ---- nlssvm ----
 
 /// LSSVM regression of y(tau) with the RBF kernel exp(-(tau - tau_i)^2 / sigma^2) (3.91)-(3.99)
-/// and its derivatives (3.100)-(3.102). tau: the time scaled to [0, 1].
-struct Lssvm {
-  std::vector<double> tau, alpha;
-  double b = 0, sigma = 0;
-  bool fit(const std::vector<double>& x, const std::vector<double>& y, double gamma, double sig) {
-    tau = x;
-    sigma = sig;
+/// and its derivatives (3.100)-(3.102). tau: the time scaled to [0, 1]. One factorisation of the
+/// kernel matrix serves every signal fitted on the same points with the same gamma and sigma.
+class Lssvm {
+ public:
+  struct Fit {
+    std::vector<double> alpha;
+    double b = 0;
+  };
+  bool factor(const std::vector<double>& x, double gamma, double sig) {
+    tau_ = x;
+    sigma_ = sig;
     const Eigen::Index n = static_cast<Eigen::Index>(x.size());
     Eigen::MatrixXd H(n, n);
     for (Eigen::Index i = 0; i < n; ++i)
@@ -376,32 +474,44 @@ struct Lssvm {
         H(i, j) = H(j, i) = std::exp(-d * d);
       }
     H.diagonal().array() += 1.0 / gamma;
-    // [0 1'; 1 H] [b; a] = [0; y]: H eta = 1, H nu = y, b = 1'nu / 1'eta, a = nu - eta b (3.95-98)
-    Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
-    if (ldlt.info() != Eigen::Success) return false;
-    const Eigen::VectorXd eta = ldlt.solve(Eigen::VectorXd::Ones(n));
-    const Eigen::VectorXd nu = ldlt.solve(Eigen::Map<const Eigen::VectorXd>(y.data(), n));
-    b = nu.sum() / eta.sum();
-    const Eigen::VectorXd a = nu - eta * b;
-    alpha.assign(a.data(), a.data() + n);
-    return std::isfinite(b) && a.allFinite();
+    ldlt_.compute(H);
+    if (ldlt_.info() != Eigen::Success) return false;
+    eta_ = ldlt_.solve(Eigen::VectorXd::Ones(n));
+    return eta_.allFinite() && std::abs(eta_.sum()) > 0;
+  }
+  // [0 1'; 1 H] [b; a] = [0; y]: H eta = 1, H nu = y, b = 1'nu / 1'eta, a = nu - eta b (3.95-98)
+  Fit solve(const std::vector<double>& y) const {
+    const Eigen::Index n = static_cast<Eigen::Index>(y.size());
+    const Eigen::VectorXd nu = ldlt_.solve(Eigen::Map<const Eigen::VectorXd>(y.data(), n));
+    Fit f;
+    f.b = nu.sum() / eta_.sum();
+    const Eigen::VectorXd a = nu - eta_ * f.b;
+    f.alpha.assign(a.data(), a.data() + n);
+    return f;
   }
   /// value, first derivative and (with_integral) the integral from 0 with respect to tau; the
   /// integral of the RBF is an erf.
-  void eval(double t, bool with_integral, double& v, double& v1, double& vi) const {
-    v = b;
+  void eval(const Fit& f, double t, bool with_integral, double& v, double& v1, double& vi) const {
+    v = f.b;
     v1 = 0;
-    vi = b * t;
-    const double s2 = sigma * sigma, c = 0.5 * std::sqrt(M_PI) * sigma;
-    for (std::size_t i = 0; i < tau.size(); ++i) {
-      const double d = t - tau[i];
-      if (with_integral) vi += alpha[i] * c * (std::erf(d / sigma) - std::erf(-tau[i] / sigma));
-      if (std::abs(d) > 7 * sigma) continue;
+    vi = f.b * t;
+    const double s2 = sigma_ * sigma_, c = 0.5 * std::sqrt(M_PI) * sigma_;
+    for (std::size_t i = 0; i < tau_.size(); ++i) {
+      const double d = t - tau_[i];
+      if (with_integral)
+        vi += f.alpha[i] * c * (std::erf(d / sigma_) - std::erf(-tau_[i] / sigma_));
+      if (std::abs(d) > 7 * sigma_) continue;
       const double k = std::exp(-d * d / s2);
-      v += alpha[i] * k;
-      v1 += alpha[i] * k * (-2.0 * d / s2);
+      v += f.alpha[i] * k;
+      v1 += f.alpha[i] * k * (-2.0 * d / s2);
     }
   }
+
+ private:
+  std::vector<double> tau_;
+  double sigma_ = 0;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  Eigen::VectorXd eta_;
 };
 
 struct SvmResult {
@@ -409,31 +519,60 @@ struct SvmResult {
   double rmse = 1e300;
 };
 
+/// One NLSSVM identification for given gamma and sigma (tau units): the yaw rate r^ and r^' from
+/// the LSSVM (3.99)-(3.102). nomoto2: the rudder and its integral are approximated by the same
+/// LSSVM too ("by the same procedure", 3.3.4 step 4). The LSSVM is a linear smoother,
+/// shift-invariant away from the ends, so the linear model holds between the approximations as
+/// between the signals; smoothing the yaw rate alone rounds the corners of r' where the rudder
+/// starts and stops moving against a sharp delta, which biased T2, T3 by 2-4 % on clean data.
+/// Rows within 3 sigma of the ends (one-sided smoother) are then left out. The first-order
+/// models keep the measured rudder: their time constant is long against the corners, and
+/// smoothing the rudder (and r^3) alike made the noisy nonlinear fit worse (alpha 3.5 % against
+/// 1.4 % at 0.172 deg/s).
 SvmResult nlssvm_once(SteeringModel m, const SteeringRecord& rec, const SteeringRecord& bins,
                       double gamma, double sigma_tau) {
   SvmResult out;
   const double t0 = rec.t.front(), span = rec.t.back() - rec.t.front();
-  double scale = 0;
-  for (double v : rec.r) scale = std::max(scale, std::abs(v));
-  std::vector<double> x, y;
+  double rs = 0, ds = 0;
+  for (double v : rec.r) rs = std::max(rs, std::abs(v));
+  for (double v : rec.delta) ds = std::max(ds, std::abs(v));
+  std::vector<double> x, yr, yd;
   for (std::size_t i = 0; i < bins.t.size(); ++i) {
     x.push_back((bins.t[i] - t0) / span);
-    y.push_back(bins.r[i] / scale);
+    yr.push_back(bins.r[i] / rs);
+    yd.push_back(bins.delta[i] / ds);
   }
   Lssvm svm;
-  if (!svm.fit(x, y, gamma, sigma_tau)) return out;
-  Derivs q;
-  const auto idelta = cumulative(bins.t, bins.delta);
-  for (std::size_t k = 0; k < bins.t.size(); ++k) {
+  if (!svm.factor(x, gamma, sigma_tau)) return out;
+  const Lssvm::Fit fr = svm.solve(yr), fd = svm.solve(yd);
+  const bool nomoto2 = m == SteeringModel::Nomoto2;
+  const std::size_t n = x.size();
+  std::vector<double> r(n), r1(n), psi(n), d(n), idelta(n);
+  for (std::size_t k = 0; k < n; ++k) {
     double v, v1, vi;
-    svm.eval(x[k], m == SteeringModel::Nomoto2, v, v1, vi);
-    q.r.push_back(v * scale);
-    q.r1.push_back(v1 * scale / span);
-    q.psi.push_back(vi * scale * span);
-    q.d.push_back(bins.delta[k]);
+    svm.eval(fr, x[k], nomoto2, v, v1, vi);
+    r[k] = v * rs;
+    r1[k] = v1 * rs / span;
+    psi[k] = vi * rs * span;
+    if (nomoto2) {
+      svm.eval(fd, x[k], true, v, v1, vi);
+      d[k] = v * ds;
+      idelta[k] = vi * ds * span;
+    } else {
+      d[k] = bins.delta[k];
+    }
+  }
+  Derivs q;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (nomoto2 && (x[k] < 3 * sigma_tau || x[k] > 1 - 3 * sigma_tau)) continue;
+    q.r.push_back(r[k]);
+    q.r1.push_back(r1[k]);
+    q.psi.push_back(psi[k]);
+    q.d.push_back(d[k]);
     q.idelta.push_back(idelta[k]);
     q.t.push_back(bins.t[k] - t0);
   }
+  if (q.r.size() < 20) return out;
   try {
     out.p = equation_error(m, q);
   } catch (const SimulationError&) {
@@ -514,7 +653,8 @@ SteeringFit identify_steering(const SteeringRecord& rec, SteeringModel m, IdentM
     // LSSVM training set: means of consecutive bins of the record (at most max_svm_points), which
     // keeps the information of every sample at the cost of a small smoothing.
     SteeringRecord bins;
-    const std::size_t w = std::max<std::size_t>(1, (n + opt.max_svm_points - 1) / opt.max_svm_points);
+    const std::size_t w =
+        std::max<std::size_t>(1, (n + opt.max_svm_points - 1) / opt.max_svm_points);
     for (std::size_t i = 0; i + w <= n; i += w) {
       double st = 0, sr = 0, sd = 0;
       for (std::size_t k = i; k < i + w; ++k) {
@@ -549,11 +689,13 @@ SteeringFit identify_steering(const SteeringRecord& rec, SteeringModel m, IdentM
     fit.iterations = opt.bas_iterations;
   } else {
     if (method == IdentMethod::LeastSquares) {
-      fit.p = least_squares(m, rec);
+      const LsChoice c = least_squares_auto(m, rec, opt.ls_prefilter);
+      fit.p = c.p;
+      fit.prefilter = c.s;
     } else {
       // Start the output-error fit from least squares (or a plain guess when LS is unusable).
       try {
-        fit.p = least_squares(m, rec);
+        fit.p = least_squares_auto(m, rec, opt.ls_prefilter).p;
       } catch (const SimulationError&) {
         const NomotoFit f1 = identify_nomoto(rec.t, rec.r, rec.delta);
         fit.p.K = f1.K;

@@ -16,6 +16,7 @@ constexpr double kDeg = M_PI / 180.0;
 struct IdentifyArgs {
   std::string csv, model = "nomoto1", method = "nls";
   RecordColumns cols;
+  IdentOptions opt;
   double scale = 0;
   bool json = false;
   CLI::Option* scale_opt = nullptr;
@@ -56,14 +57,17 @@ const ftsim::cli::Registrar reg("identify", [](CLI::App& app) {
               "the rudder column is positive to port (thesis XML convention)");
   s->add_option("--from", a->cols.from, "start of the time window (s)");
   s->add_option("--to", a->cols.to, "end of the time window (s)");
-  a->scale_opt = s->add_option("--scale", a->scale,
-                               "the record is at model scale 1/lambda: also give full-scale values");
+  a->scale_opt = s->add_option(
+      "--scale", a->scale, "the record is at model scale 1/lambda: also give full-scale values");
+  s->add_option("--prefilter", a->opt.ls_prefilter,
+                "ls: Gaussian prefilter width (s) on yaw rate and rudder; 0 = none "
+                "(default: the width whose fit simulates the record best)");
   s->add_flag("--json", a->json, "print one JSON object on stdout");
   s->callback([a] {
     const SteeringModel m = parse_steering_model(a->model);
     const IdentMethod method = parse_ident_method(a->method);
     const SteeringRecord rec = read_steering_record(a->csv, a->cols);
-    const SteeringFit f = identify_steering(rec, m, method);
+    const SteeringFit f = identify_steering(rec, m, method, a->opt);
     nlohmann::json j = params_json(m, f.p);
     j["model"] = to_string(m);
     j["method"] = to_string(method);
@@ -73,13 +77,18 @@ const ftsim::cli::Registrar reg("identify", [](CLI::App& app) {
     if (!f.std_error.empty()) {
       nlohmann::json se;
       for (const auto& [k, v] : f.std_error) {
-        if (k == "K") se["K_per_s"] = v;
-        else if (k == "delta0") se["delta0_deg"] = v / kDeg;
-        else if (k == "alpha") se["alpha"] = v * kDeg * kDeg;
-        else se[k + "_s"] = v;
+        if (k == "K")
+          se["K_per_s"] = v;
+        else if (k == "delta0")
+          se["delta0_deg"] = v / kDeg;
+        else if (k == "alpha")
+          se["alpha"] = v * kDeg * kDeg;
+        else
+          se[k + "_s"] = v;
       }
       j["std_error"] = se;
     }
+    if (method == IdentMethod::LeastSquares) j["prefilter_s"] = f.prefilter;
     if (method == IdentMethod::NlssvmBas) {
       j["gamma"] = f.gamma;
       j["sigma_s"] = f.sigma;

@@ -60,20 +60,21 @@ TEST(ThesisScenarios, PanamaCanalLngAdaptivePidWithSpeedControl) {
 // Issue 9: the fast-time work (closed-form canal geometry, segment index, first-same-as-last
 // RK4, cached LU, shared table brackets) left the Panama results of the code before it unchanged
 // (bench/BASELINE.md: MTE 11.0393 m, mTEI 1.66722 m with the autotuned gains, identical to every
-// printed digit). Since then the actuator layer feeds limit flags to the controllers; this pins
-// the current values (MTE 12.3095 m, mTEI 1.66458 m) within 1 %, with the 39 waypoint events and
-// the track end, so later speed work is checked against them.
+// printed digit). Since then the actuator layer feeds limit flags to the controllers, and the
+// design chain re-run on that code rewrote the shipped autopilot (docs/design_workflow.md); this
+// pins the current values (MTE 12.0264 m, mTEI 1.79323 m) within 1 %, with the 39 waypoint
+// events and the track end, so later speed work is checked against them.
 TEST(ThesisScenarios, PanamaResultsUnchangedByTheFastTimeWork) {
   Scenario s = load_scenario(std::string(FTSIM_SOURCE_DIR) + "/config/scenarios/panama_canal.xml");
   const RunOutput stage = run_scenario(s, nullptr, RunRecording{nullptr, false});
   const double mte = stage.kpis["MTE_m"].get<double>(), mtei = stage.kpis["mTEI_m"].get<double>();
-  EXPECT_NEAR(mte, 12.3095, 0.01 * 12.3095);
-  EXPECT_NEAR(mtei, 1.66458, 0.01 * 1.66458);
+  EXPECT_NEAR(mte, 12.0264, 0.01 * 12.0264);
+  EXPECT_NEAR(mtei, 1.79323, 0.01 * 1.79323);
   std::vector<double> wp;
   for (const auto& e : stage.result.events)
     if (e.kind == "waypoint") wp.push_back(e.t);
   ASSERT_EQ(wp.size(), 39u);
   EXPECT_EQ(stage.result.events.back().kind, "track_end");
-  EXPECT_NEAR(stage.result.sailed_time, 6445.33, 0.01 * 6445.33);
+  EXPECT_NEAR(stage.result.sailed_time, 6456.75, 0.01 * 6456.75);
   EXPECT_EQ(stage.result.end_reason, "end of track");
 }

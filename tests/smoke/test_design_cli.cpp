@@ -23,8 +23,10 @@ const fs::path& lng_zigzag() {
   static TempDir d("zigzag");
   static bool done = false;
   if (!done) {
-    const auto r = run_ftsim("zigzag --ship config/ships/qflex_lng --speed-kn 8 --ukc 20 "
-                             "--rudder 20 --heading 20 --out " + d.str());
+    const auto r = run_ftsim(
+        "zigzag --ship config/ships/qflex_lng --speed-kn 8 --ukc 20 "
+        "--rudder 20 --heading 20 --out " +
+        d.str());
     EXPECT_EQ(r.rc, 0) << r.err;
     done = true;
   }
@@ -34,9 +36,10 @@ const fs::path& lng_zigzag() {
 }  // namespace
 
 TEST(DesignCli, IdentifyASimulatedZigzagWithinTenPercentRmse) {
-  for (const char* args : {"--model nomoto1 --method nls", "--model nomoto1 --method ls",
-                           "--model nomoto1 --method nlssvm-bas", "--model nonlinear",
-                           "--model nomoto2"}) {
+  for (const char* args :
+       {"--model nomoto1 --method nls", "--model nomoto1 --method ls",
+        "--model nomoto1 --method nlssvm-bas", "--model nonlinear", "--model nonlinear --method ls",
+        "--model nomoto2", "--model nomoto2 --method ls"}) {
     SCOPED_TRACE(args);
     const auto j = json_of(run_ftsim("identify " + lng_zigzag().string() + " " + args + " --json"));
     EXPECT_GT(j["K_per_s"].get<double>(), 0.0);  // starboard rudder -> starboard yaw rate
@@ -60,8 +63,8 @@ TEST(DesignCli, TuneImcWithScaleAndAdaptiveGains) {
   EXPECT_NEAR(j["Kpn"].get<double>(), g.kp, 1e-12);
   EXPECT_NEAR(j["Kin"].get<double>(), g.ki / 0.92, 1e-12);
   EXPECT_NEAR(j["Kdn"].get<double>(), g.kd * 0.92, 1e-9);
-  const auto f = json_of(run_ftsim("tune --method fossen --zigzag " + lng_zigzag().string() +
-                                   " --zeta 1 --json"));
+  const auto f = json_of(
+      run_ftsim("tune --method fossen --zigzag " + lng_zigzag().string() + " --zeta 1 --json"));
   EXPECT_GT(f["Kp"].get<double>(), 0.0);
   EXPECT_NEAR(f["omega_b_rad_s"].get<double>(), 1.0 / f["T_s"].get<double>(), 1e-12);
   EXPECT_NE(run_ftsim("tune --method imc --K 0.01 --T 33.8 --json").rc, 0);  // no --beta
@@ -72,8 +75,10 @@ TEST(DesignCli, WriteAutopilotKeepsEveryOtherByte) {
   const fs::path src = "config/autopilots/qflex_track_panama_adaptive_pid_speed.xml";
   const fs::path dst = d.path / "ap.xml";
   fs::copy_file(src, dst);
-  const auto j = json_of(run_ftsim("tune --method imc --K 0.01 --T 33.8 --beta 1.5 --scale 75 "
-                                   "--n 0.92 --write-autopilot " + dst.string() + " --json"));
+  const auto j =
+      json_of(run_ftsim("tune --method imc --K 0.01 --T 33.8 --beta 1.5 --scale 75 "
+                        "--n 0.92 --write-autopilot " +
+                        dst.string() + " --json"));
   std::string expect = slurp_file(src);
   auto put = [&](const std::string& name, double v) {
     const auto at = expect.find("name=\"" + name + "\"");
@@ -88,8 +93,10 @@ TEST(DesignCli, WriteAutopilotKeepsEveryOtherByte) {
   put("COURSECONTROL_D", j["Kdn"].get<double>());
   EXPECT_EQ(slurp_file(dst), expect);
   // An adaptive-PID file without --n is refused and left untouched.
-  EXPECT_NE(run_ftsim("tune --method imc --K 0.01 --T 33.8 --beta 2 --write-autopilot " +
-                      dst.string()).rc, 0);
+  EXPECT_NE(
+      run_ftsim("tune --method imc --K 0.01 --T 33.8 --beta 2 --write-autopilot " + dst.string())
+          .rc,
+      0);
   EXPECT_EQ(slurp_file(dst), expect);
 }
 
@@ -100,13 +107,14 @@ TEST(DesignCli, EvaluateRanksAMetricsFile) {
     f << "name,mTEI,MTE,mRI,mRTV,mHEI\nPID,0.10,0.30,8.0,0.20,2.0\nIMC,0.05,0.20,10.0,0.10,2.5\n"
          "FUZ,0.08,0.25,6.0,0.15,3.0\n";
   }
-  const auto j = json_of(run_ftsim("evaluate --metrics " + (d.path / "m.csv").string() + " --json"));
+  const auto j =
+      json_of(run_ftsim("evaluate --metrics " + (d.path / "m.csv").string() + " --json"));
   ASSERT_EQ(j["alternatives"].size(), 3u);
   EXPECT_EQ(j["alternatives"][1]["name"], "IMC");
   EXPECT_EQ(j["alternatives"][1]["rank"], 1);
   EXPECT_NEAR(j["alternatives"][1]["grey_relational_degree"].get<double>(), 0.819048, 1e-6);
-  for (const char* k : {"name", "mTEI", "MTE", "mRI", "mRTV", "mHEI", "grey_relational_degree",
-                        "rank"})
+  for (const char* k :
+       {"name", "mTEI", "MTE", "mRI", "mRTV", "mHEI", "grey_relational_degree", "rank"})
     EXPECT_TRUE(j["alternatives"][0].contains(k)) << k;
   {
     std::ofstream f(d.path / "bad.csv");
@@ -122,8 +130,10 @@ TEST(DesignCli, EvaluateRanksAMetricsFile) {
 // Kd ~ 1/n, because K T and K / n hardly change with speed.
 TEST(DesignCli, TuneSweepShowsWhyTheAdaptivePidWorks) {
   TempDir d("sweep");
-  const auto j = json_of(run_ftsim("tune --sweep --ship config/ships/qflex_lng --speeds-kn 6,10 "
-                                   "--ukc 20 --beta-ratio 0.43 --out " + d.str() + " --json"));
+  const auto j =
+      json_of(run_ftsim("tune --sweep --ship config/ships/qflex_lng --speeds-kn 6,10 "
+                        "--ukc 20 --beta-ratio 0.43 --out " +
+                        d.str() + " --json"));
   ASSERT_EQ(j["speeds"].size(), 2u);
   const auto& a = j["speeds"][0];
   const auto& b = j["speeds"][1];

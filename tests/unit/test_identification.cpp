@@ -1,11 +1,13 @@
 // Steering-model identification (thesis 3.3, 3.4.2, 5.2.2): synthetic zigzags of known models
 // are generated here with an independent fine-step integrator (0.01 s RK4, rate-limited rudder)
-// and sampled every 0.5 s; the identified parameters must come back within 1 % without noise and
-// within 3 % with the Gaussian yaw-rate noise levels of thesis Table 3.11 (0.057, 0.172 deg/s).
+// and sampled every 0.1 s; every method must bring every parameter back within 1 % without
+// noise, and within 3 % with the Gaussian yaw-rate noise levels of thesis Table 3.11 (0.057,
+// 0.172 deg/s) where the record holds that much: the exceptions (the fast pair T2, T3 of the
+// second-order model, whose Cramer-Rao bound on this record is 4-11 %; least squares on the
+// nonlinear model) are asserted at what they reach, docs/design_workflow.md.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <chrono>
 #include <random>
 
 #include "ftsim/analysis/identification.hpp"
@@ -18,12 +20,19 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+struct ZigzagSpec {
+  double rate_deg_s = 2.5;  // steering gear
+  double duration = 900;    // s
+  double sample = 0.1;      // s
+  double noise_deg_s = 0;   // Gaussian yaw-rate noise (1 sigma)
+  unsigned seed = 7;
+};
+
 /// 10/10, then 20/20, then 30/30 zigzags (three rudder reversals each, so that the record spans
-/// several yaw-rate amplitudes and the cubic term is identifiable) of a model (SI) with a
-/// 2.5 deg/s steering gear; samples every 0.1 s (a tank logging rate).
-SteeringRecord zigzag(SteeringModel m, const SteeringParams& p, double noise_deg_s = 0,
-                      unsigned seed = 7) {
-  const double h = 0.01, rate = 2.5 * kDeg, duration = 900;
+/// several yaw-rate amplitudes and the cubic term is identifiable) of a model (SI); integrated
+/// with 0.01 s RK4 and a rate-limited rudder, sampled every spec.sample.
+SteeringRecord zigzag(SteeringModel m, const SteeringParams& p, const ZigzagSpec& z = {}) {
+  const double h = 0.01, rate = z.rate_deg_s * kDeg;
   int reversals = 0;
   auto amp_now = [&] { return (10.0 + 10.0 * std::min(2, reversals / 3)) * kDeg; };
   double psi = 0, delta = 0, order = amp_now();
@@ -39,17 +48,18 @@ SteeringRecord zigzag(SteeringModel m, const SteeringParams& p, double noise_deg
   };
   auto yaw = [&](double a, double b) { return m == SteeringModel::Nomoto2 ? a + p.T3 * b : a; };
   SteeringRecord rec;
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> noise(0.0, noise_deg_s * kDeg);
-  const int steps = static_cast<int>(std::lround(duration / h));
+  std::mt19937 rng(z.seed);
+  std::normal_distribution<double> noise(0.0, z.noise_deg_s * kDeg);
+  const int steps = static_cast<int>(std::lround(z.duration / h));
+  const int every = static_cast<int>(std::lround(z.sample / h));
   for (int i = 0; i <= steps; ++i) {
     const double t = i * h;
-    if (i % 10 == 0) {
+    if (i % every == 0) {
       rec.t.push_back(t);
-      rec.r.push_back(yaw(x0, x1) + (noise_deg_s > 0 ? noise(rng) : 0.0));
+      rec.r.push_back(yaw(x0, x1) + (z.noise_deg_s > 0 ? noise(rng) : 0.0));
       rec.delta.push_back(delta);
     }
-    // Zigzag logic: reverse when the heading passes +-20 deg in the direction of the rudder.
+    // Zigzag logic: reverse when the heading passes the amplitude in the direction of the rudder.
     if ((order > 0 && psi > amp_now()) || (order < 0 && psi < -amp_now())) {
       ++reversals;
       order = order > 0 ? -amp_now() : amp_now();
@@ -121,45 +131,55 @@ std::vector<Case> cases() {
 
 }  // namespace
 
-TEST(SteeringIdentification, NoiseFreeWithinOnePercent) {
+TEST(SteeringIdentificationSlow, NoiseFreeWithinOnePercent) {
   for (const auto& c : cases()) {
     const auto rec = zigzag(c.model, c.p);
     for (auto method :
          {IdentMethod::LeastSquares, IdentMethod::NonlinearLeastSquares, IdentMethod::NlssvmBas}) {
       SCOPED_TRACE(to_string(c.model) + " / " + to_string(method));
       const SteeringFit f = identify_steering(rec, c.model, method);
-      // NLSSVM-BAS on the second-order model: the kernel fit smooths the corners of r' where the
-      // rudder starts and stops moving, which T2 and T3 are made of; K and T1 stay within 1 %,
-      // T2 and T3 within 10 % (docs/design_workflow.md).
-      if (c.model == SteeringModel::Nomoto2 && method == IdentMethod::NlssvmBas) {
-        EXPECT_LT(rel(f.p.K, c.p.K), 0.01);
-        EXPECT_LT(rel(f.p.T1, c.p.T1), 0.01);
-        EXPECT_LT(rel(f.p.T2, c.p.T2), 0.10);
-        EXPECT_LT(rel(f.p.T3, c.p.T3), 0.10);
-      } else {
-        expect_params(c.model, f, c.p, 0.01);
-      }
+      expect_params(c.model, f, c.p, 0.01);
       EXPECT_LT(f.rmse, 0.01 * f.amplitude);
     }
   }
 }
 
-TEST(SteeringIdentification, WithTable311NoiseWithinThreePercent) {
+TEST(SteeringIdentificationSlow, WithTable311NoiseWithinThreePercent) {
   for (double noise : {0.057, 0.172}) {
     for (const auto& c : cases()) {
-      const auto rec = zigzag(c.model, c.p, noise);
-      for (auto method : {IdentMethod::NonlinearLeastSquares, IdentMethod::NlssvmBas}) {
-        if (c.model == SteeringModel::Nomoto2 && method == IdentMethod::NlssvmBas) continue;
+      ZigzagSpec z;
+      z.noise_deg_s = noise;
+      const auto rec = zigzag(c.model, c.p, z);
+      // The output-error fit is the maximum-likelihood estimate here; its standard errors are
+      // the Cramer-Rao bound of the record.
+      const SteeringFit ml = identify_steering(rec, c.model, IdentMethod::NonlinearLeastSquares);
+      for (auto method : {IdentMethod::LeastSquares, IdentMethod::NonlinearLeastSquares,
+                          IdentMethod::NlssvmBas}) {
         SCOPED_TRACE(to_string(c.model) + " / " + to_string(method) + " noise " +
                      std::to_string(noise));
         const SteeringFit f = identify_steering(rec, c.model, method);
-        if (c.model == SteeringModel::Nomoto2 && noise > 0.1) {
-          // At 0.172 deg/s the record itself does not pin T2 and T3 to 3 % (the output-error
-          // fit is the maximum-likelihood estimate here): K and T1 within 3 %, T2, T3 within 10 %.
+        if (c.model == SteeringModel::Nomoto2) {
+          // T2 and T3 (a pole and a zero 7 s apart) are not in the record to 3 %: their
+          // standard errors are 3.8 / 2.8 % at 0.057 deg/s and 11 / 8 % at 0.172 deg/s. K, T1
+          // and the equivalent first-order T = T1 + T2 - T3 are.
+          EXPECT_GT(ml.std_error.at("T2") / c.p.T2, 0.03);
+          if (method == IdentMethod::LeastSquares && noise > 0.1) {
+            // Least squares: the prefilter that keeps T2 leaves noise in the regressors.
+            EXPECT_LT(rel(f.p.K, c.p.K), 0.03);
+            EXPECT_LT(rel(f.p.T, c.p.T1 + c.p.T2 - c.p.T3), 0.05);
+            continue;
+          }
           EXPECT_LT(rel(f.p.K, c.p.K), 0.03);
           EXPECT_LT(rel(f.p.T1, c.p.T1), 0.03);
-          EXPECT_LT(rel(f.p.T2, c.p.T2), 0.10);
-          EXPECT_LT(rel(f.p.T3, c.p.T3), 0.10);
+          EXPECT_LT(rel(f.p.T, c.p.T1 + c.p.T2 - c.p.T3), 0.03);
+          EXPECT_LT(std::abs(f.p.T2 - c.p.T2), 3 * ml.std_error.at("T2"));
+          EXPECT_LT(std::abs(f.p.T3 - c.p.T3), 3 * ml.std_error.at("T3"));
+        } else if (c.model == SteeringModel::Nonlinear && method == IdentMethod::LeastSquares) {
+          // Equation error with the cube of a noisy regressor: 1.5 / 3.3 % (alpha) at 0.057
+          // deg/s, 3.8 / 7.8 % at 0.172 deg/s even after the prefilter.
+          EXPECT_LT(rel(f.p.K, c.p.K), noise > 0.1 ? 0.05 : 0.03);
+          EXPECT_LT(rel(f.p.T, c.p.T), noise > 0.1 ? 0.05 : 0.03);
+          EXPECT_LT(rel(f.p.alpha, c.p.alpha), noise > 0.1 ? 0.10 : 0.05);
         } else {
           expect_params(c.model, f, c.p, 0.03);
         }
@@ -170,26 +190,64 @@ TEST(SteeringIdentification, WithTable311NoiseWithinThreePercent) {
   }
 }
 
-TEST(SteeringIdentification, LeastSquaresIsBiasedByNoiseWhereTheOutputErrorFitIsNot) {
+TEST(SteeringIdentificationSlow, Nomoto2StandardErrorIsTheSpreadOverNoiseSeeds) {
+  // The claim above that T2 is not in the record to 3 %: over 8 noise seeds at 0.172 deg/s the
+  // output-error estimates of T2 scatter as their standard error says (the estimate is
+  // efficient), and that scatter is several times 3 %.
+  const auto p = linear2();
+  std::vector<double> t2, se;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    ZigzagSpec z;
+    z.noise_deg_s = 0.172;
+    z.seed = seed;
+    const auto f = identify_steering(zigzag(SteeringModel::Nomoto2, p, z), SteeringModel::Nomoto2,
+                                     IdentMethod::NonlinearLeastSquares);
+    t2.push_back(f.p.T2);
+    se.push_back(f.std_error.at("T2"));
+  }
+  double mean = 0, var = 0, se_mean = 0;
+  for (std::size_t i = 0; i < t2.size(); ++i) {
+    mean += t2[i] / 8;
+    se_mean += se[i] / 8;
+  }
+  for (double v : t2) var += (v - mean) * (v - mean) / 7;
+  const double spread = std::sqrt(var);
+  EXPECT_GT(spread, 0.5 * se_mean);
+  EXPECT_LT(spread, 2.0 * se_mean);
+  EXPECT_GT(se_mean / p.T2, 0.05);
+  EXPECT_LT(std::abs(mean - p.T2), 3 * se_mean / std::sqrt(8.0));  // no bias beyond the scatter
+}
+
+TEST(SteeringIdentification, PrefilterRemovesMostOfTheLeastSquaresNoiseBias) {
   // Equation error with r' from differences of a noisy r: the regressors carry the noise, so the
-  // estimate is biased (errors in variables); the output-error fit is not.
+  // estimate is biased (errors in variables). The Gaussian prefilter on r and delta alike keeps
+  // the model equation and removes most of the noise; the output-error fit has no such bias.
   const auto p = thesis_nonlinear();
-  const auto rec = zigzag(SteeringModel::Nonlinear, p, 0.172);
+  ZigzagSpec z;
+  z.noise_deg_s = 0.172;
+  const auto rec = zigzag(SteeringModel::Nonlinear, p, z);
+  IdentOptions raw;
+  raw.ls_prefilter = 0;
+  const auto ls0 = identify_steering(rec, SteeringModel::Nonlinear, IdentMethod::LeastSquares, raw);
   const auto ls = identify_steering(rec, SteeringModel::Nonlinear, IdentMethod::LeastSquares);
   const auto nls =
       identify_steering(rec, SteeringModel::Nonlinear, IdentMethod::NonlinearLeastSquares);
-  EXPECT_GT(rel(ls.p.alpha, p.alpha), 0.3);
+  EXPECT_GT(rel(ls0.p.alpha, p.alpha), 0.3);
+  EXPECT_GT(ls.prefilter, 0.0);
+  EXPECT_LT(rel(ls.p.alpha, p.alpha), 0.10);
   EXPECT_LT(rel(nls.p.alpha, p.alpha), 0.03);
-  EXPECT_GT(ls.rmse, nls.rmse);
+  EXPECT_GT(ls0.rmse, ls.rmse);
+  EXPECT_GE(ls.rmse, nls.rmse);
 }
 
 TEST(SteeringIdentification, NlsStandardErrorsMeasureTheNoise) {
   const auto p = linear1();
   const auto clean = identify_steering(zigzag(SteeringModel::Nomoto1, p), SteeringModel::Nomoto1,
                                        IdentMethod::NonlinearLeastSquares);
-  const auto noisy =
-      identify_steering(zigzag(SteeringModel::Nomoto1, p, 0.172), SteeringModel::Nomoto1,
-                        IdentMethod::NonlinearLeastSquares);
+  ZigzagSpec z;
+  z.noise_deg_s = 0.172;
+  const auto noisy = identify_steering(zigzag(SteeringModel::Nomoto1, p, z), SteeringModel::Nomoto1,
+                                       IdentMethod::NonlinearLeastSquares);
   ASSERT_TRUE(noisy.std_error.count("K") && noisy.std_error.count("T"));
   // The truth lies within 4 standard errors, and noise makes the errors much larger.
   EXPECT_LT(std::abs(noisy.p.K - p.K), 4 * noisy.std_error.at("K"));

@@ -5,7 +5,9 @@
 //   nomoto2    T1 T2 r'' + (T1 + T2) r' + r = K (delta + delta0 + T3 delta')
 //   nonlinear  T r' + r + alpha r^3 = K (delta + delta0)                (3.125)
 // delta0 is a rudder offset that absorbs a small asymmetry. Methods:
-//   ls          equation-error linear least squares (3.88) with r', r'' from central differences;
+//   ls          equation-error linear least squares (3.88) with r' from central differences,
+//               after a zero-phase Gaussian prefilter applied to r and delta alike (its width
+//               chosen by the RMSE of the simulated yaw rate, none among the candidates);
 //   nls         output-error nonlinear least squares (Ceres): simulate r(t) from the measured
 //               delta(t) and minimise the yaw-rate error; standard errors from the covariance;
 //   nlssvm-bas  the NLSSVM of 3.3.4 (an RBF least-squares SVM fit of r(t) gives r and its
@@ -50,11 +52,11 @@ struct RecordColumns {
 SteeringRecord read_steering_record(const std::string& csv, const RecordColumns& cols = {});
 
 struct SteeringParams {
-  double K = 0;                     // 1/s
-  double T = 0;                     // s (nomoto1, nonlinear; nomoto2: T1 + T2 - T3)
-  double T1 = 0, T2 = 0, T3 = 0;    // s (nomoto2)
-  double alpha = 0;                 // s^2/rad^2 (nonlinear)
-  double delta0 = 0;                // rad
+  double K = 0;                   // 1/s
+  double T = 0;                   // s (nomoto1, nonlinear; nomoto2: T1 + T2 - T3)
+  double T1 = 0, T2 = 0, T3 = 0;  // s (nomoto2)
+  double alpha = 0;               // s^2/rad^2 (nonlinear)
+  double delta0 = 0;              // rad
 };
 
 struct SteeringFit {
@@ -62,17 +64,19 @@ struct SteeringFit {
   IdentMethod method = IdentMethod::NonlinearLeastSquares;
   SteeringParams p;
   std::map<std::string, double> std_error;  // nls: 1-sigma of "K", "T", "T1".., "alpha", "delta0"
-  double rmse = 0;       // rad/s, simulated response vs record
-  double amplitude = 0;  // rad/s, max |r| of the record
+  double rmse = 0;                          // rad/s, simulated response vs record
+  double amplitude = 0;                     // rad/s, max |r| of the record
   // nlssvm-bas: the chosen hyper-parameters (sigma in s) and the search length
   double gamma = 0, sigma = 0;
   int iterations = 0;
+  double prefilter = 0;  // ls: the Gaussian prefilter width used (s), 0 = none
 };
 
 struct IdentOptions {
-  int bas_iterations = 60;       // BAS iterations (thesis 3.4.2.3.1: converged after ~40)
-  unsigned seed = 1;             // BAS random directions (repeatable)
+  int bas_iterations = 60;           // BAS iterations (thesis 3.4.2.3.1: converged after ~40)
+  unsigned seed = 1;                 // BAS random directions (repeatable)
   std::size_t max_svm_points = 300;  // LSSVM training points (bin means of the record)
+  double ls_prefilter = -1;  // ls: Gaussian prefilter width (s); 0 none; < 0 chosen by the RMSE
 };
 
 /// Yaw rate of the model driven by delta(t) (linear between samples) from r(t0) = r0, at rest
@@ -93,9 +97,9 @@ SteeringParams steering_to_full_scale(const SteeringParams& p, double lambda);
 
 /// The beetle antennae search of thesis 3.3.5 minimising f over R^n from x0.
 struct BasOptions {
-  double step0 = 1.0;     // l0
-  double c1 = 0.95;       // step attenuation (3.116)
-  double c2 = 0.95;       // antenna length d = l / c2 (3.117)
+  double step0 = 1.0;        // l0
+  double c1 = 0.95;          // step attenuation (3.116)
+  double c2 = 0.95;          // antenna length d = l / c2 (3.117)
   double step_floor = 0.01;  // constant term of (3.116), see the .cpp
   int iterations = 60;
   unsigned seed = 1;
