@@ -61,7 +61,15 @@ target_compile_options(ftsim_lib PRIVATE ${FTSIM_WARNINGS})
 target_compile_definitions(ftsim_lib PUBLIC FTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ftsim_lib PUBLIC Eigen3::Eigen pugixml::pugixml nlohmann_json::nlohmann_json
   NLopt::nlopt Ceres::ceres ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB} opencv_core
-  opencv_imgproc PNG::PNG netCDF::netcdf PROJ::proj)
+  opencv_imgproc PNG::PNG netCDF::netcdf PROJ::proj ${CMAKE_DL_LIBS})
+# NetCDF and PROJ (and their ~50 libraries: HDF5, curl, TLS, sqlite, ICU, ...) are opened on first
+# use (core/shared_library.hpp) by the only two files that call them, so a command that reads
+# no NetCDF mesh and transforms no coordinates never loads them (issue 9). The programs link
+# with --as-needed, which drops them from the libraries loaded at start.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/environment/mesh_readers.cpp PROPERTIES
+  COMPILE_DEFINITIONS "FTSIM_NETCDF_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:netCDF::netcdf>\"")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/environment/geo_frame.cpp PROPERTIES
+  COMPILE_DEFINITIONS "FTSIM_PROJ_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:PROJ::proj>\"")
 
 # Plotting in its own library, linked only into the programs that plot. Images are drawn with
 # OpenCV core/imgproc (also used by planning) and read/written as PNG through libpng
@@ -77,6 +85,7 @@ file(GLOB FTSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cp
 add_executable(ftsim ${FTSIM_CLI_SOURCES})
 target_compile_options(ftsim PRIVATE ${FTSIM_WARNINGS})
 target_link_libraries(ftsim PRIVATE ftsim_lib ftsim_plot CLI11::CLI11)
+target_link_options(ftsim PRIVATE -Wl,--as-needed)  # only the libraries it calls (see above)
 
 enable_testing()
 file(GLOB_RECURSE FTSIM_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp)

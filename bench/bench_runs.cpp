@@ -55,8 +55,9 @@ void batch(benchmark::State& st) {
   st.counters["x_real_time"] = benchmark::Counter(sailed, benchmark::Counter::kIsRate);
 }
 
-// One right-hand side of a model, in deep water or in the Panama canal section with its banks.
-void rhs(benchmark::State& st, const std::string& name, bool canal) {
+// One right-hand side of a model, in deep water or in the Panama canal section with its banks
+// (with the breakdown the run asks for once per tick, or without as in the integrator's stages).
+void rhs_impl(benchmark::State& st, const std::string& name, bool canal, bool breakdown) {
   const auto m = ship(name);
   EnvironmentSpec spec;
   if (canal) spec = load_scenario(src("config/scenarios/panama_canal.xml")).environment;
@@ -69,12 +70,19 @@ void rhs(benchmark::State& st, const std::string& name, bool canal) {
   act.rudder.assign(m->rudders.size(), units::deg(10));
   act.rps.assign(m->propellers.size(), 1.0);
   StateVector x = pack(s), xd;
+  DynamicsBreakdown bd;
   for (auto _ : st) {
-    dyn.derivative(0.0, x, act, xd);
+    dyn.derivative(0.0, x, act, xd, breakdown ? &bd : nullptr);
     benchmark::DoNotOptimize(xd);
   }
   st.counters["rhs_per_s"] =
       benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+void rhs(benchmark::State& st, const std::string& name, bool canal) {
+  rhs_impl(st, name, canal, false);
+}
+void rhs_breakdown(benchmark::State& st, const std::string& name, bool canal) {
+  rhs_impl(st, name, canal, true);
 }
 
 }  // namespace
@@ -87,8 +95,16 @@ BENCHMARK_CAPTURE(scenario_run, panama_transit_banks_per_tick, std::string("pana
 BENCHMARK_CAPTURE(scenario_run, default_zigzag, std::string("default.xml"), false)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(batch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Every shipped model (config/ships): tabular and MMG, full scale and the L7 models.
 BENCHMARK_CAPTURE(rhs, kvlcc2_tabular_deep, std::string("kvlcc2"), false);
+BENCHMARK_CAPTURE(rhs, kvlcc2_l7_tabular_deep, std::string("kvlcc2_l7"), false);
 BENCHMARK_CAPTURE(rhs, kvlcc2_mmg_deep, std::string("kvlcc2_mmg"), false);
+BENCHMARK_CAPTURE(rhs, kvlcc2_mmg_l7_deep, std::string("kvlcc2_mmg_l7"), false);
+BENCHMARK_CAPTURE(rhs, kvlcc2_mmg_hT1_2, std::string("kvlcc2_mmg_depths/hT1.2"), false);
 BENCHMARK_CAPTURE(rhs, qflex_lng_deep, std::string("qflex_lng"), false);
 BENCHMARK_CAPTURE(rhs, qflex_lng_base_deep, std::string("qflex_lng_base"), false);
+BENCHMARK_CAPTURE(rhs, qflex_lng_mmg_deep, std::string("qflex_lng_mmg/deep"), false);
+// The canal: the stages of a tick (no breakdown) and the end-of-tick evaluation with its
+// breakdown (bank lines for the contact events, the sample copied for the output).
 BENCHMARK_CAPTURE(rhs, qflex_lng_panama_canal, std::string("qflex_lng"), true);
+BENCHMARK_CAPTURE(rhs_breakdown, qflex_lng_panama_canal, std::string("qflex_lng"), true);

@@ -1,10 +1,9 @@
 #include "ftsim/environment/confined_environment.hpp"
 
-#include <cmath>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <numbers>
-#include <vector>
 
 namespace ftsim {
 
@@ -12,23 +11,58 @@ double ConfinedEnvironment::level(double t) const {
   return level_offset + (water_level_series.empty() ? water_level : water_level_series.value(t));
 }
 
-EnvironmentSample ConfinedEnvironment::sample(double t, const Vec6& eta, const Vec6& nu,
-                                              const Particulars& ship) const {
-  EnvironmentSample s;
-  fill(t, eta, nu, ship, nullptr, s);
-  return s;
+namespace {
+
+// The canal's lateral bed profile at e +- offsets (ascending) as CanalSection::profile_at gives
+// it, but only as far as the water depths max(0, bed + wl) can be non-zero: beyond the profile's
+// outermost vertex on a side where the bed falls away outward (or ends in a vertical wall: land)
+// the bed only falls, so once a point there is dry every point further out is dry. Returns how
+// many points were evaluated; dry_port / dry_stbd = the first index from which the side is dry
+// (n if none). Falls back to the whole profile where that does not settle it.
+std::size_t canal_profile(const CanalSection& c, double e, double wl, const double* offsets,
+                          std::size_t n, double* port, double* stbd, std::size_t& dry_port,
+                          std::size_t& dry_stbd) {
+  const CanalSectionSpec& s = c.spec();
+  double left = 0, right = 0;
+  bool falls_left = true, falls_right = true;
+  if (s.profile_e.empty()) {  // the trapezoid: land beyond both top edges
+    left = -0.5 * s.bottom_width - s.slope_port * s.depth;
+    right = 0.5 * s.bottom_width + s.slope_starboard * s.depth;
+  } else {
+    const auto& pe = s.profile_e;
+    const auto& pb = s.profile_bed;
+    const std::size_t m = pe.size();
+    left = pe.front();
+    right = pe.back();
+    falls_left = pe[1] == pe[0] || pb[0] <= pb[1];
+    falls_right = pe[m - 1] == pe[m - 2] || pb[m - 1] <= pb[m - 2];
+  }
+  // Points up to and including the first beyond the outermost vertex on each side.
+  std::size_t need = 0;
+  bool beyond_s = false, beyond_p = false;
+  for (; need < n && !(beyond_s && beyond_p); ++need) {
+    beyond_s = beyond_s || e + offsets[need] > right;
+    beyond_p = beyond_p || e - offsets[need] < left;
+  }
+  c.profile_at(e, offsets, need, port, stbd);
+  dry_port = dry_stbd = n;
+  for (std::size_t i = 0; i < need; ++i) {
+    if (dry_stbd == n && falls_right && e + offsets[i] > right && !(stbd[i] + wl > 0.0))
+      dry_stbd = i;
+    if (dry_port == n && falls_left && e - offsets[i] < left && !(port[i] + wl > 0.0)) dry_port = i;
+  }
+  if (need == n || (dry_stbd < n && dry_port < n)) return need;
+  c.profile_at(e, offsets, n, port, stbd);  // not settled: the whole profile
+  dry_port = dry_stbd = n;
+  return n;
 }
 
-EnvironmentSample ConfinedEnvironment::sample_holding_banks(double t, const Vec6& eta,
-                                                            const Vec6& nu, const Particulars& ship,
-                                                            const BankSample& banks) const {
-  EnvironmentSample s;
-  fill(t, eta, nu, ship, &banks, s);
-  return s;
-}
+}  // namespace
 
-void ConfinedEnvironment::fill(double t, const Vec6& eta, const Vec6& nu, const Particulars& ship,
-                               const BankSample* held, EnvironmentSample& s) const {
+void ConfinedEnvironment::sample_into(double t, const Vec6& eta, const Vec6& nu,
+                                      const Particulars& ship, const SampleNeeds& needs,
+                                      EnvironmentSample& s) const {
+  s.reset();
   s.rho = rho;
   s.wind_speed = wind_speed;
   s.wind_from = wind_from;
@@ -39,7 +73,7 @@ void ConfinedEnvironment::fill(double t, const Vec6& eta, const Vec6& nu, const 
   const double py[3] = {y, y + half_l * sn, y - half_l * sn};
   // A canal section: one projection per station serves its depth, the axis heading, its banks
   // (closed form) and the lateral profile (docs/environment.md).
-  const auto* canal = dynamic_cast<const CanalSection*>(depth.get());
+  const CanalSection* canal = depth->canal();
   CanalSection::Station st[3];
   double d[3], wls[3];
   bool inside = true, station_inside[3];
@@ -77,68 +111,82 @@ void ConfinedEnvironment::fill(double t, const Vec6& eta, const Vec6& nu, const 
     s.current_rate = q.dvdt + q.gradient * xdot;  // material rate seen by the ship
   }
 
-  if (held) {
-    s.bank = *held;
-  } else if (depth->has_banks() && ship.beam > 0) {
-    BankSample& b = s.bank;
-    const double range = bank_range_beams * ship.beam;
-    const double step = 0.25 * ship.beam;
-    const double bed_threshold = ship.draft - wl;  // bed depth at which the keel touches
-    const std::optional<double> axis =
-        canal ? std::optional<double>(st[0].heading) : depth->axis_heading(x, y);
-    const double lat_heading = axis ? *axis : psi;
-    double rel = psi - lat_heading;
-    rel = std::remainder(rel, 2.0 * std::numbers::pi);
-    b.heading_rel = axis ? rel : 0.0;
-    for (int k = 0; k < 3; ++k) {
-      // A station beyond the field's edge sees no bank there (the edge of the data is not a
-      // bank): the run reports outside_domain instead.
-      if (!station_inside[k]) continue;
-      const LateralBanks lb =
-          canal ? canal->banks_at(st[k].lateral, bed_threshold, range)
-                : depth->banks(px[k], py[k], lat_heading, bed_threshold, step, range);
-      b.dist_port = std::min(b.dist_port, lb.line_port);
-      b.dist_starboard = std::min(b.dist_starboard, lb.line_starboard);
-      if (k == 0) {
-        b.toe_port = lb.toe_port;
-        b.toe_starboard = lb.toe_starboard;
-        b.slope_port = lb.slope_port;
-        b.slope_starboard = lb.slope_starboard;
-      }
+  if (needs.held_banks) {
+    s.bank = *needs.held_banks;
+    return;
+  }
+  if (!depth->has_banks() || !(ship.beam > 0)) return;
+  BankSample& b = s.bank;
+  const double range = bank_range_beams * ship.beam;
+  const double step = 0.25 * ship.beam;
+  const double bed_threshold = ship.draft - wl;  // bed depth at which the keel touches
+  const std::optional<double> axis =
+      canal ? std::optional<double>(st[0].heading) : depth->axis_heading(x, y);
+  const double lat_heading = axis ? *axis : psi;
+  double rel = psi - lat_heading;
+  rel = std::remainder(rel, 2.0 * std::numbers::pi);
+  b.heading_rel = axis ? rel : 0.0;
+  double line_port = b.dist_port, line_stbd = b.dist_starboard;  // (infinity)
+  for (int k = 0; k < 3; ++k) {
+    // A station beyond the field's edge sees no bank there (the edge of the data is not a
+    // bank): the run reports outside_domain instead.
+    if (!station_inside[k]) continue;
+    const LateralBanks lb =
+        canal ? canal->banks_at(st[k].lateral, bed_threshold, range)
+              : depth->banks(px[k], py[k], lat_heading, bed_threshold, step, range);
+    line_port = std::min(line_port, lb.line_port);
+    line_stbd = std::min(line_stbd, lb.line_starboard);
+    if (k == 0) {
+      b.toe_port = lb.toe_port;
+      b.toe_starboard = lb.toe_starboard;
+      b.slope_port = lb.slope_port;
+      b.slope_starboard = lb.slope_starboard;
     }
-    // The field's port/starboard are relative to its lateral direction (the waterway axis);
-    // the sample's are the ship's: swap when the ship sails against the axis.
-    const bool against = std::cos(rel) < 0.0;
+    // Without the lines only `present` is asked for: once a line or toe is found it is known.
+    if (!needs.bank_lines && (std::isfinite(line_port) || std::isfinite(line_stbd) ||
+                              std::isfinite(b.toe_port) || std::isfinite(b.toe_starboard)))
+      break;
+  }
+  b.present = std::isfinite(line_port) || std::isfinite(line_stbd) || std::isfinite(b.toe_port) ||
+              std::isfinite(b.toe_starboard);
+  // The field's port/starboard are relative to its lateral direction (the waterway axis);
+  // the sample's are the ship's: swap when the ship sails against the axis.
+  const bool against = std::cos(rel) < 0.0;
+  if (needs.bank_lines) {
+    b.dist_port = line_port;
+    b.dist_starboard = line_stbd;
     if (against) {
       std::swap(b.dist_port, b.dist_starboard);
       std::swap(b.toe_port, b.toe_starboard);
       std::swap(b.slope_port, b.slope_starboard);
     }
-    b.present = std::isfinite(b.dist_port) || std::isfinite(b.dist_starboard) ||
-                std::isfinite(b.toe_port) || std::isfinite(b.toe_starboard);
-    if (bank_profile && b.present) {
-      constexpr int n = BankSample::kProfilePoints;
-      b.profile_start = 0.5 * ship.beam;
-      b.profile_step = (range - b.profile_start) / n;
-      std::array<double, n> offsets, port, stbd;
-      for (int k = 0; k < n; ++k)
-        offsets[static_cast<std::size_t>(k)] = b.profile_start + (k + 0.5) * b.profile_step;
-      if (canal) {
-        canal->profile_at(st[0].lateral, offsets.data(), n, port.data(), stbd.data());
-      } else {
-        // (generic fields take vectors; reused per thread, overwritten at every call)
-        thread_local std::vector<double> o, pv, sv;
-        o.assign(offsets.begin(), offsets.end());
-        depth->lateral_profile(x, y, lat_heading, o, pv, sv);
-        std::copy(pv.begin(), pv.end(), port.begin());
-        std::copy(sv.begin(), sv.end(), stbd.begin());
-      }
-      for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
-        const double dp = std::max(0.0, port[k] + wl), ds = std::max(0.0, stbd[k] + wl);
-        b.depth_port[k] = against ? ds : dp;
-        b.depth_starboard[k] = against ? dp : ds;
-      }
-    }
+  } else {
+    const BankGeometry unknown;  // lines, toes and slopes not asked for
+    b.toe_port = unknown.toe_port;
+    b.toe_starboard = unknown.toe_starboard;
+    b.slope_port = unknown.slope_port;
+    b.slope_starboard = unknown.slope_starboard;
+  }
+  if (!bank_profile || !needs.bank_profile || !b.present) return;
+  constexpr int n = BankSample::kProfilePoints;
+  b.profile_start = 0.5 * ship.beam;
+  b.profile_step = (range - b.profile_start) / n;
+  std::array<double, n> offsets, port, stbd;
+  for (int k = 0; k < n; ++k)
+    offsets[static_cast<std::size_t>(k)] = b.profile_start + (k + 0.5) * b.profile_step;
+  std::size_t computed = n;  // points of the bed profile evaluated (the rest is dry, see below)
+  std::size_t dry_port = n, dry_stbd = n;  // from here on the water depth is 0
+  if (canal) {
+    computed = canal_profile(*canal, st[0].lateral, wl, offsets.data(), n, port.data(), stbd.data(),
+                             dry_port, dry_stbd);
+  } else {
+    depth->lateral_profile(x, y, lat_heading, offsets.data(), n, port.data(), stbd.data());
+  }
+  auto& to_port = against ? b.depth_starboard : b.depth_port;
+  auto& to_stbd = against ? b.depth_port : b.depth_starboard;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
+    to_port[k] = k < dry_port && k < computed ? std::max(0.0, port[k] + wl) : 0.0;
+    to_stbd[k] = k < dry_stbd && k < computed ? std::max(0.0, stbd[k] + wl) : 0.0;
   }
 }
 

@@ -55,13 +55,10 @@ void side_banks(const F& f, double bed_threshold, double step, double range, dou
 /// Depth assumed beyond the edge of a field's data (see lateral_profile).
 constexpr double kBeyondData = std::numeric_limits<double>::infinity();
 
-void DepthField::lateral_profile(double x, double y, double heading,
-                                 const std::vector<double>& offsets, std::vector<double>& port,
-                                 std::vector<double>& starboard) const {
+void DepthField::lateral_profile(double x, double y, double heading, const double* offsets,
+                                 std::size_t n, double* port, double* starboard) const {
   const double sx = -std::sin(heading), sy = std::cos(heading);  // starboard unit (north, east)
-  port.resize(offsets.size());
-  starboard.resize(offsets.size());
-  for (std::size_t k = 0; k < offsets.size(); ++k) {
+  for (std::size_t k = 0; k < n; ++k) {
     const double o = offsets[k];
     const BedQuery s = bed(x + o * sx, y + o * sy);
     const BedQuery p = bed(x - o * sx, y - o * sy);
@@ -382,6 +379,15 @@ CanalSection::CanalSection(CanalSectionSpec spec, const SourceLocation& where)
                                   std::to_string(k + 1) + " coincide");
     cum_[k] = cum_[k - 1] + l;
   }
+  for (std::size_t k = 0; k + 1 < s_.x.size(); ++k) {
+    Segment g;
+    g.dx = s_.x[k + 1] - s_.x[k];
+    g.dy = s_.y[k + 1] - s_.y[k];
+    g.len = cum_[k + 1] - cum_[k];
+    g.len2 = g.len * g.len;
+    g.heading = std::atan2(g.dy, g.dx);
+    seg_.push_back(g);
+  }
   build_index();
 }
 
@@ -398,8 +404,8 @@ void CanalSection::build_index() {
   gny_ = static_cast<std::size_t>(std::ceil(wy / gcell_));
   auto seg_dist = [&](std::size_t k, double px, double py) {  // exact point-segment distance
     const double dx = s_.x[k + 1] - s_.x[k], dy = s_.y[k + 1] - s_.y[k];
-    const double t = std::clamp(((px - s_.x[k]) * dx + (py - s_.y[k]) * dy) / (dx * dx + dy * dy),
-                                0.0, 1.0);
+    const double t =
+        std::clamp(((px - s_.x[k]) * dx + (py - s_.y[k]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
     return std::hypot(px - (s_.x[k] + t * dx), py - (s_.y[k] + t * dy));
   };
   gstart_.assign(1, 0);
@@ -431,11 +437,12 @@ CanalSection::Station CanalSection::project(double x, double y) const {
   double best_d2 = std::numeric_limits<double>::infinity();
   const std::size_t n = s_.x.size();
   std::size_t best_k = n;
+  double best_tr = 0;
   // Candidate segments from the index (all of them off the grid), in index order.
   const double gi = std::floor((x - gx0_) / gcell_), gj = std::floor((y - gy0_) / gcell_);
   std::uint32_t c0 = 0, c1 = 0;
-  const bool on_grid = gi >= 0 && gj >= 0 && gi < static_cast<double>(gnx_) &&
-                       gj < static_cast<double>(gny_);
+  const bool on_grid =
+      gi >= 0 && gj >= 0 && gi < static_cast<double>(gnx_) && gj < static_cast<double>(gny_);
   if (on_grid) {
     const std::size_t c = static_cast<std::size_t>(gi) * gny_ + static_cast<std::size_t>(gj);
     c0 = gstart_[c];
@@ -444,23 +451,26 @@ CanalSection::Station CanalSection::project(double x, double y) const {
   const std::size_t count = on_grid ? c1 - c0 : n - 1;
   for (std::size_t m = 0; m < count; ++m) {
     const std::size_t k = on_grid ? gseg_[c0 + m] : m;
-    const double dx = s_.x[k + 1] - s_.x[k], dy = s_.y[k + 1] - s_.y[k];
-    const double len = cum_[k + 1] - cum_[k];
-    const double tr = ((x - s_.x[k]) * dx + (y - s_.y[k]) * dy) / (len * len);
+    const Segment& g = seg_[k];
+    const double tr = ((x - s_.x[k]) * g.dx + (y - s_.y[k]) * g.dy) / g.len2;
     const double t = std::clamp(tr, 0.0, 1.0);
-    const double px = s_.x[k] + t * dx, py = s_.y[k] + t * dy;
+    const double px = s_.x[k] + t * g.dx, py = s_.y[k] + t * g.dy;
     const double d2 = (x - px) * (x - px) + (y - py) * (y - py);
     if (d2 < best_d2) {
       best_d2 = d2;
-      best.along = cum_[k] + tr * len;
-      // lateral offset, > 0 to starboard: starboard unit of the segment = (-dy, dx) / len
-      best.lateral = ((x - s_.x[k]) * (-dy) + (y - s_.y[k]) * dx) / len;
       best_k = k;
-      best.inside = !((k == 0 && tr < 0.0) || (k + 2 == n && tr > 1.0));
+      best_tr = tr;
     }
   }
-  if (best_k < n)
-    best.heading = std::atan2(s_.y[best_k + 1] - s_.y[best_k], s_.x[best_k + 1] - s_.x[best_k]);
+  if (best_k < n) {
+    const std::size_t k = best_k;
+    const Segment& g = seg_[k];
+    best.along = cum_[k] + best_tr * g.len;
+    // lateral offset, > 0 to starboard: starboard unit of the segment = (-dy, dx) / len
+    best.lateral = ((x - s_.x[k]) * (-g.dy) + (y - s_.y[k]) * g.dx) / g.len;
+    best.inside = !((k == 0 && best_tr < 0.0) || (k + 2 == n && best_tr > 1.0));
+    best.heading = g.heading;
+  }
   return best;
 }
 
@@ -484,6 +494,7 @@ double CanalSection::bed_from(double e, std::size_t k) const {
     for (std::size_t j = k; j < n && pe_[j] == e; ++j) v = std::max(v, pb_[j]);
     return v;
   }
+  if (pb_[k - 1] == pb_[k]) return pb_[k];  // a flat segment (the interpolation gives it exactly)
   const double f = (e - pe_[k - 1]) / (pe_[k] - pe_[k - 1]);
   return pb_[k - 1] + f * (pb_[k] - pb_[k - 1]);
 }
@@ -497,11 +508,21 @@ void CanalSection::profile_at(double e, const double* offsets, std::size_t n, do
   // end); where it falls away outward, once it reaches land it stays land.
   const bool land_beyond_right = pe_[m - 1] == pe_[m - 2] || pb_[m - 1] <= pb_[m - 2];
   const bool land_beyond_left = pe_[1] == pe_[0] || pb_[0] <= pb_[1];
+  // Strictly inside segment k-1..k (k = lower_bound), where bed_from interpolates: the same
+  // expressions inline (a flat segment gives its depth exactly).
+  auto inner = [&](double x, std::size_t kk) {
+    return kk > 0 && kk < m && pe_[kk - 1] < x && x < pe_[kk];
+  };
+  auto interpolate = [&](double x, std::size_t kk) {
+    if (pb_[kk - 1] == pb_[kk]) return pb_[kk];
+    const double f = (x - pe_[kk - 1]) / (pe_[kk] - pe_[kk - 1]);
+    return pb_[kk - 1] + f * (pb_[kk] - pb_[kk - 1]);
+  };
   std::size_t k = k0;  // lower_bound of the offset, moved along as the offsets grow
   for (std::size_t i = 0; i < n; ++i) {
     const double es = e + offsets[i];
     while (k < m && pe_[k] < es) ++k;
-    starboard[i] = bed_from(es, k);
+    starboard[i] = inner(es, k) ? interpolate(es, k) : bed_from(es, k);
     if (land_beyond_right && es > pe_[m - 1] && starboard[i] == kLand) {
       std::fill(starboard + i + 1, starboard + n, kLand);
       break;
@@ -511,7 +532,7 @@ void CanalSection::profile_at(double e, const double* offsets, std::size_t n, do
   for (std::size_t i = 0; i < n; ++i) {
     const double ep = e - offsets[i];
     while (k > 0 && pe_[k - 1] >= ep) --k;
-    port[i] = bed_from(ep, k);
+    port[i] = inner(ep, k) ? interpolate(ep, k) : bed_from(ep, k);
     if (land_beyond_left && ep < pe_[0] && port[i] == kLand) {
       std::fill(port + i + 1, port + n, kLand);
       break;
@@ -586,12 +607,9 @@ std::optional<double> CanalSection::axis_heading(double x, double y) const {
   return project(x, y).heading;
 }
 
-void CanalSection::lateral_profile(double x, double y, double, const std::vector<double>& offsets,
-                                   std::vector<double>& port,
-                                   std::vector<double>& starboard) const {
-  port.resize(offsets.size());
-  starboard.resize(offsets.size());
-  profile_at(project(x, y).lateral, offsets.data(), offsets.size(), port.data(), starboard.data());
+void CanalSection::lateral_profile(double x, double y, double, const double* offsets, std::size_t n,
+                                   double* port, double* starboard) const {
+  profile_at(project(x, y).lateral, offsets, n, port, starboard);
 }
 
 LateralBanks CanalSection::banks(double x, double y, double, double bed_threshold, double,

@@ -6,7 +6,31 @@
 #include <cstdio>
 #include <memory>
 
+#include "ftsim/core/shared_library.hpp"
+
 namespace ftsim {
+
+namespace {
+
+// libproj is opened when the first coordinate transformation is made, not at program start
+// (core/shared_library.hpp); the calls below go through these wrappers of the same names (the
+// names in parentheses: no argument-dependent lookup of the global declarations).
+const SharedLibrary& proj() {
+  static const SharedLibrary lib(FTSIM_PROJ_LIBRARY, "PROJ");
+  return lib;
+}
+FTSIM_LAZY_FUNCTION(proj(), proj_context_create)
+FTSIM_LAZY_FUNCTION(proj(), proj_context_destroy)
+FTSIM_LAZY_FUNCTION(proj(), proj_context_errno)
+FTSIM_LAZY_FUNCTION(proj(), proj_context_errno_string)
+FTSIM_LAZY_FUNCTION(proj(), proj_coord)
+FTSIM_LAZY_FUNCTION(proj(), proj_create_crs_to_crs)
+FTSIM_LAZY_FUNCTION(proj(), proj_destroy)
+FTSIM_LAZY_FUNCTION(proj(), proj_log_level)
+FTSIM_LAZY_FUNCTION(proj(), proj_normalize_for_visualization)
+FTSIM_LAZY_FUNCTION(proj(), proj_trans)
+
+}  // namespace
 
 namespace {
 
@@ -15,31 +39,31 @@ struct Transform {
   PJ_CONTEXT* ctx = nullptr;
   PJ* pj = nullptr;
   Transform(const std::string& from, const std::string& to, const SourceLocation& where) {
-    ctx = proj_context_create();
-    proj_log_level(ctx, PJ_LOG_NONE);
-    PJ* raw = proj_create_crs_to_crs(ctx, from.c_str(), to.c_str(), nullptr);
+    ctx = (proj_context_create)();
+    (proj_log_level)(ctx, PJ_LOG_NONE);
+    PJ* raw = (proj_create_crs_to_crs)(ctx, from.c_str(), to.c_str(), nullptr);
     if (!raw) {
-      const std::string msg = proj_context_errno_string(ctx, proj_context_errno(ctx));
-      proj_context_destroy(ctx);
+      const std::string msg = (proj_context_errno_string)(ctx, (proj_context_errno)(ctx));
+      (proj_context_destroy)(ctx);
       throw InputError(where, "PROJ cannot transform from CRS '" + from + "' (" + msg +
                                   "); give e.g. crs=\"EPSG:28992\" or \"EPSG:4326\"");
     }
-    pj = proj_normalize_for_visualization(ctx, raw);  // GIS order: lon/lat, easting/northing
-    proj_destroy(raw);
+    pj = (proj_normalize_for_visualization)(ctx, raw);  // GIS order: lon/lat, easting/northing
+    (proj_destroy)(raw);
     if (!pj) {
-      proj_context_destroy(ctx);
+      (proj_context_destroy)(ctx);
       throw InputError(where, "PROJ cannot normalise the axis order of CRS '" + from + "'");
     }
   }
   ~Transform() {
-    proj_destroy(pj);
-    proj_context_destroy(ctx);
+    (proj_destroy)(pj);
+    (proj_context_destroy)(ctx);
   }
   Transform(const Transform&) = delete;
   Transform& operator=(const Transform&) = delete;
   std::pair<double, double> apply(double x, double y, const SourceLocation& where) const {
-    PJ_COORD c = proj_coord(x, y, 0, 0);
-    c = proj_trans(pj, PJ_FWD, c);
+    PJ_COORD c = (proj_coord)(x, y, 0, 0);
+    c = (proj_trans)(pj, PJ_FWD, c);
     if (!std::isfinite(c.xy.x) || !std::isfinite(c.xy.y))
       throw InputError(where, "PROJ cannot transform the point (" + std::to_string(x) + ", " +
                                   std::to_string(y) + ")");

@@ -11,10 +11,41 @@
 #include <optional>
 
 #include "ftsim/core/datetime.hpp"
+#include "ftsim/core/shared_library.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/environment/mesh_data.hpp"
 
 namespace ftsim {
+
+namespace {
+
+// libnetcdf is opened when the first NetCDF file is read, not at program start (core/
+// shared_library.hpp); the calls below go through these wrappers of the same names.
+const SharedLibrary& netcdf() {
+  static const SharedLibrary lib(FTSIM_NETCDF_LIBRARY, "NetCDF");
+  return lib;
+}
+FTSIM_LAZY_FUNCTION(netcdf(), nc_close)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_free_string)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_get_att_double)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_get_att_string)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_get_att_text)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_get_var_double)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_get_var_longlong)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_get_var_text)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_get_vara_double)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_att)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_dimlen)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_dimname)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_nvars)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_vardimid)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_varid)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_varname)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_varndims)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_open)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_strerror)
+
+}  // namespace
 
 RawMesh read_selafin(const std::string& path, const MeshReadOptions& opt);  // mesh_selafin.cpp
 
@@ -231,7 +262,8 @@ RawMesh read_dflowfm_net(const NcFile& f) {
   m.where = f.where();
   m.x = f.doubles("NetNode_x");
   m.y = f.doubles("NetNode_y");
-  if (m.x.size() != m.y.size()) throw InputError(f.where("NetNode_y"), "size differs from NetNode_x");
+  if (m.x.size() != m.y.size())
+    throw InputError(f.where("NetNode_y"), "size differs from NetNode_x");
   for (std::size_t i = 0; i < m.x.size(); ++i)
     if (!std::isfinite(m.x[i]) || !std::isfinite(m.y[i]))
       throw InputError(f.where("NetNode_x"), "node " + std::to_string(i) + " has no coordinate");
@@ -248,7 +280,8 @@ RawMesh read_dflowfm_net(const NcFile& f) {
     for (std::size_t i = 0; i < z.size(); ++i) m.bed[i] = pos == "up" ? -z[i] : z[i];
   }
   const auto sh = f.shape("NetElemNode");
-  if (sh.size() != 2) throw InputError(f.where("NetElemNode"), "expected (nNetElem, nNetElemMaxNode)");
+  if (sh.size() != 2)
+    throw InputError(f.where("NetElemNode"), "expected (nNetElem, nNetElemMaxNode)");
   const auto table = f.integers("NetElemNode");
   std::optional<long long> fill = -2147483647LL;  // the D-Flow FM default fill
   if (auto fv = f.num_att("NetElemNode", "_FillValue")) fill = std::llround(*fv);
@@ -352,8 +385,7 @@ RawMesh read_ugrid(const NcFile& f, const std::string& topo, const MeshReadOptio
   const auto sh = f.shape(*conn);
   if (sh.size() != 2) throw InputError(f.where(*conn), "expected 2 dimensions");
   bool transposed = false;
-  if (auto fd = f.text_att(topo, "face_dimension"))
-    transposed = f.dim_names(*conn).front() != *fd;
+  if (auto fd = f.text_att(topo, "face_dimension")) transposed = f.dim_names(*conn).front() != *fd;
   const std::size_t n_faces = transposed ? sh[1] : sh[0], max_nodes = transposed ? sh[0] : sh[1];
   std::optional<long long> fill;
   if (auto fv = f.num_att(*conn, "_FillValue")) fill = std::llround(*fv);
@@ -382,8 +414,9 @@ RawMesh read_ugrid(const NcFile& f, const std::string& topo, const MeshReadOptio
     std::string pos = opt.bed_positive;
     if (pos.empty()) pos = f.text_att(bed, "positive").value_or("");
     if (pos.empty())
-      throw InputError(f.where(bed), "say whether the bed is positive up (a level) or down (a "
-                                     "depth): bed_positive=\"up\"|\"down\"");
+      throw InputError(f.where(bed),
+                       "say whether the bed is positive up (a level) or down (a "
+                       "depth): bed_positive=\"up\"|\"down\"");
     if (pos != "up" && pos != "down")
       throw InputError(f.where(bed), "positive='" + pos + "' (expected up or down)");
     m.bed = fr.front();
@@ -461,13 +494,15 @@ RawMesh read_fvcom(const NcFile& f) {
     std::vector<double> wts(nl * ne, 1.0 / static_cast<double>(nl));
     if (f.has("siglev")) {
       const auto lev = f.doubles("siglev");
-      if (lev.size() != (nl + 1) * nn) throw InputError(f.where("siglev"), "expected (siglev, node)");
+      if (lev.size() != (nl + 1) * nn)
+        throw InputError(f.where("siglev"), "expected (siglev, node)");
       for (std::size_t e = 0; e < ne; ++e) {
         double tot = 0;
         for (std::size_t l = 0; l < nl; ++l) {
           double th = 0;
           for (int k = 0; k < 3; ++k) {
-            const auto n = static_cast<std::size_t>(m.cell_nodes[3 * e + static_cast<std::size_t>(k)]);
+            const auto n =
+                static_cast<std::size_t>(m.cell_nodes[3 * e + static_cast<std::size_t>(k)]);
             th += (lev[l * nn + n] - lev[(l + 1) * nn + n]) / 3.0;
           }
           if (!(th >= 0)) throw InputError(f.where("siglev"), "sigma levels not decreasing");
@@ -522,8 +557,9 @@ RawMesh read_raw_mesh(const std::string& path, const MeshReadOptions& opt) {
   if (fmt != "auto")
     throw InputError(f.where(), "unknown mesh format '" + opt.format +
                                     "' (known: auto, dflowfm_net, ugrid, fvcom, selafin)");
-  throw InputError(f.where(), "not a mesh ftsim can read (no UGRID mesh_topology, no D-Flow FM "
-                              "NetNode_x/NetElemNode, no FVCOM nv/lon/lat)");
+  throw InputError(f.where(),
+                   "not a mesh ftsim can read (no UGRID mesh_topology, no D-Flow FM "
+                   "NetNode_x/NetElemNode, no FVCOM nv/lon/lat)");
 }
 
 }  // namespace ftsim

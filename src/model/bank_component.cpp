@@ -21,6 +21,7 @@ class BankComponent : public ForceComponent {
     for (const auto& pr : m.propellers) diameters_.push_back(pr.diameter);
   }
   std::string_view name() const override { return "bank"; }
+  bool reads_bank_profile() const override { return true; }  // (B2)
   Vec6 forces(const ForceInput& in, ForceScratch& scratch) const override {
     Vec6 tau = Vec6::Zero();
     if (!in.env || !in.env->bank.present) return tau;

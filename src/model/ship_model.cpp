@@ -15,6 +15,7 @@ void ShipModel::add_component(std::unique_ptr<ForceComponent> c) {
         at = it;
         break;
       }
+  reads_profile_ = reads_profile_ || c->reads_bank_profile();
   components_.insert(at, std::move(c));
 }
 

@@ -40,6 +40,7 @@ class SquatComponent : public ForceComponent {
     bm_ = 2.0 * zeta * std::sqrt(km * 2.0 * mrb(kPitch, kPitch));
   }
   std::string_view name() const override { return "squat"; }
+  bool reads_bank_profile() const override { return c_.channel_factor; }  // the blockage
   Vec6 forces(const ForceInput& in, ForceScratch&) const override {
     Vec6 tau = Vec6::Zero();
     if (!in.env) return tau;

@@ -34,9 +34,16 @@ void TabularHull::bind(const ShipModel& m) {
       if (th_ref_dof_ < 0) th_ref_dof_ = d, th_ref_angle_ = k;
       shares_angle_[d][k] =
           math::same_axis(t.table().x_axis(), tables[angle_ref_[k]][k].table().x_axis());
-      shares_th_[d][k] = math::same_axis(
-          t.table().y_axis(), tables[th_ref_dof_][th_ref_angle_].table().y_axis());
+      shares_th_[d][k] =
+          math::same_axis(t.table().y_axis(), tables[th_ref_dof_][th_ref_angle_].table().y_axis());
     }
+  }
+  am_ref_ = -1;
+  for (std::size_t i = 0; i < added_mass.size(); ++i) {
+    if (added_mass[i].empty()) continue;
+    if (am_ref_ < 0) am_ref_ = static_cast<int>(i);
+    am_shares_[i] =
+        math::same_axis(added_mass[i].axis(), added_mass[static_cast<std::size_t>(am_ref_)].axis());
   }
 }
 
@@ -48,7 +55,13 @@ void TabularHull::add_mass(const ForceInput& in, Mat6& M) const {
   const double th = t_over_h(*in.env);
   const double k3 = 0.5 * in.env->rho * lpp3_;
   const double k4 = k3 * lpp_, k5 = k4 * lpp_;
-  auto a = [&](int i) { return added_mass[i].empty() ? 0.0 : added_mass[i](th); };
+  // T/h located once for the tables on the same axis (at(bracket(x)) == operator()(x) exactly).
+  const math::Bracket b =
+      am_ref_ >= 0 ? added_mass[static_cast<std::size_t>(am_ref_)].bracket(th) : math::Bracket{};
+  auto a = [&](int i) {
+    const math::Table1D& t = added_mass[static_cast<std::size_t>(i)];
+    return t.empty() ? 0.0 : t.at(am_shares_[static_cast<std::size_t>(i)] ? b : t.bracket(th));
+  };
   // thesis (3.45)-(3.50): hydrodynamic inertia X_udot u_dot, ... moved to the left-hand side.
   M(kSurge, kSurge) -= a(0) * k3;
   M(kSway, kSway) -= a(1) * k3;

@@ -13,6 +13,11 @@ void TabularPropeller::bind(const ShipModel& m) {
   name_ = "propeller" + std::to_string(spec_.id);
   lpp_ = m.particulars.lpp;
   draft_ = m.particulars.draft;
+  const bool all = !ct_star.empty() && !thrust_deduction.empty() && !wake.empty();
+  const auto& ct = ct_star.table();
+  wake_shares_th_ = all && math::same_axis(wake.table().y_axis(), ct.y_axis());
+  td_shares_th_ = all && math::same_axis(thrust_deduction.table().y_axis(), ct.y_axis());
+  td_shares_eps_ = all && math::same_axis(thrust_deduction.table().x_axis(), ct.x_axis());
 }
 
 double TabularPropeller::thrust(double u_p, double n, double th, double rho, double* eps) const {
@@ -34,14 +39,32 @@ Vec6 TabularPropeller::forces(const ForceInput& in, ForceScratch& scratch) const
   const double u = in.nu_r[kSurge], v = in.nu_r[kSway], r = in.nu_r[kYaw];
   const double n = in.act->rps[static_cast<std::size_t>(index)];
   const double beta_p = std::atan2(-(v + spec_.x * r), u);
-  const double w = wake(beta_p, th);
+  // (each table value as DepthTable::operator() gives it: at(bracket_x, bracket_y) is exact)
+  const bool shared = wake_shares_th_ || td_shares_th_ || td_shares_eps_;
+  const math::Bracket b_th = shared ? ct_star.table().bracket_y(th) : math::Bracket{};
+  const double w =
+      wake_shares_th_ ? wake.table().at(wake.table().bracket_x(beta_p), b_th) : wake(beta_p, th);
   const double u_p = (u - spec_.y * r) * (1.0 - w);
   double eps = 0.0;
-  const double T = thrust(u_p, n, th, env.rho, &eps);
+  math::Bracket b_eps;
+  double T = 0.0;
+  if (shared) {  // thrust() with the located brackets
+    const double D = spec_.diameter;
+    const double vt7 = 0.7 * units::pi * n * D;
+    eps = std::atan2(u_p, vt7);
+    b_eps = ct_star.table().bracket_x(eps);
+    const double vr2 = u_p * u_p + vt7 * vt7;
+    T = ct_star.table().at(b_eps, b_th) * 0.5 * env.rho * vr2 * 0.25 * units::pi * D * D;
+  } else {
+    T = thrust(u_p, n, th, env.rho, &eps);
+  }
   // Thrust deduction, thesis (3.69): quadrant of eps* (1: [0, 90), 2: [90, 180], 3, 4 negative).
   const double vt = std::abs(0.7 * units::pi * n * spec_.diameter);
   const double phi_star = std::atan2(std::abs(v), vt);  // (3.70)
-  double t = thrust_deduction(eps, th);
+  const math::Table2D& td = thrust_deduction.table();
+  double t = td_shares_th_ || td_shares_eps_ ? td.at(td_shares_eps_ ? b_eps : td.bracket_x(eps),
+                                                     td_shares_th_ ? b_th : td.bracket_y(th))
+                                             : thrust_deduction(eps, th);
   const double deg90 = 0.5 * units::pi;
   if (eps >= 0 && eps < deg90)
     t += phi_star * xi1;

@@ -1,5 +1,6 @@
 #include "ftsim/record/csv_sink.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -9,6 +10,12 @@
 #include "ftsim/core/output_error.hpp"
 
 namespace ftsim {
+
+namespace {
+constexpr std::size_t kBuffer = 1 << 17;   // bytes
+constexpr std::size_t kFlushAt = 1 << 16;  // write out once this much is formatted
+constexpr std::size_t kCell = 25;          // 24 characters of a double and a comma
+}  // namespace
 
 void append_number(std::string& out, double v) {
   if (std::isnan(v)) return;
@@ -35,31 +42,44 @@ void CsvSink::begin(const std::vector<Column>& columns) {
   if (ec) throw OutputError(p.parent_path().string(), "cannot create folder: " + ec.message());
   f_ = std::fopen(part_.c_str(), "wb");
   if (!f_) throw OutputError(path_, std::string("cannot write file: ") + std::strerror(errno));
-  buf_.clear();
-  buf_.reserve(1 << 17);
+  std::string header;
   for (std::size_t i = 0; i < columns.size(); ++i) {
-    if (i) buf_ += ',';
-    buf_ += columns[i].name;
-    buf_ += " [";
-    buf_ += columns[i].unit;
-    buf_ += ']';
+    if (i) header += ',';
+    header += columns[i].name;
+    header += " [";
+    header += columns[i].unit;
+    header += ']';
   }
-  buf_ += '\n';
+  header += '\n';
+  buf_.assign(std::max<std::size_t>(kBuffer, header.size()), '\0');
+  header.copy(buf_.data(), header.size());
+  used_ = header.size();
 }
 
 void CsvSink::row(std::span<const double> values) {
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i) buf_ += ',';
-    append_number(buf_, values[i]);
+  // At most kCell characters per cell (the longest shortest form of a double,
+  // "-1.2345678901234567e-308", and its comma) and the newline: flush first if the row might not
+  // fit.
+  const std::size_t worst = kCell * values.size() + 1;
+  if (used_ + worst > buf_.size()) {
+    flush();
+    if (worst > buf_.size()) buf_.resize(worst);
   }
-  buf_ += '\n';
-  if (buf_.size() >= (1 << 16)) flush();
+  char* p = buf_.data() + used_;
+  char* const end = buf_.data() + buf_.size();
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) *p++ = ',';
+    if (!std::isnan(values[i])) p = std::to_chars(p, end, values[i]).ptr;  // shortest round-trip
+  }
+  *p++ = '\n';
+  used_ = static_cast<std::size_t>(p - buf_.data());
+  if (used_ >= kFlushAt) flush();
 }
 
 void CsvSink::flush() {
-  if (!buf_.empty() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size())
+  if (used_ > 0 && std::fwrite(buf_.data(), 1, used_, f_) != used_)
     throw OutputError(path_, std::string("write failed: ") + std::strerror(errno));
-  buf_.clear();
+  used_ = 0;
 }
 
 void CsvSink::end() {

@@ -31,10 +31,12 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
   xdot.head<3>() = R * nu.head<3>();
   xdot.segment<3>(3) = T * nu.tail<3>();
 
-  const EnvironmentSample env =
-      hold_banks_ && !bd && have_banks_
-          ? env_.sample_holding_banks(t, eta, nu, model_.particulars, banks_)
-          : env_.sample(t, eta, nu, model_.particulars);
+  SampleNeeds needs;
+  needs.bank_lines = bd != nullptr;
+  needs.bank_profile = model_.reads_bank_profile();
+  if (hold_banks_ && !bd && have_banks_) needs.held_banks = &banks_;
+  EnvironmentSample& env = sample_;
+  env_.sample_into(t, eta, nu, model_.particulars, needs, env);
   if (hold_banks_ && bd) {
     banks_ = env.bank;
     have_banks_ = true;

@@ -185,38 +185,19 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     const auto& e = bd.env;
     const double z_bow = eta[kHeave] - 0.5 * m.particulars.lpp * std::sin(eta[kPitch]);
     const double z_stern = eta[kHeave] + 0.5 * m.particulars.lpp * std::sin(eta[kPitch]);
-    row.insert(row.end(), {t,
-                           eta[0],
-                           eta[1],
-                           eta[2],
-                           units::to_deg(eta[3]),
-                           units::to_deg(eta[4]),
-                           units::to_deg(units::wrap_2pi(eta[5])),
-                           nu[0],
-                           nu[1],
-                           nu[2],
-                           units::to_deg(nu[3]),
-                           units::to_deg(nu[4]),
-                           units::to_deg(nu[5]),
-                           units::to_kn(std::hypot(nu[0], nu[1])),
-                           bd.nu_r[0],
-                           bd.nu_r[1],
-                           units::to_deg(std::atan2(-bd.nu_r[1], bd.nu_r[0])),
-                           e.depth,
-                           e.depth - draft - eta[kHeave],
-                           e.depth_bow - draft - z_bow,
-                           e.depth_stern - draft - z_stern,
-                           // Gross UKC, thesis (7.2): (bed depth + water level) - draft, in %
-                           // of the draft (static: no squat; the ukc columns above include it).
-                           100.0 * (e.depth - draft) / draft,
-                           100.0 * (e.depth_bow - draft) / draft,
-                           100.0 * (e.depth_stern - draft) / draft,
-                           eta[kHeave],
-                           m.particulars.lpp * std::sin(eta[kPitch]),
-                           e.current[0],
-                           e.current[1],
-                           e.wind_speed,
-                           units::to_deg(e.wind_from)});
+    row.insert(row.end(),
+               {t, eta[0], eta[1], eta[2], units::to_deg(eta[3]), units::to_deg(eta[4]),
+                units::to_deg(units::wrap_2pi(eta[5])), nu[0], nu[1], nu[2], units::to_deg(nu[3]),
+                units::to_deg(nu[4]), units::to_deg(nu[5]), units::to_kn(std::hypot(nu[0], nu[1])),
+                bd.nu_r[0], bd.nu_r[1], units::to_deg(std::atan2(-bd.nu_r[1], bd.nu_r[0])), e.depth,
+                e.depth - draft - eta[kHeave], e.depth_bow - draft - z_bow,
+                e.depth_stern - draft - z_stern,
+                // Gross UKC, thesis (7.2): (bed depth + water level) - draft, in %
+                // of the draft (static: no squat; the ukc columns above include it).
+                100.0 * (e.depth - draft) / draft, 100.0 * (e.depth_bow - draft) / draft,
+                100.0 * (e.depth_stern - draft) / draft, eta[kHeave],
+                m.particulars.lpp * std::sin(eta[kPitch]), e.current[0], e.current[1], e.wind_speed,
+                units::to_deg(e.wind_from)});
     for (double d : act.rudder) row.push_back(units::to_deg(d));
     for (double n : act.rps) row.push_back(units::to_rpm(n));
     for (double th : bd.scratch.thrust) row.push_back(th);
@@ -331,8 +312,18 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
   }
   record(0.0, bd);
   Actuators a0, a1, at;
+  double t0 = 0.0;
+  // The right-hand side over a tick [t0, t0 + dt]: actuators interpolated from a0 to a1 (made
+  // once: a std::function of this closure would allocate if built every tick).
+  const Rhs rhs = [&](double t, const StateVector& xs, StateVector& xdot) {
+    const double s = std::clamp((t - t0) / dt, 0.0, 1.0);
+    for (std::size_t i = 0; i < nr; ++i)
+      at.rudder[i] = a0.rudder[i] + s * (a1.rudder[i] - a0.rudder[i]);
+    for (std::size_t i = 0; i < np; ++i) at.rps[i] = a0.rps[i] + s * (a1.rps[i] - a0.rps[i]);
+    dyn.derivative(t, xs, at, xdot);
+  };
   while (!stop) {
-    const double t0 = static_cast<double>(tick) * dt;
+    t0 = static_cast<double>(tick) * dt;
     if (tick % cfg_.control_every == 0 && tick > 0) {
       measure(t0, bd);
       pilot.update(me, dt * cfg_.control_every, cmd);
@@ -358,13 +349,6 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     a0 = act;
     a1 = actuators.step(t0, dt, cmd.rudder, cmd.rudder_status, cmd.rps);
     at = a0;
-    const Rhs rhs = [&](double t, const StateVector& xs, StateVector& xdot) {
-      const double s = std::clamp((t - t0) / dt, 0.0, 1.0);
-      for (std::size_t i = 0; i < nr; ++i)
-        at.rudder[i] = a0.rudder[i] + s * (a1.rudder[i] - a0.rudder[i]);
-      for (std::size_t i = 0; i < np; ++i) at.rps[i] = a0.rps[i] + s * (a1.rps[i] - a0.rps[i]);
-      dyn.derivative(t, xs, at, xdot);
-    };
     x_prev = x;
     integrator->advance_from(rhs, t0, t0 + dt, x, xd);
     act = a1;

@@ -33,15 +33,8 @@ class ConfinedEnvironment : public Environment {
   double level_offset = 0.0;  // added to every water level (m), e.g. a study's sweep
 
   double level(double t) const;
-  EnvironmentSample sample(double t, const Vec6& eta, const Vec6& nu,
-                           const Particulars& ship) const override;
-  EnvironmentSample sample_holding_banks(double t, const Vec6& eta, const Vec6& nu,
-                                         const Particulars& ship,
-                                         const BankSample& banks) const override;
-
- private:
-  void fill(double t, const Vec6& eta, const Vec6& nu, const Particulars& ship,
-            const BankSample* held, EnvironmentSample& s) const;
+  void sample_into(double t, const Vec6& eta, const Vec6& nu, const Particulars& ship,
+                   const SampleNeeds& needs, EnvironmentSample& out) const override;
 };
 
 }  // namespace ftsim

@@ -28,6 +28,8 @@ struct LateralBanks {
   double slope_port = 0.0, slope_starboard = 0.0;  // cot of the slope angle, 0 = vertical/unknown
 };
 
+class CanalSection;
+
 class DepthField {
  public:
   virtual ~DepthField() = default;
@@ -39,14 +41,15 @@ class DepthField {
   /// Bed depths at lateral offsets `offsets` (m, > 0) to port and starboard of (x, y) along the
   /// direction perpendicular to `heading` (the axis heading or the ship's). Default: point queries;
   /// a point beyond the field's edge counts as open water (no bank; depth +inf).
-  virtual void lateral_profile(double x, double y, double heading,
-                               const std::vector<double>& offsets, std::vector<double>& port,
-                               std::vector<double>& starboard) const;
+  virtual void lateral_profile(double x, double y, double heading, const double* offsets,
+                               std::size_t n, double* port, double* starboard) const;
   /// Where the bed depth first drops below `bed_threshold` (keel-level line) going laterally from
   /// (x, y), and where it first rises above the fairway (toe). Default: search with step `step` up
   /// to `range`, refined by bisection.
   virtual LateralBanks banks(double x, double y, double heading, double bed_threshold, double step,
                              double range) const;
+  /// The canal section this field is, if it is one (its closed-form geometry serves a sample).
+  virtual const CanalSection* canal() const { return nullptr; }
 };
 
 class ConstantDepth : public DepthField {
@@ -128,10 +131,11 @@ class CanalSection : public DepthField {
   CanalSection(CanalSectionSpec spec, const SourceLocation& where);
   BedQuery bed(double x, double y) const override;
   std::optional<double> axis_heading(double x, double y) const override;
-  void lateral_profile(double x, double y, double heading, const std::vector<double>& offsets,
-                       std::vector<double>& port, std::vector<double>& starboard) const override;
+  void lateral_profile(double x, double y, double heading, const double* offsets, std::size_t n,
+                       double* port, double* starboard) const override;
   LateralBanks banks(double x, double y, double heading, double bed_threshold, double step,
                      double range) const override;
+  const CanalSection* canal() const override { return this; }
   const CanalSectionSpec& spec() const { return s_; }
 
   struct Station {
@@ -156,11 +160,16 @@ class CanalSection : public DepthField {
 
  private:
   CanalSectionSpec s_;
-  std::vector<double> pe_, pb_;  // profile
-  double fairway_ = 0;           // deepest bed of the profile
+  std::vector<double> pe_, pb_;                    // profile
+  double fairway_ = 0;                             // deepest bed of the profile
   double bed_from(double e, std::size_t k) const;  // bed_at_offset given k = lower_bound(e)
   double first_below(double e0, int dir, double level, double range) const;
-  std::vector<double> cum_;      // cumulative length at each vertex
+  std::vector<double> cum_;  // cumulative length at each vertex
+  // Per centreline segment k: dx, dy, length (cum_[k + 1] - cum_[k]), its square, heading.
+  struct Segment {
+    double dx, dy, len, len2, heading;
+  };
+  std::vector<Segment> seg_;
   // Segment index for project(): a uniform grid over the centreline's bounding box (plus a
   // margin); each cell lists, in index order, the segments that can be the nearest one to a point
   // in the cell, so project() tests a few segments and still finds exactly the one a scan of all

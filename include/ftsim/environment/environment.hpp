@@ -13,19 +13,18 @@ namespace ftsim {
 class Environment {
  public:
   virtual ~Environment() = default;
-  /// Sample at time t for a ship at eta moving with nu (body, over ground).
-  virtual EnvironmentSample sample(double t, const Vec6& eta, const Vec6& nu,
-                                   const Particulars& ship) const = 0;
-  /// sample() with the bank geometry (BankSample: bank lines, toes, slopes, lateral profile)
-  /// given instead of sampled: the run holds it over the stages of a tick (docs/environment.md).
-  /// Default: what sample() finds with the bank replaced.
-  virtual EnvironmentSample sample_holding_banks(double t, const Vec6& eta, const Vec6& nu,
-                                                 const Particulars& ship,
-                                                 const BankSample& banks) const {
-    EnvironmentSample s = sample(t, eta, nu, ship);
-    s.bank = banks;
+  /// Sample at time t for a ship at eta moving with nu (body, over ground): everything,
+  /// banks with their lines and lateral profile included.
+  EnvironmentSample sample(double t, const Vec6& eta, const Vec6& nu,
+                           const Particulars& ship) const {
+    EnvironmentSample s;
+    sample_into(t, eta, nu, ship, SampleNeeds{}, s);
     return s;
   }
+  /// The same into `out` (reset first, so one sample serves every evaluation of a run), with
+  /// only the bank quantities `needs` asks for; every other value is what sample() gives.
+  virtual void sample_into(double t, const Vec6& eta, const Vec6& nu, const Particulars& ship,
+                           const SampleNeeds& needs, EnvironmentSample& out) const = 0;
 };
 
 /// Open water of constant depth (infinity = deep) with a uniform, steady current and wind.
@@ -37,8 +36,8 @@ class UniformEnvironment : public Environment {
   double wind_speed = 0.0;
   double wind_from = 0.0;
 
-  EnvironmentSample sample(double t, const Vec6& eta, const Vec6& nu,
-                           const Particulars& ship) const override;
+  void sample_into(double t, const Vec6& eta, const Vec6& nu, const Particulars& ship,
+                   const SampleNeeds& needs, EnvironmentSample& out) const override;
 };
 
 }  // namespace ftsim

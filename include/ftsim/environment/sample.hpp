@@ -9,7 +9,8 @@
 
 namespace ftsim {
 
-struct BankSample {
+/// The scalar part of a BankSample (everything but the lateral profile's values).
+struct BankGeometry {
   bool present = false;
   // Lateral distances (m) from the ship's centreline to the KEEL-LEVEL bank line on each side
   // (the line where the bed rises to the ship's draft, i.e. where the hull side would touch),
@@ -28,15 +29,19 @@ struct BankSample {
   double width_bottom = 0.0;  // waterway bottom width (m), 0 if unknown
   // Lateral depth profile for bank-force models: total water depth (m, 0 = dry) at the offsets
   // eta_k = profile_start + (k + 0.5) * profile_step from the midship centreline, k = 0..N-1, on
-  // each side. profile_step = 0 means no profile.
-  static constexpr int kProfilePoints = 96;
+  // each side (BankSample::depth_port / depth_starboard). profile_step = 0 means no profile.
   double profile_start = 0.0;
   double profile_step = 0.0;
+};
+
+struct BankSample : BankGeometry {
+  static constexpr int kProfilePoints = 96;
   std::array<double, kProfilePoints> depth_port{};
   std::array<double, kProfilePoints> depth_starboard{};
 };
 
-struct EnvironmentSample {
+/// The scalar part of an EnvironmentSample (everything but the bank sample).
+struct EnvironmentValues {
   double rho = 1025.0;                                     // water density (kg/m3)
   double g = 9.80665;                                      // gravity (m/s2)
   double depth = std::numeric_limits<double>::infinity();  // water depth at midship (m)
@@ -51,8 +56,31 @@ struct EnvironmentSample {
   double wind_speed = 0.0;  // true wind speed (m/s) at 10 m
   double wind_from = 0.0;   // true wind direction, COMING FROM, clockwise from north (rad)
   double rho_air = 1.225;
-  BankSample bank;
   bool outside_domain = false;  // position outside the bathymetry grid / waterway
+};
+
+struct EnvironmentSample : EnvironmentValues {
+  BankSample bank;
+  /// Back to the defaults except the profile's values (stale, marked absent by profile_step 0),
+  /// so a sample reused for every evaluation is not rebuilt (1.6 KB) each time.
+  void reset() {
+    static_cast<EnvironmentValues&>(*this) = EnvironmentValues{};
+    static_cast<BankGeometry&>(bank) = BankGeometry{};
+  }
+};
+
+/// What an evaluation needs of the banks (docs/environment.md, "What is sampled"). The force
+/// components read only BankSample::present and the lateral profile; the bank lines, toes and
+/// slopes serve the run's bank-contact events and the output, once per tick.
+struct SampleNeeds {
+  /// Bank lines, toes and slopes. Without them the sample still tells whether there is a bank
+  /// (present) but leaves the distances at infinity and the slopes at 0.
+  bool bank_lines = true;
+  /// The lateral depth profile (bank-force and channel-blockage models; ShipModel says whether
+  /// any of its components reads it).
+  bool bank_profile = true;
+  /// Bank geometry given instead of sampled (held over the stages of a tick): copied as it is.
+  const BankSample* held_banks = nullptr;
 };
 
 }  // namespace ftsim

@@ -110,6 +110,9 @@ class ForceComponent {
   /// Evaluation stage: producers of ForceScratch values (propellers, 0) run before the
   /// components that read them (rudders, 2); everything else is 1. ShipModel orders by stage.
   virtual int stage() const { return 1; }
+  /// Whether forces() reads the lateral depth profile of EnvironmentSample::bank (bank forces,
+  /// channel blockage): the environment samples it only for a model with such a component.
+  virtual bool reads_bank_profile() const { return false; }
 };
 
 class ShipModel {
@@ -126,6 +129,8 @@ class ShipModel {
   const ForceComponent* find_component(std::string_view name) const;
   /// The smallest max_t_over_h() of the components: tables cover T/h in [0, this].
   double max_t_over_h() const;
+  /// Whether any component reads the banks' lateral depth profile.
+  bool reads_bank_profile() const { return reads_profile_; }
 
   /// Rigid-body mass matrix about the origin (Fossen 2011, 3.44), with r_g = (xg, 0, zg).
   Mat6 rigid_body_mass() const;
@@ -137,6 +142,7 @@ class ShipModel {
 
  private:
   std::vector<std::unique_ptr<ForceComponent>> components_;
+  bool reads_profile_ = false;
 };
 
 }  // namespace ftsim

@@ -58,6 +58,9 @@ class TabularHull : public ForceComponent {
   std::array<int, 3> angle_ref_{-1, -1, -1};
   int th_ref_dof_ = -1, th_ref_angle_ = -1;
   std::array<std::array<bool, 3>, 6> shares_angle_{}, shares_th_{};
+  // The added-mass tables: T/h located once on the first one's axis, reused where equal.
+  int am_ref_ = -1;
+  std::array<bool, 14> am_shares_{};
 };
 
 std::unique_ptr<TabularHull> read_tabular_hull(const io::XmlSection& sec, const ShipModel& m);

@@ -36,6 +36,9 @@ class TabularPropeller : public ForceComponent {
   std::string name_ = "propeller";
   PropellerSpec spec_;
   double lpp_ = 0, draft_ = 0;
+  // bind(): the tables share T/h (and C_T* and the thrust deduction eps*) with C_T*'s axes, so
+  // each argument is located once per evaluation.
+  bool wake_shares_th_ = false, td_shares_th_ = false, td_shares_eps_ = false;
 };
 
 std::unique_ptr<TabularPropeller> read_tabular_propeller(const io::XmlSection& sec,

@@ -29,7 +29,8 @@ class CsvSink : public RowSink {
   void flush();
   std::string path_, part_;
   std::FILE* f_ = nullptr;
-  std::string buf_;
+  std::string buf_;       // fixed size; rows are formatted straight into it
+  std::size_t used_ = 0;  // bytes of buf_ not yet written
 };
 
 }  // namespace ftsim

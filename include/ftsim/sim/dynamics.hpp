@@ -52,6 +52,10 @@ class ShipDynamics {
   /// samples the banks and every evaluation without one reuses them (docs/environment.md).
   void hold_bank_geometry(bool on) { hold_banks_ = on; }
 
+  // What is sampled (docs/environment.md): the bank lines (contact events, output) only for an
+  // evaluation with a breakdown, the lateral profile only if a component of the model reads it;
+  // the forces do not depend on anything else of the banks, so they are the same either way.
+
  private:
   const ShipModel& model_;
   const Environment& env_;
@@ -60,6 +64,7 @@ class ShipDynamics {
   // rudders). Owned by this run's dynamics, reset every evaluation; components run in the
   // model's dependency order (ShipModel::components()).
   mutable ForceScratch scratch_;
+  mutable EnvironmentSample sample_;  // the sample of the current evaluation (reused, not rebuilt)
   // M_RB + M_A factorised for the last added-mass matrix seen (it changes only with T/h or
   // depth, so the 6x6 LU is reused until M_A differs), and the held bank geometry.
   bool hold_banks_ = false;

@@ -10,18 +10,37 @@
 namespace ftsim::autopilot {
 
 double distance_to_track(const std::vector<Waypoint>& pts, double x, double y) {
-  double best = std::numeric_limits<double>::infinity();
-  double signed_best = 0;
-  for (std::size_t i = 1; i < pts.size(); ++i) {
+  // The distance is the hypot of the nearest segment's offset. The squared offsets order the
+  // segments the same way to within rounding (~1e-16), so the hypot is taken only for the
+  // segments within a relative 1e-9 of the smallest square, in order: the same segment and
+  // value as taking it for all.
+  auto offset = [&](std::size_t i, double& ex, double& ey) {
     const double ax = pts[i - 1].x, ay = pts[i - 1].y;
     const double dx = pts[i].x - ax, dy = pts[i].y - ay;
     const double l2 = dx * dx + dy * dy;
     const double s = std::clamp(((x - ax) * dx + (y - ay) * dy) / l2, 0.0, 1.0);
-    const double px = ax + s * dx, py = ay + s * dy;
-    const double d = std::hypot(x - px, y - py);
+    ex = x - (ax + s * dx);
+    ey = y - (ay + s * dy);
+  };
+  double least2 = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    double ex, ey;
+    offset(i, ex, ey);
+    least2 = std::min(least2, ex * ex + ey * ey);
+  }
+  const double cut = least2 * (1.0 + 1e-9);
+  double best = std::numeric_limits<double>::infinity();
+  double signed_best = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    double ex, ey;
+    offset(i, ex, ey);
+    if (ex * ex + ey * ey > cut) continue;
+    const double d = std::hypot(ex, ey);
     if (d < best) {
       best = d;
       // + = starboard of the segment's direction (beyond a segment end: side of its line)
+      const double ax = pts[i - 1].x, ay = pts[i - 1].y;
+      const double dx = pts[i].x - ax, dy = pts[i].y - ay;
       const double side = dx * (y - ay) - dy * (x - ax);
       signed_best = side < 0 ? -d : d;
     }

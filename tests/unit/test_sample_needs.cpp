@@ -1,0 +1,129 @@
+// What is sampled (issue 9, docs/environment.md): the forces read of the banks only `present` and
+// the lateral profile, so the RK4 stages sample no bank lines, the profile is sampled only for a
+// ship with a component that reads it, and the trajectory is the same to the bit. Checked on the
+// Panama canal section with the Q-Flex LNG carrier (bank and squat components): the reduced
+// sample equals the full one in everything the forces read, and the derivative without a
+// breakdown (no lines) equals the one with it. Also: the segment prefilter of the track distance
+// gives exactly the hypot of the nearest segment.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "ftsim/autopilot/guidance/los.hpp"
+#include "ftsim/core/units.hpp"
+#include "ftsim/environment/environment_loader.hpp"
+#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/sim/dynamics.hpp"
+
+using namespace ftsim;
+
+namespace {
+std::string src(const std::string& rel) { return std::string(FTSIM_SOURCE_DIR) + "/" + rel; }
+}  // namespace
+
+TEST(SampleNeeds, ReducedCanalSampleEqualsTheFullOneInWhatTheForcesRead) {
+  const auto ship = load_ship(src("config/ships/qflex_lng"));
+  ASSERT_TRUE(ship->reads_bank_profile());  // the bank component and squat's blockage
+  const Scenario sc = load_scenario(src("config/scenarios/panama_canal.xml"));
+  const auto env = make_environment(sc.environment, ship->particulars);
+  int with_bank = 0;
+  // Along WP1-WP2 and across the canal (centreline to beyond the bank line), both directions.
+  for (int i = 0; i < 60; ++i)
+    for (double off : {-120.0, -80.0, -30.0, 0.0, 25.0, 70.0, 95.0, 140.0})
+      for (double psi_deg : {232.05, 52.05, 240.0}) {
+        const double s = 200.0 + 40.0 * i, a = units::deg(232.05);
+        Vec6 eta = Vec6::Zero(), nu = Vec6::Zero();
+        eta << 20507 + s * std::cos(a) - off * std::sin(a),
+            6354 + s * std::sin(a) + off * std::cos(a), 0, 0, 0, units::deg(psi_deg);
+        nu[0] = 4.0;
+        const EnvironmentSample full = env->sample(0.0, eta, nu, ship->particulars);
+        EnvironmentSample part;
+        SampleNeeds n;
+        n.bank_lines = false;
+        env->sample_into(0.0, eta, nu, ship->particulars, n, part);
+        EXPECT_EQ(part.bank.present, full.bank.present);
+        EXPECT_EQ(part.depth, full.depth);
+        EXPECT_EQ(part.depth_bow, full.depth_bow);
+        EXPECT_EQ(part.depth_stern, full.depth_stern);
+        EXPECT_EQ(part.outside_domain, full.outside_domain);
+        EXPECT_EQ(part.bank.heading_rel, full.bank.heading_rel);
+        EXPECT_EQ(part.bank.profile_start, full.bank.profile_start);
+        EXPECT_EQ(part.bank.profile_step, full.bank.profile_step);
+        if (full.bank.profile_step > 0) {
+          EXPECT_EQ(part.bank.depth_port, full.bank.depth_port);
+          EXPECT_EQ(part.bank.depth_starboard, full.bank.depth_starboard);
+        }
+        EXPECT_TRUE(std::isinf(part.bank.dist_port) && std::isinf(part.bank.dist_starboard));
+        with_bank += full.bank.present ? 1 : 0;
+        // No profile asked for: none given, the rest unchanged.
+        n.bank_profile = false;
+        env->sample_into(0.0, eta, nu, ship->particulars, n, part);
+        EXPECT_EQ(part.bank.profile_step, 0.0);
+        EXPECT_EQ(part.bank.present, full.bank.present);
+        EXPECT_EQ(part.depth, full.depth);
+      }
+  EXPECT_GT(with_bank, 1000);
+}
+
+TEST(SampleNeeds, DerivativeWithoutBankLinesEqualsTheFullOne) {
+  const auto ship = load_ship(src("config/ships/qflex_lng"));
+  const Scenario sc = load_scenario(src("config/scenarios/panama_canal.xml"));
+  const auto env = make_environment(sc.environment, ship->particulars);
+  ShipDynamics dyn(*ship, *env);
+  Actuators act;
+  act.rudder.assign(ship->rudders.size(), units::deg(10));
+  act.rps.assign(ship->propellers.size(), 1.0);
+  int compared = 0;
+  for (int i = 0; i < 40; ++i)
+    for (double off : {-90.0, -40.0, 0.0, 30.0, 85.0}) {
+      const double s = 300.0 + 50.0 * i, a = units::deg(232.05);
+      RigidState st;
+      st.eta << 20507 + s * std::cos(a) - off * std::sin(a),
+          6354 + s * std::sin(a) + off * std::cos(a), 0.3, 0.01, -0.002, a + 0.05 * std::sin(i);
+      st.nu << 4.1, -0.1, 0.01, 0.001, 0, 0.002;
+      const StateVector x = pack(st);
+      StateVector stage, tick;
+      DynamicsBreakdown bd;
+      dyn.derivative(1.0, x, act, tick, &bd);  // as at the end of a tick: bank lines sampled
+      dyn.derivative(1.0, x, act, stage);      // as in an RK4 stage: none
+      for (int k = 0; k < 12; ++k) EXPECT_EQ(stage[k], tick[k]) << k;
+      compared += bd.env.bank.present && std::isfinite(bd.env.bank.dist_port) ? 1 : 0;
+    }
+  EXPECT_GT(compared, 100);
+}
+
+TEST(SampleNeeds, TrackDistanceEqualsTheHypotOfTheNearestSegment) {
+  // The definition: the hypot of every segment's offset, the first smallest (sign: side of it).
+  auto reference = [](const std::vector<autopilot::Waypoint>& pts, double x, double y) {
+    double best = std::numeric_limits<double>::infinity(), signed_best = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      const double ax = pts[i - 1].x, ay = pts[i - 1].y, dx = pts[i].x - ax, dy = pts[i].y - ay;
+      const double s = std::clamp(((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+      const double d = std::hypot(x - (ax + s * dx), y - (ay + s * dy));
+      if (d < best) best = d, signed_best = dx * (y - ay) - dy * (x - ax) < 0 ? -d : d;
+    }
+    return signed_best;
+  };
+  std::vector<autopilot::Waypoint> pts;
+  for (int k = 0; k <= 30; ++k) {
+    autopilot::Waypoint w;
+    w.x = 400.0 * k;
+    w.y = 250.0 * std::sin(0.6 * k) + (k % 4 == 0 ? 80.0 : 0.0);
+    pts.push_back(w);
+  }
+  int n = 0;
+  for (double x = -500; x <= 12500; x += 37.3)
+    for (double y = -600; y <= 600; y += 29.9) {
+      EXPECT_EQ(autopilot::distance_to_track(pts, x, y), reference(pts, x, y)) << x << " " << y;
+      ++n;
+    }
+  // on the waypoints and their bisectors, where two segments are equally near
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    EXPECT_EQ(autopilot::distance_to_track(pts, pts[k].x, pts[k].y + 10.0),
+              reference(pts, pts[k].x, pts[k].y + 10.0));
+  EXPECT_GT(n, 10000);
+}
