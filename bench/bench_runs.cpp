@@ -8,7 +8,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/model/ship_loader.hpp"
-#include "ftsim/scenario/batch.hpp"
+#include "ftsim/study/batch.hpp"
 #include "ftsim/scenario/scenario.hpp"
 #include "ftsim/sim/dynamics.hpp"
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Froude-scale a ship.xml: lengths / lambda, areas / lambda^2, volumes / lambda^3, rates (deg/s,
-rps, 1/s) * sqrt(lambda), speeds / sqrt(lambda); dimensionless coefficients unchanged; the
+rps, 1/s) * sqrt(lambda), speeds and times (s) / sqrt(lambda); dimensionless coefficients unchanged; the
 particulars' `scale` is multiplied by lambda. Density is kept (Froude similarity at equal rho).
 
   tools/froude_scale_ship.py config/ships/kvlcc2_mmg/ship.xml 45.714 "KVLCC2 (MMG, L7 model)" \
@@ -11,7 +11,7 @@ import sys
 
 FACTORS = {  # unit -> exponent of lambda
     "m": -1.0, "m2": -2.0, "m3": -3.0, "deg/s": 0.5, "rad/s": 0.5, "rps": 0.5, "1/s": 0.5,
-    "m/s": -0.5, "kn": -0.5, "kg m2": -5.0, "kg": -3.0, "s": 0.5,
+    "m/s": -0.5, "kn": -0.5, "kg m2": -5.0, "kg": -3.0, "s": -0.5,
 }
 
 

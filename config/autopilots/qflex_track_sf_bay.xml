@@ -1,10 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- TRACKCONTROL inbound in the Western Scheldt (thesis 7.7.3.3), Vlissingen to Deurganckdok on
-     tracks/sf_bay_crossing.csv (drawn along the deepest channel of the D-Flow FM net by
-     tools/channel_track.py), FULL SCALE Q-Flex LNG carrier (config/ships/qflex_lng) at 12 kn.
+<!-- TRACKCONTROL through the deep water of the SFBOFS FVCOM subset of San Francisco Bay on
+     tracks/sf_bay_crossing.csv (drawn along the deepest channel of the FVCOM mesh by
+     tools/channel_track.py), FULL SCALE Q-Flex LNG carrier (config/ships/qflex_lng) at 8 kn.
      Controller, gains and speed controller as config/autopilots/qflex_track_panama_adaptive_pid_speed.xml
      (IMC gains from the recorded Nomoto model; the adaptive coefficients are Froude invariant),
-     with the speed table at 12 kn. -->
+     with the speed table at 8 kn. -->
 <autopilot>
   <coeff name="type_auto" unit="-" type="string" value="TRACKCONTROL"/>
   <coeff name="vaarlengte" unit="-" type="real" value="1400" comment="baanafstand (m): stop 540 m before the end of the 1.94 km track: the FVCOM subset ends close beyond (the bow would leave the mesh near 1.58 km)"/>

@@ -1,13 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- TRACKCONTROL inbound in the Western Scheldt (thesis 7.7.3.3), Vlissingen to Deurganckdok on
-     tracks/western_scheldt_inbound.csv (drawn along the deepest channel of the D-Flow FM net by
-     tools/channel_track.py), FULL SCALE Q-Flex LNG carrier (config/ships/qflex_lng) at 12 kn.
+     tracks/western_scheldt_inbound.csv (planned over the D-Flow FM net by ftsim plan, TFMS; see
+     the track's header), FULL SCALE Q-Flex LNG carrier (config/ships/qflex_lng) at 12 kn.
      Controller, gains and speed controller as config/autopilots/qflex_track_panama_adaptive_pid_speed.xml
      (IMC gains from the recorded Nomoto model; the adaptive coefficients are Froude invariant),
      with the speed table at 12 kn. -->
 <autopilot>
   <coeff name="type_auto" unit="-" type="string" value="TRACKCONTROL"/>
-  <coeff name="vaarlengte" unit="-" type="real" value="72000" comment="baanafstand (m): stop at 72 km, before the shallow approach to the Deurganckdok entrance where the 2012 net is 8-10 m deep (track 78.8 km)"/>
+  <coeff name="vaarlengte" unit="-" type="real" value="73600" comment="baanafstand (m): the planned track (73.69 km) ends before the shallow approach to the Deurganckdok entrance, where the 2012 net is 8-10 m deep"/>
   <coeff name="track" unit="-" type="string" value="../../tracks/western_scheldt_inbound.csv"/>
   <coeff name="cLookAhead" unit="-" type="real" value="1.5"/>
   <coeff name="WaypointSelect" unit="-" type="real" value="0.5"/>

@@ -10,7 +10,7 @@
 #include "ftsim/analysis/grey_relational.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/text.hpp"
-#include "ftsim/scenario/batch.hpp"
+#include "ftsim/study/batch.hpp"
 
 namespace ftsim::analysis {
 

@@ -8,7 +8,7 @@
 #include "ftsim/autopilot/controllers/tuning.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
-#include "ftsim/scenario/batch.hpp"
+#include "ftsim/study/batch.hpp"
 
 namespace ftsim::analysis {
 

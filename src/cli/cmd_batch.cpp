@@ -6,7 +6,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
-#include "ftsim/scenario/batch.hpp"
+#include "ftsim/study/batch.hpp"
 
 namespace {
 struct BatchArgs {

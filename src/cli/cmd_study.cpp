@@ -100,7 +100,7 @@ const ftsim::cli::Registrar reg_study("study", [](CLI::App& app) {
     } else {
       std::cout << "shard done; combine the shard folders with ftsim study-merge\n";
     }
-    if (sum.failed) ftsim::cli::exit_code() = 3;
+    if (sum.failed) ftsim::cli::exit_code() = 4;  // some runs failed (docs/bad_inputs.md)
   });
 });
 
@@ -122,7 +122,7 @@ const ftsim::cli::Registrar reg_merge("study-merge", [](CLI::App& app) {
         a->dirs, a->out, a->ukc_min >= 0 ? std::optional<double>(a->ukc_min) : std::nullopt);
     std::cout << st["cases"] << " cases (" << st["failed"].size() << " failed) merged into "
               << a->out << "\n";
-    if (!st["failed"].empty()) ftsim::cli::exit_code() = 3;
+    if (!st["failed"].empty()) ftsim::cli::exit_code() = 4;
   });
 });
 

@@ -13,7 +13,8 @@ namespace ftsim {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> OutputFolder::kResultFiles = {
-    "trajectory.csv", "summary.json", "events.csv", "plot.png", "trajectory.png", "autopilot.xml"};
+    "trajectory.csv", "summary.json", "events.csv", "plot.png", "trajectory.png", "autopilot.xml",
+    "case.json",      "failed.json"};  // the last two: a study's case folders
 
 namespace {
 std::atomic<long> g_counter{0};

@@ -15,7 +15,7 @@
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
-#include "ftsim/scenario/batch.hpp"
+#include "ftsim/record/output_folder.hpp"
 #include "study_stats.hpp"
 
 namespace ftsim::study {
@@ -27,7 +27,7 @@ namespace {
 
 const std::set<std::string> kAxisKinds = {"departure",      "speed", "water_level_offset",
                                           "autopilot",      "ship",  "initial_offset",
-                                          "coeff"};
+                                          "coeff",          "ukc"};
 
 std::string fmt(double v) {
   char b[64];
@@ -39,6 +39,7 @@ std::string fmt(double v) {
 std::pair<std::string, std::string> axis_units(const std::string& kind) {
   if (kind == "speed") return {"m/s", "kn"};
   if (kind == "water_level_offset" || kind == "initial_offset") return {"m", "m"};
+  if (kind == "ukc") return {"-", "%"};  // a fraction of the draft inside, % in files
   return {"-", ""};
 }
 
@@ -90,7 +91,8 @@ Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
       for (long k = 0; from + static_cast<double>(k) * step <= to + 1e-9 * std::abs(step); ++k)
         a.numbers.push_back(from + static_cast<double>(k) * step);
       for (double v : a.numbers)
-        a.labels.push_back(fmt(a.kind == "speed" ? units::to_kn(v) : v));
+        a.labels.push_back(
+            fmt(a.kind == "speed" ? units::to_kn(v) : a.kind == "ukc" ? 100.0 * v : v));
     }
   } else {
     if (!t->find_col("value")) throw InputError(t->where(), "the axis table needs a column 'value'");
@@ -118,6 +120,9 @@ void apply(const Axis& a, std::size_t k, Scenario& s) {
   if (a.kind == "departure") s.start_time = a.numbers[k];
   if (a.kind == "speed") s.speed = a.numbers[k];
   if (a.kind == "water_level_offset") s.water_level_offset = a.numbers[k];
+  if (a.kind == "ukc")  // a uniform depth T (1 + ukc): refused on a bathymetry or canal
+    s.environment.set_uniform_depth(std::nullopt, 100.0 * a.numbers[k],
+                                    a.field.empty() ? "ukc axis" : a.field);
   if (a.kind == "ship") s.ship = a.texts[k];
   if (a.kind == "autopilot") {
     s.autopilot_file = a.texts[k];
@@ -188,7 +193,7 @@ Manifest load_manifest(const std::string& path) {
   return m;
 }
 
-std::vector<Case> expand(const Manifest& m) {
+std::vector<Case> expand(const Manifest& m, SweepErrors errors) {
   std::vector<Case> out;
   std::size_t n = 1;
   if (m.zip)
@@ -214,13 +219,18 @@ std::vector<Case> expand(const Manifest& m) {
         rest /= m.axes[a].labels.size();
       }
     }
-    // Files first (an autopilot axis replaces the section a coeff axis then edits).
-    for (std::size_t a = 0; a < m.axes.size(); ++a)
-      if (m.axes[a].kind == "autopilot" || m.axes[a].kind == "ship")
-        apply(m.axes[a], idx[a], c.scenario);
-    for (std::size_t a = 0; a < m.axes.size(); ++a)
-      if (m.axes[a].kind != "autopilot" && m.axes[a].kind != "ship")
-        apply(m.axes[a], idx[a], c.scenario);
+    try {
+      // Files first (an autopilot axis replaces the section a coeff axis then edits).
+      for (std::size_t a = 0; a < m.axes.size(); ++a)
+        if (m.axes[a].kind == "autopilot" || m.axes[a].kind == "ship")
+          apply(m.axes[a], idx[a], c.scenario);
+      for (std::size_t a = 0; a < m.axes.size(); ++a)
+        if (m.axes[a].kind != "autopilot" && m.axes[a].kind != "ship")
+          apply(m.axes[a], idx[a], c.scenario);
+    } catch (const std::exception& e) {
+      if (errors == SweepErrors::fail) throw;
+      c.error = e.what();
+    }
     for (std::size_t a = 0; a < m.axes.size(); ++a)
       c.params.emplace_back(axis_name(m.axes[a]), m.axes[a].labels[idx[a]]);
     out.push_back(std::move(c));
@@ -298,61 +308,75 @@ RunSummary run_cases(const Manifest& m, const std::vector<Case>& all_cases,
     }
     todo.push_back(&c);
   }
+  // Temporary folders a killed run left for the cases about to run (OutputFolder names them
+  // ".<id>.part-<pid>-<n>" / ".<id>.old-..."): removed, the cases are rerun.
+  {
+    std::set<std::string> ids;
+    for (const auto* c : todo) ids.insert(c->id);
+    std::vector<fs::path> stale;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string n = e.path().filename().string();
+      for (const char* tag : {".part-", ".old-"})
+        if (const auto k = n.find(tag); n.size() > 1 && n[0] == '.' && k != std::string::npos &&
+                                        ids.count(n.substr(1, k - 1)))
+          stale.push_back(e.path());
+    }
+    for (const auto& p : stale) fs::remove_all(p);
+  }
   if (o.log && sum.skipped)
     o.log("resume: " + std::to_string(sum.skipped) + " case(s) already complete, skipped");
-  std::vector<std::string> folders;
-  for (const auto* c : todo) folders.push_back(c->scenario.ship);
-  const SharedShips ships(folders);
-  std::mutex mu;
+  // The study runner (runner.hpp): each case's folder is written to a temporary name with its
+  // case.json and renamed into place when complete; a failed case gets a folder holding only
+  // failed.json; the rest go on.
+  std::vector<PoolCase> pool;
+  for (const auto* c : todo) pool.push_back({c->id, &c->scenario, c->error});
+  std::vector<std::string> status(todo.size());
+  PoolHooks h;
+  h.keep_trajectory = true;  // the statistics along the route need the rows
+  h.on_run = [&](std::size_t i, const RunOutput& out, const std::string& folder) {
+    const json rec = case_record(out, *todo[i], m.bin);
+    io::write_file_atomic((fs::path(folder) / "case.json").string(), rec.dump(1) + "\n");
+    status[i] = "ok      min UKC " +
+                (rec["min_ukc_pct"].is_number() ? fmt(rec["min_ukc_pct"].get<double>()) : "-") +
+                " %  " + out.result.end_reason;
+  };
+  h.on_failure = [&](std::size_t i, const std::string& error) {
+    const Case& c = *todo[i];
+    status[i] = "FAILED  " + error;
+    json f = {{"id", c.id}, {"status", "failed"}, {"error", error}};
+    json params = json::array();
+    for (const auto& [k, v] : c.params) params.push_back({k, v});
+    f["params"] = params;
+    OutputFolder folder((fs::path(dir) / c.id).string());
+    io::write_file_atomic(folder.file("failed.json"), f.dump(1) + "\n");
+    folder.commit();
+  };
   std::size_t done = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  parallel_for(todo.size(), o.jobs, [&](std::size_t i) {
+  h.on_done = [&](std::size_t i, bool ok) {  // under the pool's lock
     const Case& c = *todo[i];
-    const fs::path cdir = fs::path(dir) / c.id;
-    std::string status;
-    try {
-      const RunOutput out = run_scenario(c.scenario, ships.get(c.scenario.ship));
-      write_run(out, cdir.string());
-      json rec = case_record(out, c, m.bin);
-      fs::remove(cdir / "failed.json");
-      io::write_file_atomic((cdir / "case.json").string(), rec.dump(1) + "\n");
-      status = "ok      min UKC " +
-               (rec["min_ukc_pct"].is_number() ? fmt(rec["min_ukc_pct"].get<double>()) : "-") +
-               " %  " + out.result.end_reason;
-    } catch (const std::exception& e) {
-      fs::create_directories(cdir);
-      json f = {{"id", c.id}, {"status", "failed"}, {"error", e.what()}};
-      json params = json::array();
-      for (const auto& [k, v] : c.params) params.push_back({k, v});
-      f["params"] = params;
-      io::write_file_atomic((cdir / "failed.json").string(), f.dump(1) + "\n");
-      status = std::string("FAILED  ") + e.what();
-      std::lock_guard<std::mutex> lock(mu);
-      ++sum.failed;
-    }
-    std::lock_guard<std::mutex> lock(mu);
     ++done;
     ++sum.run;
-    if (o.log) {
-      const double el =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double eta = el / static_cast<double>(done) * static_cast<double>(todo.size() - done);
-      std::string line = "[" + std::to_string(done) + "/" + std::to_string(todo.size()) + "] " +
-                         c.id + "  " + status;
-      if (o.progress) {
-        const int w = 30;
-        const int filled = static_cast<int>(w * static_cast<double>(done) /
-                                            static_cast<double>(todo.size()));
-        line = "\r[" + std::string(static_cast<std::size_t>(filled), '#') +
-               std::string(static_cast<std::size_t>(w - filled), '.') + "] " +
-               std::to_string(done) + "/" + std::to_string(todo.size()) + "  ETA " +
-               eta_text(eta) + "  " + c.id + "   ";
-      } else {
-        line += "  (ETA " + eta_text(eta) + ")";
-      }
-      o.log(line);
+    if (!ok) ++sum.failed;
+    if (!o.log) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double eta = el / static_cast<double>(done) * static_cast<double>(todo.size() - done);
+    std::string line = "[" + std::to_string(done) + "/" + std::to_string(todo.size()) + "] " +
+                       c.id + "  " + status[i];
+    if (o.progress) {
+      const int w = 30;
+      const int filled =
+          static_cast<int>(w * static_cast<double>(done) / static_cast<double>(todo.size()));
+      line = "\r[" + std::string(static_cast<std::size_t>(filled), '#') +
+             std::string(static_cast<std::size_t>(w - filled), '.') + "] " +
+             std::to_string(done) + "/" + std::to_string(todo.size()) + "  ETA " +
+             eta_text(eta) + "  " + c.id + "   ";
+    } else {
+      line += "  (ETA " + eta_text(eta) + ")";
     }
-  });
+    o.log(line);
+  };
+  run_pool(pool, o.jobs, dir, {}, h);
   return sum;
 }
 

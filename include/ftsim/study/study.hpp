@@ -20,14 +20,16 @@
 #include <nlohmann/json.hpp>
 
 #include "ftsim/scenario/scenario.hpp"
+#include "ftsim/study/runner.hpp"
 
 namespace ftsim::study {
 
 /// One sweep axis: a kind and its values as text (converted when a case is made).
 struct Axis {
   std::string kind;   // departure | speed | water_level_offset | autopilot | ship |
-                      // initial_offset | coeff
-  std::string field;  // for kind "coeff": the autopilot coefficient (e.g. COURSECONTROL_P)
+                      // initial_offset | coeff | ukc
+  std::string field;  // for kind "coeff": the autopilot coefficient (e.g. COURSECONTROL_P); for
+                      // "ukc" (optional): how messages name the sweep (e.g. "batch --ukc")
   std::vector<std::string> labels;  // what goes into cases.csv
   std::vector<double> numbers;      // SI values for numeric kinds (departure: UTC s)
   std::vector<std::string> texts;   // resolved paths for autopilot / ship
@@ -50,10 +52,16 @@ struct Case {
   std::size_t index = 0;
   Scenario scenario;
   std::vector<std::pair<std::string, std::string>> params;  // axis name -> label
+  std::string error;  // the sweep could not apply to the base scenario (SweepErrors::record)
 };
 
+/// What expand() does with a sweep value the base scenario cannot take (an autopilot without the
+/// swept coefficient, a UKC on a bathymetry): throw the InputError, or record it in Case::error
+/// (a batch reports such a case as failed and runs the others).
+enum class SweepErrors { fail, record };
+
 /// Every case of the manifest (product or zip of the axes; no axis = the base scenario alone).
-std::vector<Case> expand(const Manifest& m);
+std::vector<Case> expand(const Manifest& m, SweepErrors errors = SweepErrors::fail);
 
 /// Deterministic subset for shard i of n (0-based i): the cases with index % n == i.
 std::vector<Case> shard(const std::vector<Case>& cases, int i, int n);

@@ -1,16 +1,16 @@
 #pragma once
-// Batch runs (waterway-design studies: many transits over speeds, water levels, ships): a list of
-// scenarios, optionally swept over approach speeds and under-keel clearances, run on a pool of
-// threads that share each ship model read-only (model constant, state separate). A failed run
-// is reported in the batch table and the batch continues.
-#include <functional>
-#include <map>
-#include <memory>
-#include <optional>
+// Batch runs (`ftsim batch`; waterway-design sweeps: many transits over speeds, UKCs, ships), a
+// thin form of the study machinery: each scenario file becomes a study manifest in memory (the
+// scenario as its base, the speeds and UKCs as its sweep axes, combined as a product), expanded
+// by study::expand and run by study::run_pool (thread pool sharing ships read-only, a fresh
+// folder per case renamed into place when complete, a failed case reported in the batch table
+// while the rest go on).
 #include <string>
 #include <vector>
 
-#include "ftsim/scenario/scenario.hpp"
+#include <nlohmann/json.hpp>
+
+#include "ftsim/study/runner.hpp"
 
 namespace ftsim {
 
@@ -30,22 +30,7 @@ struct BatchResult {
   std::size_t events = 0;
 };
 
-/// The thread pool of batches and studies: body(i) for every i in [0, n) on min(jobs, n) threads,
-/// indices handed out in increasing order. body must not throw (catch per case).
-void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)>& body);
-
-/// Ships loaded once and shared read-only by every run of a batch or study.
-class SharedShips {
- public:
-  /// Load each distinct folder once; a folder that fails keeps its error for get().
-  explicit SharedShips(const std::vector<std::string>& folders);
-  /// The ship of `folder`, or InputError with the load error.
-  std::shared_ptr<const ShipModel> get(const std::string& folder) const;
-
- private:
-  std::map<std::string, std::shared_ptr<const ShipModel>> ships_;
-  std::map<std::string, std::string> errors_;
-};
+using study::ShipCache;
 
 /// Cases for every scenario x speed x ukc (an empty sweep list keeps the scenario's own value).
 /// A scenario that does not load, or a sweep that cannot apply to it (--ukc on a bathymetry),
@@ -56,11 +41,10 @@ std::vector<BatchCase> make_batch(const std::vector<std::string>& scenario_files
 
 /// The ship models of the cases, each loaded once (keyed by Scenario::ship). A ship that does not
 /// load is left out; run_batch then reports its error on every case that needs it.
-using ShipCache = std::map<std::string, std::shared_ptr<const ShipModel>>;
 ShipCache load_batch_ships(const std::vector<BatchCase>& cases);
 
 /// Run every case on `jobs` threads; each case's outputs go to out_dir/<id>/ (nothing is written
-/// when out_dir is empty). Results in case order.
+/// when out_dir is empty; a failed case leaves no folder). Results in case order.
 std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
                                    const std::string& out_dir);
 /// The same with ships already loaded (repeated batches over the same ships, e.g. autotune).

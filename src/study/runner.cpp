@@ -1,0 +1,96 @@
+#include "ftsim/study/runner.hpp"
+
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "ftsim/core/error.hpp"
+#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/record/csv_sink.hpp"
+#include "ftsim/record/output_folder.hpp"
+
+namespace ftsim::study {
+
+namespace fs = std::filesystem;
+
+void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)>& body) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) body(i);
+  };
+  const int k = std::max(1, std::min<int>(jobs, static_cast<int>(n)));
+  if (k == 1) {
+    worker();
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int t = 0; t < k; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+}
+
+void run_pool(const std::vector<PoolCase>& cases, int jobs, const std::string& out_dir,
+              const ShipCache& preloaded, const PoolHooks& hooks) {
+  // Each ship once, before the threads start; then shared read-only.
+  ShipCache ships = preloaded;
+  std::map<std::string, std::string> ship_errors;
+  for (const auto& c : cases) {
+    if (!c.load_error.empty() || !c.scenario) continue;
+    const std::string& f = c.scenario->ship;
+    if (ships.count(f) || ship_errors.count(f)) continue;
+    try {
+      ships[f] = load_ship(f);
+    } catch (const std::exception& e) {
+      ship_errors[f] = e.what();
+    }
+  }
+  std::mutex mu;
+  parallel_for(cases.size(), jobs, [&](std::size_t i) {
+    const PoolCase& c = cases[i];
+    bool ok = false;
+    std::string error;
+    try {
+      if (!c.load_error.empty()) throw InputError(c.load_error);
+      if (!c.scenario) throw InputError("case '" + c.id + "' has no scenario");
+      const auto it = ships.find(c.scenario->ship);
+      if (it == ships.end()) throw InputError(ship_errors.at(c.scenario->ship));
+      if (out_dir.empty()) {
+        const RunOutput out =
+            run_scenario(*c.scenario, it->second, RunRecording{nullptr, hooks.keep_trajectory});
+        if (hooks.on_run) hooks.on_run(i, out, "");
+      } else {
+        // Rows stream to trajectory.csv inside a fresh folder renamed into place when the case
+        // is complete (record/output_folder.hpp).
+        OutputFolder folder((fs::path(out_dir) / c.id).string());
+        RunOutput out;
+        {
+          CsvSink csv(folder.file("trajectory.csv"));
+          out = run_scenario(*c.scenario, it->second, RunRecording{&csv, hooks.keep_trajectory});
+        }
+        // The rows are in trajectory.csv already: write only the summary and events (the kept
+        // rows, if any, are moved aside meanwhile).
+        auto kept = std::move(out.result.trajectory);
+        out.result.trajectory = {};
+        write_run_files(out, folder.path());
+        out.result.trajectory = std::move(kept);
+        if (hooks.on_run) hooks.on_run(i, out, folder.path());
+        folder.commit();
+      }
+      ok = true;
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    if (!ok && hooks.on_failure) {
+      try {
+        hooks.on_failure(i, error);
+      } catch (...) {  // recording the failure failed too: nothing more to do for this case
+      }
+    }
+    if (hooks.on_done) {
+      std::lock_guard<std::mutex> lock(mu);
+      hooks.on_done(i, ok);
+    }
+  });
+}
+
+}  // namespace ftsim::study
