@@ -15,7 +15,7 @@
   <coeff name="speed" unit="kn" type="real" value="12"/>
   <coeff name="x0" unit="m" type="real" value="-769.6" comment="first waypoint"/>
   <coeff name="y0" unit="m" type="real" value="2893.1"/>
-  <coeff name="heading" unit="deg" type="real" value="26.12" comment="along the first leg"/>
+  <coeff name="heading" unit="deg" type="real" value="27.49" comment="along the first leg"/>
   <coeff name="start_time" type="string" value="2018-01-03T05:20:00Z"/>
   <coeff name="stop_on_bank_contact" type="integer" value="0" comment="on a mesh a bank contact (water shallower than the draft within half a beam of the centreline) is recorded, making the departure inadmissible, and the transit goes on; grounding ends it (docs/studies.md)"/>
   <coeff name="dt" unit="s" type="real" value="0.2"/>

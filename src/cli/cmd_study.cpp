@@ -83,9 +83,9 @@ const ftsim::cli::Registrar reg_study("study", [](CLI::App& app) {
         std::cout << "minimum gross UKC " << u["value"].get<double>() << " % of the draft in case "
                   << u["case"].get<std::string>() << " at "
                   << (u["time"].is_string() ? u["time"].get<std::string>() : "?") << " ("
-                  << u["where"].get<std::string>() << ", x " << u["x_m"].get<double>()
-                  << " m, y " << u["y_m"].get<double>() << " m, "
-                  << u["distance_m"].get<double>() / 1000.0 << " km along the route)\n";
+                  << u["where"].get<std::string>() << ", x " << u["x_m"].get<double>() << " m, y "
+                  << u["y_m"].get<double>() << " m, " << u["distance_m"].get<double>() / 1000.0
+                  << " km along the route)\n";
       }
       if (st["ukc_rule_pct"].is_number()) {
         std::cout << "admissible departure windows for UKC >= " << st["ukc_rule_pct"] << " %:";

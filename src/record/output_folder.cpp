@@ -13,16 +13,16 @@ namespace ftsim {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> OutputFolder::kResultFiles = {
-    "trajectory.csv", "summary.json", "events.csv", "plot.png", "trajectory.png", "autopilot.xml",
-    "case.json",      "failed.json"};  // the last two: a study's case folders
+    "trajectory.csv", "summary.json", "events.csv", "plot.png", "trajectory.png",
+    "autopilot.xml",  "case.json",    "failed.json"};  // the last two: a study's case folders
 
 namespace {
 std::atomic<long> g_counter{0};
 
 fs::path sibling(const fs::path& target, const std::string& tag) {
   const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  return parent / ("." + target.filename().string() + "." + tag + "-" +
-                   std::to_string(::getpid()) + "-" + std::to_string(g_counter++));
+  return parent / ("." + target.filename().string() + "." + tag + "-" + std::to_string(::getpid()) +
+                   "-" + std::to_string(g_counter++));
 }
 }  // namespace
 

@@ -63,7 +63,8 @@ std::vector<BatchCase> make_batch(const std::vector<std::string>& files,
       b.scenario.name = m.base.name;
       b.load_error = load_error.empty() ? c.error : load_error;
       std::string id = m.base.name;
-      for (const auto& [axis, label] : c.params) id += axis == "speed" ? "_" + label + "kn" : "_ukc" + label;
+      for (const auto& [axis, label] : c.params)
+        id += axis == "speed" ? "_" + label + "kn" : "_ukc" + label;
       b.id = id;
       out.push_back(std::move(b));
     }

@@ -25,9 +25,9 @@ using nlohmann::json;
 
 namespace {
 
-const std::set<std::string> kAxisKinds = {"departure",      "speed", "water_level_offset",
-                                          "autopilot",      "ship",  "initial_offset",
-                                          "coeff",          "ukc"};
+const std::set<std::string> kAxisKinds = {"departure", "speed", "water_level_offset",
+                                          "autopilot", "ship",  "initial_offset",
+                                          "coeff",     "ukc"};
 
 std::string fmt(double v) {
   char b[64];
@@ -68,8 +68,9 @@ Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
   const bool range = s.has("from") || s.has("to") || s.has("step");
   const io::XmlTable* t = s.tables.empty() ? nullptr : &s.tables.front();
   if (range == (t != nullptr))
-    throw InputError(s.where(), "give the axis values either as from/to/step or as a table "
-                                "with a column 'value', not both or neither");
+    throw InputError(s.where(),
+                     "give the axis values either as from/to/step or as a table "
+                     "with a column 'value', not both or neither");
   if (range) {
     if (a.kind == "autopilot" || a.kind == "ship")
       throw InputError(s.where(), "a " + a.kind + " axis needs a table of files");
@@ -91,11 +92,13 @@ Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
       for (long k = 0; from + static_cast<double>(k) * step <= to + 1e-9 * std::abs(step); ++k)
         a.numbers.push_back(from + static_cast<double>(k) * step);
       for (double v : a.numbers)
-        a.labels.push_back(
-            fmt(a.kind == "speed" ? units::to_kn(v) : a.kind == "ukc" ? 100.0 * v : v));
+        a.labels.push_back(fmt(a.kind == "speed" ? units::to_kn(v)
+                               : a.kind == "ukc" ? 100.0 * v
+                                                 : v));
     }
   } else {
-    if (!t->find_col("value")) throw InputError(t->where(), "the axis table needs a column 'value'");
+    if (!t->find_col("value"))
+      throw InputError(t->where(), "the axis table needs a column 'value'");
     const std::size_t c = *t->find_col("value");
     for (std::size_t r = 0; r < t->rows(); ++r) {
       const std::string& cell = t->cells[r][c];
@@ -155,8 +158,8 @@ Manifest load_manifest(const std::string& path) {
   const io::XmlSection x = io::load_xml(path);
   if (text::lower(x.tag) != "study")
     throw InputError(x.where(), "root element must be <study>, found <" + x.tag + ">");
-  static const std::set<std::string> fields = {"name", "description", "scenario", "combine",
-                                               "ukc_min", "bin"};
+  static const std::set<std::string> fields = {"name",    "description", "scenario",
+                                               "combine", "ukc_min",     "bin"};
   for (const auto& c : x.coeffs)
     if (!fields.count(text::lower(c.name)))
       throw InputError(x.where(c), "unknown study field '" + c.name +
@@ -264,7 +267,8 @@ json plan_json(const Manifest& m, const std::vector<Case>& all) {
     json params = json::array();
     for (const auto& [k, v] : c.params) params.push_back({k, v});
     j["params"] = params;
-    j["departure"] = c.scenario.start_time ? json(format_utc(*c.scenario.start_time)) : json(nullptr);
+    j["departure"] =
+        c.scenario.start_time ? json(format_utc(*c.scenario.start_time)) : json(nullptr);
     cs.push_back(j);
   }
   p["cases"] = cs;
@@ -317,8 +321,8 @@ RunSummary run_cases(const Manifest& m, const std::vector<Case>& all_cases,
     for (const auto& e : fs::directory_iterator(dir)) {
       const std::string n = e.path().filename().string();
       for (const char* tag : {".part-", ".old-"})
-        if (const auto k = n.find(tag); n.size() > 1 && n[0] == '.' && k != std::string::npos &&
-                                        ids.count(n.substr(1, k - 1)))
+        if (const auto k = n.find(tag);
+            n.size() > 1 && n[0] == '.' && k != std::string::npos && ids.count(n.substr(1, k - 1)))
           stale.push_back(e.path());
     }
     for (const auto& p : stale) fs::remove_all(p);
@@ -368,9 +372,8 @@ RunSummary run_cases(const Manifest& m, const std::vector<Case>& all_cases,
       const int filled =
           static_cast<int>(w * static_cast<double>(done) / static_cast<double>(todo.size()));
       line = "\r[" + std::string(static_cast<std::size_t>(filled), '#') +
-             std::string(static_cast<std::size_t>(w - filled), '.') + "] " +
-             std::to_string(done) + "/" + std::to_string(todo.size()) + "  ETA " +
-             eta_text(eta) + "  " + c.id + "   ";
+             std::string(static_cast<std::size_t>(w - filled), '.') + "] " + std::to_string(done) +
+             "/" + std::to_string(todo.size()) + "  ETA " + eta_text(eta) + "  " + c.id + "   ";
     } else {
       line += "  (ETA " + eta_text(eta) + ")";
     }
@@ -406,8 +409,8 @@ nlohmann::json finalize_study(const std::string& dir, std::optional<double> ukc_
     }
   }
   if (!missing.empty())
-    throw InputError({dir, 0, ""}, std::to_string(missing.size()) + " case(s) not run yet (first: " +
-                                       missing.front() +
+    throw InputError({dir, 0, ""}, std::to_string(missing.size()) +
+                                       " case(s) not run yet (first: " + missing.front() +
                                        "): run the remaining shards or --resume, then finalize");
   std::optional<double> rule = ukc_min_pct;
   if (!rule && plan["ukc_min_pct"].is_number()) rule = plan["ukc_min_pct"].get<double>();

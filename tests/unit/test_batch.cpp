@@ -48,8 +48,9 @@ TEST(Batch, IsTheStudyExpansionOfItsSweepAxes) {
                             {units::kn(12), units::kn(15.5)}, {20, 35});
   const auto d = std::filesystem::temp_directory_path() / "ftsim_batch_manifest";
   std::filesystem::create_directories(d);
-  std::ofstream(d / "study.xml") << "<study name=\"b\"><coeff name=\"scenario\" type=\"string\" value=\""
-                                 << src << R"(/config/scenarios/default.xml"/>
+  std::ofstream(d / "study.xml")
+      << "<study name=\"b\"><coeff name=\"scenario\" type=\"string\" value=\"" << src
+      << R"(/config/scenarios/default.xml"/>
   <axis kind="speed"><col name="value" unit="kn"/><row>12</row><row>15.5</row></axis>
   <axis kind="ukc"><col name="value" unit="%"/><row>20</row><row>35</row></axis></study>)";
   const auto s = study::expand(study::load_manifest((d / "study.xml").string()));

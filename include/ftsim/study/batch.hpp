@@ -5,10 +5,9 @@
 // by study::expand and run by study::run_pool (thread pool sharing ships read-only, a fresh
 // folder per case renamed into place when complete, a failed case reported in the batch table
 // while the rest go on).
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "ftsim/study/runner.hpp"
 

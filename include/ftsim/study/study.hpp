@@ -13,11 +13,10 @@
 //   DIR/cases.csv, DIR/study.json, DIR/stats/*.csv|png   written by finalize_study()
 // Every file is written to a temporary name and renamed.
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "ftsim/scenario/scenario.hpp"
 #include "ftsim/study/runner.hpp"
@@ -39,16 +38,17 @@ struct Manifest {
   std::string name, file;
   Scenario base;
   std::vector<Axis> axes;
-  bool zip = false;                  // axes combined element by element instead of as a product
-  std::optional<double> ukc_min_pct;  // the UKC rule (thesis 7.7.3.3: 12.5 % in the Western Scheldt)
-  double bin = 500.0;                // running-distance bin of the statistics (m)
+  bool zip = false;  // axes combined element by element instead of as a product
+  std::optional<double>
+      ukc_min_pct;     // the UKC rule (thesis 7.7.3.3: 12.5 % in the Western Scheldt)
+  double bin = 500.0;  // running-distance bin of the statistics (m)
 };
 
 /// Read a study manifest (docs/studies.md); InputError naming file, line and field.
 Manifest load_manifest(const std::string& path);
 
 struct Case {
-  std::string id;      // "c0000", "c0001", ... in expansion order (stable for a manifest)
+  std::string id;  // "c0000", "c0001", ... in expansion order (stable for a manifest)
   std::size_t index = 0;
   Scenario scenario;
   std::vector<std::pair<std::string, std::string>> params;  // axis name -> label
@@ -68,7 +68,7 @@ std::vector<Case> shard(const std::vector<Case>& cases, int i, int n);
 
 struct RunOptions {
   int jobs = 1;
-  bool resume = false;  // skip cases whose case.json exists
+  bool resume = false;    // skip cases whose case.json exists
   bool progress = false;  // a progress bar with ETA on stderr (a TTY); else plain lines
   std::function<void(const std::string&)> log;  // lines of progress (may be empty)
 };
