@@ -25,7 +25,7 @@ for j in 1 2; do
   # GNU time prefixes "Command exited with non-zero status N" when rc != 0: the numbers are last.
   read -r wall user sys rss < <(tail -n 1 "$out/time_$j")
   cases=$(grep -E "run, .* skipped, .* failed" "$out/log_$j" || true)
-  echo "threads $j: wall ${wall} s, cpu $(echo "$user + $sys" | bc) s, peak RSS $((rss / 1024)) MiB ($cases)"
+  echo "threads $j: wall ${wall} s, cpu $(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.2f", u + s }') s, peak RSS $((rss / 1024)) MiB ($cases)"
   eval "wall_$j=$wall"
 done
 echo "speed-up (wall, 1 -> 2 threads): $(echo "scale=2; $wall_1 / $wall_2" | bc)"

@@ -56,8 +56,10 @@ TEST(Batch, IsTheStudyExpansionOfItsSweepAxes) {
   const auto s = study::expand(study::load_manifest((d / "study.xml").string()));
   ASSERT_EQ(b.size(), 4u);
   ASSERT_EQ(s.size(), 4u);
-  const char* ids[] = {"default_12kn_ukc20", "default_12kn_ukc35", "default_15.5kn_ukc20",
-                       "default_15.5kn_ukc35"};
+  // <scenario name>[_<kn>kn][_ukc<pct>] as before the batch became a study in memory.
+  const char* ids[] = {"kvlcc2_zigzag_20_20_deep_12kn_ukc20", "kvlcc2_zigzag_20_20_deep_12kn_ukc35",
+                       "kvlcc2_zigzag_20_20_deep_15.5kn_ukc20",
+                       "kvlcc2_zigzag_20_20_deep_15.5kn_ukc35"};
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(b[i].id, ids[i]);
     EXPECT_TRUE(b[i].load_error.empty()) << b[i].load_error;
