@@ -9,7 +9,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
-#include "ftsim/scenario/batch.hpp"
+#include "ftsim/study/batch.hpp"
 
 namespace ftsim::analysis {
 

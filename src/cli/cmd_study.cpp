@@ -83,9 +83,9 @@ const ftsim::cli::Registrar reg_study("study", [](CLI::App& app) {
         std::cout << "minimum gross UKC " << u["value"].get<double>() << " % of the draft in case "
                   << u["case"].get<std::string>() << " at "
                   << (u["time"].is_string() ? u["time"].get<std::string>() : "?") << " ("
-                  << u["where"].get<std::string>() << ", x " << u["x_m"].get<double>()
-                  << " m, y " << u["y_m"].get<double>() << " m, "
-                  << u["distance_m"].get<double>() / 1000.0 << " km along the route)\n";
+                  << u["where"].get<std::string>() << ", x " << u["x_m"].get<double>() << " m, y "
+                  << u["y_m"].get<double>() << " m, " << u["distance_m"].get<double>() / 1000.0
+                  << " km along the route)\n";
       }
       if (st["ukc_rule_pct"].is_number()) {
         std::cout << "admissible departure windows for UKC >= " << st["ukc_rule_pct"] << " %:";
@@ -100,7 +100,7 @@ const ftsim::cli::Registrar reg_study("study", [](CLI::App& app) {
     } else {
       std::cout << "shard done; combine the shard folders with ftsim study-merge\n";
     }
-    if (sum.failed) ftsim::cli::exit_code() = 3;
+    if (sum.failed) ftsim::cli::exit_code() = 4;  // some runs failed (docs/bad_inputs.md)
   });
 });
 
@@ -122,7 +122,7 @@ const ftsim::cli::Registrar reg_merge("study-merge", [](CLI::App& app) {
         a->dirs, a->out, a->ukc_min >= 0 ? std::optional<double>(a->ukc_min) : std::nullopt);
     std::cout << st["cases"] << " cases (" << st["failed"].size() << " failed) merged into "
               << a->out << "\n";
-    if (!st["failed"].empty()) ftsim::cli::exit_code() = 3;
+    if (!st["failed"].empty()) ftsim::cli::exit_code() = 4;
   });
 });
 

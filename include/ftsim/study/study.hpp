@@ -13,21 +13,22 @@
 //   DIR/cases.csv, DIR/study.json, DIR/stats/*.csv|png   written by finalize_study()
 // Every file is written to a temporary name and renamed.
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "ftsim/scenario/scenario.hpp"
+#include "ftsim/study/runner.hpp"
 
 namespace ftsim::study {
 
 /// One sweep axis: a kind and its values as text (converted when a case is made).
 struct Axis {
   std::string kind;   // departure | speed | water_level_offset | autopilot | ship |
-                      // initial_offset | coeff
-  std::string field;  // for kind "coeff": the autopilot coefficient (e.g. COURSECONTROL_P)
+                      // initial_offset | coeff | ukc
+  std::string field;  // for kind "coeff": the autopilot coefficient (e.g. COURSECONTROL_P); for
+                      // "ukc" (optional): how messages name the sweep (e.g. "batch --ukc")
   std::vector<std::string> labels;  // what goes into cases.csv
   std::vector<double> numbers;      // SI values for numeric kinds (departure: UTC s)
   std::vector<std::string> texts;   // resolved paths for autopilot / ship
@@ -37,30 +38,37 @@ struct Manifest {
   std::string name, file;
   Scenario base;
   std::vector<Axis> axes;
-  bool zip = false;                  // axes combined element by element instead of as a product
-  std::optional<double> ukc_min_pct;  // the UKC rule (thesis 7.7.3.3: 12.5 % in the Western Scheldt)
-  double bin = 500.0;                // running-distance bin of the statistics (m)
+  bool zip = false;  // axes combined element by element instead of as a product
+  std::optional<double>
+      ukc_min_pct;     // the UKC rule (thesis 7.7.3.3: 12.5 % in the Western Scheldt)
+  double bin = 500.0;  // running-distance bin of the statistics (m)
 };
 
 /// Read a study manifest (docs/studies.md); InputError naming file, line and field.
 Manifest load_manifest(const std::string& path);
 
 struct Case {
-  std::string id;      // "c0000", "c0001", ... in expansion order (stable for a manifest)
+  std::string id;  // "c0000", "c0001", ... in expansion order (stable for a manifest)
   std::size_t index = 0;
   Scenario scenario;
   std::vector<std::pair<std::string, std::string>> params;  // axis name -> label
+  std::string error;  // the sweep could not apply to the base scenario (SweepErrors::record)
 };
 
+/// What expand() does with a sweep value the base scenario cannot take (an autopilot without the
+/// swept coefficient, a UKC on a bathymetry): throw the InputError, or record it in Case::error
+/// (a batch reports such a case as failed and runs the others).
+enum class SweepErrors { fail, record };
+
 /// Every case of the manifest (product or zip of the axes; no axis = the base scenario alone).
-std::vector<Case> expand(const Manifest& m);
+std::vector<Case> expand(const Manifest& m, SweepErrors errors = SweepErrors::fail);
 
 /// Deterministic subset for shard i of n (0-based i): the cases with index % n == i.
 std::vector<Case> shard(const std::vector<Case>& cases, int i, int n);
 
 struct RunOptions {
   int jobs = 1;
-  bool resume = false;  // skip cases whose case.json exists
+  bool resume = false;    // skip cases whose case.json exists
   bool progress = false;  // a progress bar with ETA on stderr (a TTY); else plain lines
   std::function<void(const std::string&)> log;  // lines of progress (may be empty)
 };
