@@ -20,6 +20,11 @@ endif()
 option(FTSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # libFuzzer targets of every typed reader (fuzz/, clang only; see fuzz/README.md).
 option(FTSIM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+# The Python package (python/, built by scikit-build-core: `pip install ./python` sets both):
+# the extension module, and position-independent objects of the library for it. Without
+# FTSIM_PROGRAMS only the library and the module are built (no CLI, tests, benchmarks).
+option(FTSIM_PYTHON "Build the Python extension module ftsim._native (python/)" OFF)
+option(FTSIM_PROGRAMS "Build the ftsim executable, the tests and the benchmarks" ON)
 if(FTSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
@@ -34,14 +39,11 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(pugixml REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)  # imgcodecs: tests only
 find_package(PNG REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
 # SUNDIALS (Debian 12 ships 6.4 without CMake config files): find by hand.
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
 find_library(SUNDIALS_CVODE_LIB sundials_cvode REQUIRED)
@@ -62,6 +64,16 @@ target_compile_definitions(ftsim_lib PUBLIC FTSIM_SOURCE_DIR="${PROJECT_SOURCE_D
 target_link_libraries(ftsim_lib PUBLIC Eigen3::Eigen pugixml::pugixml nlohmann_json::nlohmann_json
   NLopt::nlopt Ceres::ceres ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB} opencv_core
   opencv_imgproc PNG::PNG netCDF::netcdf PROJ::proj)
+if(FTSIM_PYTHON)
+  set_target_properties(ftsim_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+endif()
+if(NOT FTSIM_PROGRAMS)
+  return()
+endif()
+find_package(CLI11 CONFIG REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
 
 # Plotting in its own library, linked only into the programs that plot. Images are drawn with
 # OpenCV core/imgproc (also used by planning) and read/written as PNG through libpng

@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# Installs the Debian packages ftsim needs (only those missing), then configures and builds.
+# Installs the Debian packages ftsim needs (only those missing), then configures and builds; then
+# the Python package (python/, docs/python.md): a virtual environment .venv with the pinned build
+# and test requirements (python/requirements.txt) and ftsim installed into it, built in
+# <build-dir>-python (incremental). FTSIM_PYTHON=0 skips the Python part.
 # Usage: tools/setup.sh [build-dir]   (default: build)
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -7,7 +10,7 @@ build="${1:-$here/build}"
 pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libsundials-dev libnlopt-cxx-dev libnlopt-dev
       libceres-dev libpugixml-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
       nlohmann-json3-dev libopencv-dev libpng-dev libnetcdf-dev netcdf-bin libproj-dev libboost-dev
-      clang libclang-rt-14-dev ccache python3-scikit-fmm)
+      clang libclang-rt-14-dev ccache python3-scikit-fmm python3-venv python3-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -22,3 +25,13 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
 cmake --build "$build" -j"$(nproc)"
+
+if [ "${FTSIM_PYTHON:-1}" = 1 ]; then
+  venv="$here/.venv"
+  [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+  "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$here/python/requirements.txt"
+  skb=(-Cbuild-dir="$build-python")
+  command -v ccache >/dev/null && skb+=(-Ccmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  "$venv/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation \
+    --no-deps --force-reinstall "${skb[@]}" "$here/python"
+fi

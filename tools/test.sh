@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Set up, build, and run the whole test suite; then the same suite under AddressSanitizer +
 # UndefinedBehaviorSanitizer (clang, build-asan/, the *Slow suites left out) and a short run of
-# every libFuzzer target (tools/fuzz.sh). FTSIM_SANITIZERS=0 skips the last two steps.
+# every libFuzzer target (tools/fuzz.sh). The Python package's tests (pytest, python/tests) run
+# after the suite. FTSIM_SANITIZERS=0 skips the sanitizer and fuzz steps.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 "$here/tools/setup.sh"
 cd "$here/build"
 ctest --output-on-failure -j"$(nproc)" --timeout 900
+echo "== the Python package (python/tests, against build/ftsim)"
+cd "$here"
+FTSIM_CLI="$here/build/ftsim" "$here/.venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
 
 if [ "${FTSIM_SANITIZERS:-1}" = 1 ]; then
   asan="$here/build-asan"

@@ -8,8 +8,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/plot/run_plot.hpp"
-#include "ftsim/record/csv_sink.hpp"
-#include "ftsim/record/output_folder.hpp"
+#include "ftsim/scenario/run_to_folder.hpp"
 
 namespace ftsim::cli {
 
@@ -21,21 +20,16 @@ double finite(double v, const std::string& option) {
 void run_and_finish(const Scenario& s, const OutputOptions& opt,
                     const std::vector<std::pair<std::string, std::string>>& extra) {
   namespace fs = std::filesystem;
-  OutputFolder folder(opt.out_dir);
-  RunOutput run;
-  {
-    CsvSink csv(folder.file("trajectory.csv"));
-    run = run_scenario(s, nullptr, RunRecording{&csv, false});
-  }
-  write_run_files(run, folder.path());
-  for (const auto& [name, text] : extra) io::write_file_atomic(folder.file(name), text);
-  if (opt.plot) {
-    auto info = plot::info_from_summary(folder.file("summary.json"));
-    info.waterway = opt.waterway;
-    plot::plot_run(io::read_trajectory_csv(folder.file("trajectory.csv")), info,
-                   folder.file("plot.png"));
-  }
-  folder.commit();
+  std::string target;
+  const RunOutput run =
+      run_to_folder(s, opt.out_dir, nullptr, nullptr, extra, [&](const OutputFolder& folder) {
+        target = folder.target();
+        if (!opt.plot) return;
+        auto info = plot::info_from_summary(folder.file("summary.json"));
+        info.waterway = opt.waterway;
+        plot::plot_run(io::read_trajectory_csv(folder.file("trajectory.csv")), info,
+                       folder.file("plot.png"));
+      });
   for (const auto& w : run.result.warnings) std::cerr << "ftsim: warning: " << w << "\n";
   if (!run.result.failure.empty()) {
     // The run went wrong: its outputs are written (status "failed" in summary.json) but it
@@ -55,8 +49,8 @@ void run_and_finish(const Scenario& s, const OutputOptions& opt,
   for (const auto& [k, v] : run.kpis.items())
     if (v.is_number() || v.is_null() || v.is_string())
       std::cout << "  " << k << " = " << v.dump() << "\n";
-  std::cout << "wrote " << (fs::path(folder.target()) / "trajectory.csv").string()
-            << ", summary.json" << (opt.plot ? ", plot.png" : "") << "\n";
+  std::cout << "wrote " << (fs::path(target) / "trajectory.csv").string() << ", summary.json"
+            << (opt.plot ? ", plot.png" : "") << "\n";
 }
 
 }  // namespace ftsim::cli

@@ -16,6 +16,7 @@
 #include "ftsim/model/ship_loader.hpp"
 #include "ftsim/record/csv_sink.hpp"
 #include "ftsim/record/output_folder.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/sim/integrator.hpp"
 #include "ftsim/sim/pilot_registry.hpp"
 
@@ -34,19 +35,31 @@ constexpr double kMaxCoordinate = 1.0e7;  // m: no waterway is 10,000 km from it
 
 Scenario load_scenario(const std::string& path) {
   if (!fs::is_regular_file(path)) throw InputError({path, 0, ""}, "scenario file not found");
-  const io::XmlSection x = io::load_xml(path);
+  std::string base_dir = fs::path(path).parent_path().string();
+  if (base_dir.empty()) base_dir = ".";
+  return read_scenario(io::load_xml(path), path, base_dir);
+}
+
+Scenario parse_scenario(const std::string& xml, const std::string& name,
+                        const std::string& base_dir) {
+  return read_scenario(io::parse_xml(xml, name), "", base_dir.empty() ? "." : base_dir);
+}
+
+Scenario read_scenario(const io::XmlSection& x, const std::string& path,
+                       const std::string& base_dir) {
   io::expect_root(x, {"scenario"});
   return io::reading(x, [&] {
     Scenario s;
     s.file = path;
-    s.base_dir = fs::path(path).parent_path().string();
-    if (s.base_dir.empty()) s.base_dir = ".";
+    s.base_dir = base_dir;
     x.find("description");  // free text, accepted
 
     const auto name_attr = x.attribute("name");
     if (name_attr && x.has("name"))
       throw InputError(x.where(*x.find("name")), "name given both as attribute and as a field");
-    s.name = name_attr ? *name_attr : x.string_or("name", fs::path(path).stem().string());
+    s.name = name_attr ? *name_attr
+                       : x.string_or("name", path.empty() ? std::string("scenario")
+                                                          : fs::path(path).stem().string());
     const auto& ship = x.require("ship");
     s.ship = resolve(s.base_dir, ship.value);
     if (!fs::exists(s.ship))
@@ -55,7 +68,8 @@ Scenario load_scenario(const std::string& path) {
     const auto* ap = x.find("autopilot");
     const auto* ap_sec = x.find_section("autopilot");
     if (ap && ap_sec)
-      throw InputError(x.where(*ap), "give the autopilot either as a file or as a section, not both");
+      throw InputError(x.where(*ap),
+                       "give the autopilot either as a file or as a section, not both");
     if (ap) {
       s.autopilot_file = resolve(s.base_dir, ap->value);
       if (!fs::is_regular_file(s.autopilot_file))
@@ -67,7 +81,8 @@ Scenario load_scenario(const std::string& path) {
       s.autopilot_file = path;
       ap_sec->mark_used();  // checked when the pilot is made from it (run_scenario)
     } else {
-      throw InputError(x.where(), "missing required field 'autopilot' (file) or <autopilot> section");
+      throw InputError(x.where(),
+                       "missing required field 'autopilot' (file) or <autopilot> section");
     }
     s.autopilot.require("type_auto");
 
@@ -107,7 +122,8 @@ Scenario load_scenario(const std::string& path) {
     bool known = false;
     for (const auto& n : integrator_names()) known = known || n == s.integrator;
     if (!known)
-      throw InputError(x.where(x.require("integrator")), "unknown integrator '" + s.integrator + "'");
+      throw InputError(x.where(x.require("integrator")),
+                       "unknown integrator '" + s.integrator + "'");
     io::check_consumed(x);
     return s;
   });
@@ -301,7 +317,7 @@ void write_run_files(const RunOutput& out, const std::string& dir) {
     std::string detail = e.detail;
     for (char& c : detail)
       if (c == ',' || c == '\n') c = ';';  // keep the CSV one line per event, no quoting needed
-    append_number(ev, e.t);  // shortest round-trip, whatever the magnitude
+    append_number(ev, e.t);                // shortest round-trip, whatever the magnitude
     ev += "," + e.kind + "," + detail + ",";
     append_number(ev, e.x);
     ev += ',';

@@ -16,14 +16,15 @@
 #include "ftsim/io/csv.hpp"
 #include "ftsim/manoeuvres/kpi.hpp"
 #include "ftsim/manoeuvres/kpi_registry.hpp"
+#include "ftsim/record/array_sink.hpp"
 #include "ftsim/record/csv_sink.hpp"
 #include "ftsim/record/output_folder.hpp"
 #include "ftsim/scenario/scenario.hpp"
 
 using namespace ftsim;
+using ftsim::manoeuvres::turning_kpis;
 using ftsim::manoeuvres::TurningKpis;
 using ftsim::manoeuvres::TurningKpiStream;
-using ftsim::manoeuvres::turning_kpis;
 namespace fs = std::filesystem;
 
 namespace {
@@ -182,6 +183,30 @@ TEST(RecordStreaming, StreamedRunAndOnTheFlyTurningKpisEqualInMemory) {
   ASSERT_TRUE(mem.kpis.contains("steady_turning_diameter_m"));
   ASSERT_TRUE(mem.kpis["steady_turning_diameter_m"].is_number());
   EXPECT_EQ(str.kpis.dump(), mem.kpis.dump());
+}
+
+// The contiguous buffer of ArraySink (what the Python package hands to NumPy) holds exactly the
+// rows of an in-memory run, row-major, and the same columns.
+TEST(RecordStreaming, ArraySinkHoldsTheRowsOfAnInMemoryRun) {
+  const Scenario s = turn_scenario(300.0, 0.25);
+  const RunOutput mem = run_scenario(s);
+  ArraySink arr;
+  run_scenario(s, mem.ship, RunRecording{&arr, false});
+  const auto& rows = mem.result.trajectory.rows;
+  ASSERT_GT(rows.size(), 1000u);
+  ASSERT_EQ(arr.rows(), rows.size());
+  ASSERT_EQ(arr.columns().size(), mem.result.trajectory.columns.size());
+  for (std::size_t j = 0; j < arr.columns().size(); ++j) {
+    EXPECT_EQ(arr.columns()[j].name, mem.result.trajectory.columns[j].name);
+    EXPECT_EQ(arr.columns()[j].unit, mem.result.trajectory.columns[j].unit);
+  }
+  const std::size_t nc = arr.columns().size();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < nc; ++j) {
+      const double a = arr.data()[i * nc + j], b = rows[i][j];
+      EXPECT_TRUE(std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b))
+          << "row " << i << " column " << j;
+    }
 }
 
 // On a synthetic circle of known radius turning ~30 circles (the stream's window moves on many

@@ -1,0 +1,21 @@
+# ftsim._native, the extension module of the Python package (included from the root
+# CMakeLists.txt with FTSIM_PYTHON=ON; `pip install ./python` configures it through
+# scikit-build-core, python/pyproject.toml). It links the position-independent objects of
+# ftsim_lib, so the module is self-contained apart from the system libraries the CLI uses too.
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+if(NOT nanobind_DIR)
+  # Outside scikit-build-core (which puts site-packages on CMAKE_PREFIX_PATH): ask nanobind.
+  execute_process(COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
+                  OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT)
+endif()
+find_package(nanobind CONFIG REQUIRED)
+
+nanobind_add_module(_native NB_STATIC src/native.cpp)
+target_link_libraries(_native PRIVATE ftsim_lib)
+target_compile_options(_native PRIVATE -Wall -Wextra)
+install(TARGETS _native LIBRARY DESTINATION ftsim)
+
+# Type stubs of the module (ftsim/_native.pyi), generated from the compiled module.
+nanobind_add_stub(_native_stub MODULE _native OUTPUT _native.pyi
+                  PYTHON_PATH $<TARGET_FILE_DIR:_native> DEPENDS _native)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/_native.pyi DESTINATION ftsim)

@@ -1,0 +1,26 @@
+#include "ftsim/scenario/run_to_folder.hpp"
+
+#include "ftsim/io/csv.hpp"
+#include "ftsim/record/csv_sink.hpp"
+
+namespace ftsim {
+
+RunOutput run_to_folder(const Scenario& s, const std::string& dir,
+                        std::shared_ptr<const ShipModel> ship, RowSink* also,
+                        const std::vector<std::pair<std::string, std::string>>& extra,
+                        const std::function<void(const OutputFolder&)>& before_commit) {
+  OutputFolder folder(dir);
+  RunOutput run;
+  {
+    CsvSink csv(folder.file("trajectory.csv"));
+    TeeSink tee({&csv, also});
+    run = run_scenario(s, std::move(ship), RunRecording{&tee, false});
+  }
+  write_run_files(run, folder.path());
+  for (const auto& [name, text] : extra) io::write_file_atomic(folder.file(name), text);
+  if (before_commit) before_commit(folder);
+  folder.commit();
+  return run;
+}
+
+}  // namespace ftsim
