@@ -138,7 +138,7 @@ def evaluate(runs: Sequence[Union[Result, str, "os.PathLike[str]"]],
             folder = os.fspath(run)
             if not os.path.exists(os.path.join(folder, "trajectory.csv")):
                 raise _native.InputError(f"{folder}: no trajectory.csv (give ftsim run folders)")
-            df = pd.read_csv(os.path.join(folder, "trajectory.csv"), float_precision="round_trip")
+            df = pd.read_csv(os.path.join(folder, "trajectory.csv"))
             units = {}
             cols = []
             for c in df.columns:

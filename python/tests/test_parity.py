@@ -14,7 +14,7 @@ TOL = 1e-12
 
 
 def read_trajectory_csv(path):
-    df = pd.read_csv(path, float_precision="round_trip")
+    df = pd.read_csv(path)
     names, units = [], {}
     for c in df.columns:
         name, _, unit = c.partition(" [")
@@ -53,7 +53,7 @@ def assert_trajectory_matches_csv(df, csv_path):
 
 
 def assert_events_match_csv(ev, csv_path):
-    ref = pd.read_csv(csv_path, float_precision="round_trip", keep_default_na=False)
+    ref = pd.read_csv(csv_path, keep_default_na=False)
     assert list(ref.columns) == ["t [s]", "kind", "detail", "x [m]", "y [m]"]
     assert len(ev) == len(ref)
     assert list(ev["kind"]) == list(ref["kind"])
