@@ -12,7 +12,7 @@ from concurrent.futures import ThreadPoolExecutor
 import ftsim
 
 SCENARIO = "config/scenarios/panama_canal.xml"
-CASES = [dict(duration=d) for d in (900, 950, 1000, 1050, 1100, 1150, 1200, 1250)]
+CASES = [dict(duration=d) for d in (2500, 2750, 3000, 3250, 3500, 3750, 4000, 4250)]
 repeats = int(sys.argv[1]) if len(sys.argv) > 1 else 3
 ship = ftsim.Ship.load("config/ships/qflex_lng")
 
@@ -38,7 +38,7 @@ def batch(k):
 
 
 assert threads(1) == threads(2)  # warm-up, and the same results
-print(f"8 cases of {SCENARIO} (900-1250 s each), best of {repeats}; wall / CPU in s")
+print(f"8 cases of {SCENARIO} (2500-4250 s each), best of {repeats}; wall / CPU in s")
 for name, f in (("Python threads", threads), ("ftsim.batch", batch)):
     res = {}
     for k in (1, 2):

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import json
 import warnings
-from typing import Any
+from typing import Any, Optional
 
 import numpy as np
 import pandas as pd
@@ -27,31 +27,46 @@ class Result:
         exits 4 then).  warnings: the run's warnings (also issued as RunWarning).
     """
 
-    __slots__ = ("trajectory", "events", "summary", "warnings", "failure", "_data")
+    __slots__ = ("summary", "warnings", "failure", "_data", "_columns", "_events", "_traj", "_ev")
 
     def __init__(self, raw: dict[str, Any]):
-        cols = raw["columns"]
-        names = [c[0] for c in cols]
-        data: np.ndarray = raw["data"]
-        self._data = data  # the engine's buffer (owned by this array), viewed by the DataFrame
-        self.trajectory = pd.DataFrame(data, columns=names, copy=False)
-        self.trajectory.attrs["units"] = {c[0]: c[1] for c in cols}
-        ev = raw["events"]
-        self.events = pd.DataFrame(
-            {
-                "t": np.array([e[0] for e in ev], dtype=float),
-                "kind": [e[1] for e in ev],
-                "detail": [e[2] for e in ev],
-                "x": np.array([e[3] for e in ev], dtype=float),
-                "y": np.array([e[4] for e in ev], dtype=float),
-            }
-        )
-        self.events.attrs["units"] = dict(EVENT_UNITS)
+        self._columns = raw["columns"]
+        self._data: np.ndarray = raw["data"]  # the engine's buffer, owned by this array
+        self._events = raw["events"]
+        self._traj: Optional[pd.DataFrame] = None
+        self._ev: Optional[pd.DataFrame] = None
         self.summary: dict[str, Any] = json.loads(raw["summary"])
         self.warnings: list[str] = list(raw["warnings"])
         self.failure: str = raw["failure"]
         for w in self.warnings:
-            warnings.warn(w, RunWarning, stacklevel=3)
+            warnings.warn(w, RunWarning, stacklevel=4)
+
+    @property
+    def trajectory(self) -> pd.DataFrame:
+        """The rows (built on first access: a view of the engine's buffer, no copy)."""
+        if self._traj is None:
+            cols = self._columns
+            df = pd.DataFrame(self._data, columns=[c[0] for c in cols], copy=False)
+            df.attrs["units"] = {c[0]: c[1] for c in cols}
+            self._traj = df
+        return self._traj
+
+    @property
+    def events(self) -> pd.DataFrame:
+        if self._ev is None:
+            ev = self._events
+            df = pd.DataFrame(
+                {
+                    "t": np.array([e[0] for e in ev], dtype=float),
+                    "kind": [e[1] for e in ev],
+                    "detail": [e[2] for e in ev],
+                    "x": np.array([e[3] for e in ev], dtype=float),
+                    "y": np.array([e[4] for e in ev], dtype=float),
+                }
+            )
+            df.attrs["units"] = dict(EVENT_UNITS)
+            self._ev = df
+        return self._ev
 
     @property
     def ok(self) -> bool:
