@@ -16,6 +16,7 @@
 #include "ftsim/model/ship_loader.hpp"
 #include "ftsim/record/csv_sink.hpp"
 #include "ftsim/record/output_folder.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/sim/integrator.hpp"
 #include "ftsim/sim/pilot_registry.hpp"
 
@@ -34,19 +35,31 @@ constexpr double kMaxCoordinate = 1.0e7;  // m: no waterway is 10,000 km from it
 
 Scenario load_scenario(const std::string& path) {
   if (!fs::is_regular_file(path)) throw InputError({path, 0, ""}, "scenario file not found");
-  const io::XmlSection x = io::load_xml(path);
+  std::string base_dir = fs::path(path).parent_path().string();
+  if (base_dir.empty()) base_dir = ".";
+  return read_scenario(io::load_xml(path), path, base_dir);
+}
+
+Scenario parse_scenario(const std::string& xml, const std::string& name,
+                        const std::string& base_dir) {
+  return read_scenario(io::parse_xml(xml, name), "", base_dir.empty() ? "." : base_dir);
+}
+
+Scenario read_scenario(const io::XmlSection& x, const std::string& path,
+                       const std::string& base_dir) {
   io::expect_root(x, {"scenario"});
   return io::reading(x, [&] {
     Scenario s;
     s.file = path;
-    s.base_dir = fs::path(path).parent_path().string();
-    if (s.base_dir.empty()) s.base_dir = ".";
+    s.base_dir = base_dir;
     x.find("description");  // free text, accepted
 
     const auto name_attr = x.attribute("name");
     if (name_attr && x.has("name"))
       throw InputError(x.where(*x.find("name")), "name given both as attribute and as a field");
-    s.name = name_attr ? *name_attr : x.string_or("name", fs::path(path).stem().string());
+    s.name = name_attr ? *name_attr
+                       : x.string_or("name", path.empty() ? std::string("scenario")
+                                                          : fs::path(path).stem().string());
     const auto& ship = x.require("ship");
     s.ship = resolve(s.base_dir, ship.value);
     if (!fs::exists(s.ship))
