@@ -194,6 +194,21 @@ struct Builder {
       cells.pop_back();  // tolerate a trailing ';'
     SourceLocation where{file, line, "<row>"};
     if (t.cols.empty()) throw InputError(where, "row without preceding <col> header");
+    if (cells.size() == 3 && printed_block(t)) {
+      // Kept: an error unless the reader takes the extra cells (XmlTable::ragged).
+      if (t.ragged.empty()) {
+        t.ragged = "row has " + std::to_string(cells.size()) + " cells, table has " +
+                   std::to_string(t.cols.size()) + " columns (" + col_names(t) + ")";
+        t.ragged_line = line;
+      }
+      for (std::size_t i = 0; i < t.cols.size(); ++i) {
+        where.element = "row, column '" + t.cols[i].name + "'";
+        check_value(t.cols[i].type.empty() ? "real" : t.cols[i].type, cells[i], where);
+      }
+      t.cells.push_back(std::move(cells));
+      t.row_lines.push_back(line);
+      return;
+    }
     if (cells.size() != t.cols.size())
       throw InputError(where, "row has " + std::to_string(cells.size()) + " cells, table has " +
                                   std::to_string(t.cols.size()) + " columns (" + col_names(t) +
@@ -204,6 +219,17 @@ struct Builder {
     }
     t.cells.push_back(std::move(cells));
     t.row_lines.push_back(line);
+  }
+
+  /// The two blocks the thesis prints with fewer columns than their rows have cells (three): the
+  /// thruster rows of 10.2.2.2 (one column `toeren`, rows nr; toeren; type) and the speed table of
+  /// 10.2.4 (`auto_positie`, `auto_snelheid`, rows with a leading number). Their rows are kept
+  /// (XmlTable::ragged) for the autopilot reader; any other row longer than its header is an
+  /// error here.
+  static bool printed_block(const XmlTable& t) {
+    if (t.cols.size() == 1) return iequal(t.cols[0].name, "toeren");
+    return t.cols.size() == 2 && iequal(t.cols[0].name, "auto_positie") &&
+           iequal(t.cols[1].name, "auto_snelheid");
   }
 
   static std::string col_names(const XmlTable& t) {
@@ -280,8 +306,13 @@ SourceLocation XmlTable::where(std::size_t row) const {
               std::to_string(row + 1)};
 }
 
+void XmlTable::check_shape() const {
+  if (!ragged.empty() && !ragged_accepted) throw InputError({file, ragged_line, "<row>"}, ragged);
+}
+
 double XmlTable::number(std::size_t row, const std::string& col, const std::string& si_unit,
                         const std::string& default_unit) const {
+  check_shape();
   auto c = find_col(col);
   if (!c) throw InputError(where(), "missing column '" + col + "'");
   auto w = where(row);
@@ -290,6 +321,7 @@ double XmlTable::number(std::size_t row, const std::string& col, const std::stri
 }
 
 long XmlTable::integer(std::size_t row, const std::string& col) const {
+  check_shape();
   auto c = find_col(col);
   if (!c) throw InputError(where(), "missing column '" + col + "'");
   auto w = where(row);
@@ -492,6 +524,7 @@ void check_section(const XmlSection& s) {
       throw InputError(s.where(c), "unknown field '" + c.name + "' in <" + s.tag + ">" +
                                        suggestion(c.name, s.asked) + known_list(s.asked));
   for (const auto& t : s.tables) {
+    t.check_shape();
     if (!t.used) {
       const std::string label =
           t.name.empty() ? (t.cols.empty() ? "" : t.cols.front().name) : t.name;

@@ -263,7 +263,7 @@ SpeedChangeSpec read_acceleration(const io::XmlSection& f, const ShipModel* ship
     throw InputError(f.where(), "steady_accel and steady_window must be positive");
   if (ship)
     for (const auto& p : ship->propellers)
-      if (std::abs(s.target_rps) > p.max_rps * (1 + 1e-9))
+      if (p.is_main() && std::abs(s.target_rps) > p.max_rps * (1 + 1e-9))
         throw InputError(f.where(), "propeller rate " + std::to_string(s.target_rps) +
                                         " rps exceeds the ship's maximum " +
                                         std::to_string(p.max_rps) + " rps");
@@ -280,7 +280,7 @@ SpeedChangeSpec read_stop(const io::XmlSection& f, const ShipModel* ship) {
   if (!(s.end_speed > 0)) throw InputError(f.where(), "end_speed must be positive");
   if (ship)
     for (const auto& p : ship->propellers)
-      if (std::abs(s.target_rps) > p.max_rps * (1 + 1e-9))
+      if (p.is_main() && std::abs(s.target_rps) > p.max_rps * (1 + 1e-9))
         throw InputError(f.where(), "propeller rate " + std::to_string(s.target_rps) +
                                         " rps exceeds the ship's maximum " +
                                         std::to_string(p.max_rps) + " rps");

@@ -118,7 +118,10 @@ void RudderStepPilot::order(const Measurement& m, double, bool first, Commands& 
 void SpeedChangePilot::order(const Measurement& m, double dt, bool first, Commands& cmd) {
   const double u = m.nu_r[kSurge];
   if (first) {
-    for (auto& n : cmd.rps) n = spec_.target_rps;
+    if (ship_)
+      ship_->set_main_rps(cmd.rps, spec_.target_rps);
+    else
+      for (auto& n : cmd.rps) n = spec_.target_rps;
     event(m, "engine_order", fmt("propellers to %.3f rps", spec_.target_rps));
     u_last_ = u;
     return;
@@ -146,10 +149,11 @@ const PilotRegistrar kStep("RUDDERSTEP", [](const io::XmlSection& f, const Pilot
   return std::unique_ptr<Pilot>(new RudderStepPilot(read_rudder_step(f, ctx.model)));
 });
 const PilotRegistrar kAccel("ACCELERATION", [](const io::XmlSection& f, const PilotContext& ctx) {
-  return std::unique_ptr<Pilot>(new SpeedChangePilot(read_acceleration(f, ctx.model), false));
+  return std::unique_ptr<Pilot>(
+      new SpeedChangePilot(read_acceleration(f, ctx.model), false, ctx.model));
 });
 const PilotRegistrar kStop("STOP", [](const io::XmlSection& f, const PilotContext& ctx) {
-  return std::unique_ptr<Pilot>(new SpeedChangePilot(read_stop(f, ctx.model), true));
+  return std::unique_ptr<Pilot>(new SpeedChangePilot(read_stop(f, ctx.model), true, ctx.model));
 });
 }  // namespace
 

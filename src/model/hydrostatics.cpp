@@ -9,12 +9,15 @@ namespace ftsim {
 
 HydrostaticsCoefficients read_hydrostatics(const io::XmlSection& s) {
   HydrostaticsCoefficients c;
-  c.heave_added_mass = s.real("heave_added_mass");
-  c.roll_added_inertia = s.real("roll_added_inertia");
-  c.pitch_added_inertia = s.real("pitch_added_inertia");
-  c.heave_damping = s.real("heave_damping");
-  c.roll_damping = s.real("roll_damping");
-  c.pitch_damping = s.real("pitch_damping");
+  // Each field may be left out when another component (the tabular hull's Z_wdot, K_pdot,
+  // M_qdot, Z_w, K_p, M_q) gives that term; load_ship checks that exactly one component does.
+  double* fields[6] = {&c.heave_added_mass, &c.roll_added_inertia, &c.pitch_added_inertia,
+                       &c.heave_damping,    &c.roll_damping,       &c.pitch_damping};
+  for (unsigned i = 0; i < 6; ++i)
+    if (s.has(kHydrostaticsFields[i])) {
+      *fields[i] = s.real(kHydrostaticsFields[i]);
+      c.given |= 1u << i;
+    }
   for (double a : {c.heave_added_mass, c.roll_added_inertia, c.pitch_added_inertia})
     if (!(a >= 0)) throw InputError(s.where(), "hydrostatics: added-mass fractions must be >= 0");
   for (double z : {c.heave_damping, c.roll_damping, c.pitch_damping})
@@ -38,6 +41,8 @@ Hydrostatics::Hydrostatics(HydrostaticsCoefficients c, const ShipModel& m) : c_(
   for (int i = 0; i < 3; ++i)
     damping_[i] = 2.0 * zeta[i] * std::sqrt(stiff[i] * (rigid[i] + added_[i]));
 }
+
+unsigned Hydrostatics::provides() const { return c_.given; }
 
 void Hydrostatics::add_mass(const ForceInput&, Mat6& mass) const {
   mass(kHeave, kHeave) += added_[0];

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "ftsim/core/units.hpp"
+#include "ftsim/model/hydrostatics.hpp"
 
 namespace ftsim {
 
@@ -88,6 +89,14 @@ PropellerSpec read_propeller(const io::XmlSection& s) {
   if (hand != "right" && hand != "left")
     throw InputError(s.where(), "handedness must be 'right' or 'left', found '" + hand + "'");
   p.right_handed = hand == "right";
+  const std::string kind = s.string_or("kind", "main");
+  if (kind == "bow")
+    p.kind = PropellerKind::Bow;
+  else if (kind == "stern")
+    p.kind = PropellerKind::Stern;
+  else if (kind != "main")
+    throw InputError(s.where(*s.find("kind")),
+                     "propeller kind must be 'main', 'bow' or 'stern', found '" + kind + "'");
   if (!(p.diameter > 0) || !(p.max_rps > 0))
     throw InputError(s.where(), "propeller diameter and max_rps must be positive");
   return p;
@@ -130,6 +139,33 @@ std::vector<TelegraphPosition> read_engine(const io::XmlSection& s, double scale
   return out;
 }
 
+/// One place decides each heave/roll/pitch added mass and damping (docs/tabular_model.md): two
+/// components giving the same term would count it twice; with a hydrostatics component every
+/// term must be given by one.
+void check_vertical_terms(const ShipModel& m, const io::XmlSection& root) {
+  static const char* hull_names[6] = {"Z_wdot", "K_pdot", "M_qdot", "Z_w", "K_p", "M_q"};
+  const ForceComponent* owner[6] = {};
+  for (const auto& c : m.components())
+    for (unsigned i = 0; i < 6; ++i)
+      if (c->provides() & (1u << i)) {
+        if (owner[i])
+          throw InputError(root.where(), std::string("the ") + vertical_term_name(1u << i) +
+                                             " is given by both '" + std::string(owner[i]->name()) +
+                                             "' and '" + std::string(c->name()) +
+                                             "': it would be counted twice; give it in one of "
+                                             "them (docs/tabular_model.md)");
+        owner[i] = c.get();
+      }
+  if (!m.find_component("hydrostatics")) return;
+  for (unsigned i = 0; i < 6; ++i)
+    if (!owner[i])
+      throw InputError(root.where(), std::string("hydrostatics: missing required field '") +
+                                         kHydrostaticsFields[i] + "' (the " +
+                                         vertical_term_name(1u << i) +
+                                         " is given by no component; or give " + hull_names[i] +
+                                         " in the tabular hull)");
+}
+
 }  // namespace
 
 std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
@@ -143,7 +179,8 @@ std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
     model->source_dir = file.parent_path().string();
     model->provenance = root.string_or("provenance", "");
     model->particulars = read_particulars(root.require_section("particulars"));
-    model->particulars.name = root.attribute("name").value_or(file.parent_path().filename().string());
+    model->particulars.name =
+        root.attribute("name").value_or(file.parent_path().filename().string());
     if (const auto* e = root.find_section("engine"))
       model->telegraph = read_engine(*e, model->particulars.scale);
     for (const auto* s : root.sections_named("rudder")) model->rudders.push_back(read_rudder(*s));
@@ -181,6 +218,7 @@ std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
       }
     }
     if (model->components().empty()) throw InputError(root.where(), "ship has no force components");
+    check_vertical_terms(*model, root);
     io::check_consumed(root);
     return std::shared_ptr<const ShipModel>(model);
   });

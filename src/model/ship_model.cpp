@@ -4,6 +4,25 @@
 
 namespace ftsim {
 
+const char* vertical_term_name(unsigned bit) {
+  switch (bit) {
+    case kHeaveAddedMass:
+      return "heave added mass";
+    case kRollAddedMass:
+      return "roll added inertia";
+    case kPitchAddedMass:
+      return "pitch added inertia";
+    case kHeaveDamping:
+      return "heave damping";
+    case kRollDamping:
+      return "roll damping";
+    case kPitchDamping:
+      return "pitch damping";
+    default:
+      return "?";
+  }
+}
+
 void ShipModel::add_component(std::unique_ptr<ForceComponent> c) {
   c->bind(*this);
   // Dependency order whatever the file order: a producer (propeller) goes before the first

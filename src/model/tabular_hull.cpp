@@ -3,10 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/model/ship_loader.hpp"
 
 namespace ftsim {
+
+namespace {
+constexpr const char* kDofNames[6] = {"X", "Y", "Z", "K", "M", "N"};
+constexpr const char* kAngleNames[3] = {"beta", "gamma", "chi"};
+constexpr const char* kTermNames[5] = {"beta", "gamma", "chi", "damping", "retardation"};
+
+double at_depth(const math::Table1D& t, double th) { return t.empty() ? 0.0 : t(th); }
+}  // namespace
 
 HydroAngles hydrodynamic_angles(double u, double v, double r, double lpp) {
   const double rl = 0.5 * r * lpp;
@@ -20,24 +29,74 @@ double tuck_parameter(double speed, double depth, double g) {
   return frh * frh / std::sqrt(1.0 - frh * frh);
 }
 
+double depth_froude(double speed, double depth, double g) {
+  if (!std::isfinite(depth) || depth <= 0) return 0.0;
+  return std::abs(speed) / std::sqrt(g * depth);
+}
+
+double mean_advance_angle(const ForceScratch& scratch, const std::vector<int>& props) {
+  double s = 0.0, c = 0.0;
+  for (int i : props) {
+    const double e = scratch.advance_angle[static_cast<std::size_t>(i)];
+    s += std::sin(e), c += std::cos(e);
+  }
+  return props.empty() ? 0.0 : std::atan2(s, c);
+}
+
 void TabularHull::bind(const ShipModel& m) {
   lpp_ = m.particulars.lpp;
   draft_ = m.particulars.draft;
   volume_ = m.particulars.volume;
   lpp3_ = std::pow(lpp_, 3);
+  uses_eps_ = false;
+  main_props_.clear();
+  for (std::size_t i = 0; i < m.propellers.size(); ++i)
+    if (m.propellers[i].is_main()) main_props_.push_back(static_cast<int>(i));
+  th_ref_dof_ = th_ref_angle_ = -1;
   for (int k = 0; k < 3; ++k) {
     angle_ref_[k] = -1;
     for (int d = 0; d < 6; ++d) {
       const auto& t = tables[d][k];
-      if (t.empty()) continue;
+      shares_angle_[d][k] = shares_th_[d][k] = false;
+      if (t.second() == "eps") uses_eps_ = true;
+      if (t.empty() || !t.second().empty()) continue;  // two-argument tables locate themselves
       if (angle_ref_[k] < 0) angle_ref_[k] = d;
       if (th_ref_dof_ < 0) th_ref_dof_ = d, th_ref_angle_ = k;
       shares_angle_[d][k] =
           math::same_axis(t.table().x_axis(), tables[angle_ref_[k]][k].table().x_axis());
-      shares_th_[d][k] = math::same_axis(
-          t.table().y_axis(), tables[th_ref_dof_][th_ref_angle_].table().y_axis());
+      shares_th_[d][k] =
+          math::same_axis(t.table().y_axis(), tables[th_ref_dof_][th_ref_angle_].table().y_axis());
     }
   }
+  // Output terms: listed when more than one is active.
+  bool active[5] = {false, false, false, false, false};
+  for (int k = 0; k < 3; ++k)
+    for (int d = 0; d < 6; ++d) active[k] = active[k] || !tables[d][k].empty();
+  for (const auto& t : damping) active[3] = active[3] || !t.empty();
+  has_damping_ = active[3];
+  for (const auto& t : retardation) active[4] = active[4] || !t.empty();
+  int n = 0;
+  for (bool a : active) n += a ? 1 : 0;
+  int next = 0;
+  for (int i = 0; i < 5; ++i) term_index_[i] = n > 1 && active[i] ? next++ : -1;
+}
+
+std::vector<std::string> TabularHull::term_names() const {
+  std::vector<std::string> out;
+  for (int i = 0; i < 5; ++i)
+    if (term_index_[i] >= 0) out.push_back(kTermNames[i]);
+  return out;
+}
+
+unsigned TabularHull::provides() const {
+  unsigned bits = 0;
+  if (!added_mass[10].empty()) bits |= kHeaveAddedMass;  // Z_wdot
+  if (!added_mass[8].empty()) bits |= kRollAddedMass;    // K_pdot
+  if (!added_mass[13].empty()) bits |= kPitchAddedMass;  // M_qdot
+  if (!damping[2].empty()) bits |= kHeaveDamping;        // Z_w
+  if (!damping[0].empty()) bits |= kRollDamping;         // K_p
+  if (!damping[5].empty()) bits |= kPitchDamping;        // M_q
+  return bits;
 }
 
 double TabularHull::t_over_h(const EnvironmentSample& env) const {
@@ -48,7 +107,7 @@ void TabularHull::add_mass(const ForceInput& in, Mat6& M) const {
   const double th = t_over_h(*in.env);
   const double k3 = 0.5 * in.env->rho * lpp3_;
   const double k4 = k3 * lpp_, k5 = k4 * lpp_;
-  auto a = [&](int i) { return added_mass[i].empty() ? 0.0 : added_mass[i](th); };
+  auto a = [&](int i) { return at_depth(added_mass[static_cast<std::size_t>(i)], th); };
   // thesis (3.45)-(3.50): hydrodynamic inertia X_udot u_dot, ... moved to the left-hand side.
   M(kSurge, kSurge) -= a(0) * k3;
   M(kSway, kSway) -= a(1) * k3;
@@ -64,6 +123,8 @@ void TabularHull::add_mass(const ForceInput& in, Mat6& M) const {
   M(kHeave, kPitch) -= a(11) * k4;
   M(kPitch, kHeave) -= a(12) * k4;
   M(kPitch, kPitch) -= a(13) * k5;
+  M(kSurge, kPitch) -= a(14) * k4;  // X_qdot q_dot, (3.45)
+  M(kPitch, kSurge) -= a(15) * k4;  // M_udot u_dot, (3.49)
 }
 
 double TabularHull::max_t_over_h() const {
@@ -73,9 +134,8 @@ double TabularHull::max_t_over_h() const {
   return m;
 }
 
-Vec6 TabularHull::forces(const ForceInput& in, ForceScratch&) const {
+Vec6 TabularHull::forces(const ForceInput& in, ForceScratch& scratch) const {
   const auto& env = *in.env;
-  // Roll, heave and pitch damping and restoring come from the hydrostatics component.
   const double u = in.nu_r[kSurge], v = in.nu_r[kSway], r = in.nu_r[kYaw];
   const double L = lpp_, T = draft_, rho = env.rho;
   const double th = t_over_h(env);
@@ -83,6 +143,9 @@ Vec6 TabularHull::forces(const ForceInput& in, ForceScratch&) const {
   const double rl = 0.5 * r * L;
   const double wgt[3] = {u * u + v * v, u * u + rl * rl, v * v + rl * rl};
   const double arg[3] = {ang.beta, ang.gamma, ang.chi};
+  const double speed = std::hypot(u, v);
+  const double fnh = depth_froude(speed, env.depth, env.g);
+  const double eps = uses_eps_ ? mean_advance_angle(scratch, main_props_) : 0.0;
   // Locate each angle and T/h once for all tables (bind()); a table with other breakpoints
   // locates for itself.
   math::Bracket b_arg[3], b_th;
@@ -92,57 +155,152 @@ Vec6 TabularHull::forces(const ForceInput& in, ForceScratch&) const {
   auto value = [&](int dof, int k) {
     const DepthTable& t = tables[dof][k];
     if (t.empty()) return 0.0;
-    const math::Table2D& tab = t.table();
-    return tab.at(shares_angle_[dof][k] ? b_arg[k] : tab.bracket_x(arg[k]),
-                  shares_th_[dof][k] ? b_th : tab.bracket_y(th));
-  };
-  auto sum = [&](int dof, int first_angle) {
-    double s = 0.0;
-    for (int k = first_angle; k < 3; ++k) s += wgt[k] * value(dof, k);
-    return s;
+    double c;
+    if (!t.second().empty()) {
+      c = t(arg[k], t.second() == "eps" ? eps : fnh, th);
+    } else {
+      const math::Table2D& tab = t.table();
+      c = tab.at(shares_angle_[dof][k] ? b_arg[k] : tab.bracket_x(arg[k]),
+                 shares_th_[dof][k] ? b_th : tab.bracket_y(th));
+    }
+    const DepthTable& sf = speed_factor[dof][k];
+    return sf.empty() ? c : c * sf(fnh, th);
   };
   const double q_lt = 0.5 * rho * L * T;
-  Vec6 f;
-  f[kSurge] = q_lt * sum(kSurge, 0);    // thesis (3.57)
-  f[kSway] = q_lt * sum(kSway, 0);      // thesis (3.58)
-  f[kYaw] = q_lt * L * sum(kYaw, 0);    // thesis (3.62)
-  f[kRoll] = q_lt * T * sum(kRoll, 0);  // thesis (3.60)
   // Heave and pitch: the beta term scales with the displacement and the Tuck parameter (squat),
   // thesis (3.59), (3.61).
   const double delta = rho * env.g * volume_;
-  const double tuh = tuck_parameter(std::hypot(u, v), env.depth, env.g);
-  f[kHeave] = delta * tuh * value(kHeave, kBeta) + q_lt * sum(kHeave, 1);
-  f[kPitch] = delta * L * tuh * value(kPitch, kBeta) + q_lt * T * sum(kPitch, 1);
+  const double tuh = tuck_parameter(speed, env.depth, env.g);
+  Vec6 term[3];
+  for (int k = 0; k < 3; ++k) {
+    Vec6& f = term[k];
+    f[kSurge] = q_lt * wgt[k] * value(kSurge, k);    // thesis (3.57)
+    f[kSway] = q_lt * wgt[k] * value(kSway, k);      // thesis (3.58)
+    f[kYaw] = q_lt * L * wgt[k] * value(kYaw, k);    // thesis (3.62)
+    f[kRoll] = q_lt * T * wgt[k] * value(kRoll, k);  // thesis (3.60)
+    f[kHeave] = k == kBeta ? delta * tuh * value(kHeave, k) : q_lt * wgt[k] * value(kHeave, k);
+    f[kPitch] =
+        k == kBeta ? delta * L * tuh * value(kPitch, k) : q_lt * T * wgt[k] * value(kPitch, k);
+  }
+  Vec6 f = term[0] + term[1] + term[2];
+  // Linear damping and coupling, (3.59)-(3.61): primes on 1/2 rho L^n sqrt(g L) (K_up: L^4).
+  Vec6 lin = Vec6::Zero();
+  if (has_damping_) {
+    const double w = in.nu_r[kHeave], p = in.nu_r[kRoll], q = in.nu_r[kPitch];
+    const double h2 = 0.5 * rho * L * L, h3 = h2 * L, h4 = h3 * L;
+    const double uref = std::sqrt(env.g * L);
+    auto c = [&](int i) { return at_depth(damping[static_cast<std::size_t>(i)], th); };
+    lin[kRoll] = h4 * (c(0) * uref + c(1) * u) * p;
+    lin[kHeave] = uref * (h2 * c(2) * w + h3 * c(3) * q);
+    lin[kPitch] = uref * (h3 * c(4) * w + h4 * c(5) * q);
+    f += lin;
+  }
+  if (scratch.terms) {
+    for (int k = 0; k < 3; ++k)
+      if (term_index_[k] >= 0) scratch.terms[term_index_[k]] = term[k];
+    if (term_index_[3] >= 0) scratch.terms[term_index_[3]] = lin;
+    if (term_index_[4] >= 0) scratch.terms[term_index_[4]] = Vec6::Zero();  // set by dynamics
+  }
   return f;
 }
 
-std::unique_ptr<TabularHull> read_tabular_hull(const io::XmlSection& sec, const ShipModel&) {
+bool TabularHull::has_acceleration_forces() const {
+  for (const auto& t : retardation)
+    if (!t.empty()) return true;
+  return false;
+}
+
+Vec6 TabularHull::acceleration_forces(const ForceInput& in, const Vec6& a) const {
+  // Retardation (3.52)-(3.53), primes on 1/2 rho L^3 (Z_udot, Z_vdot), L^4 (Z_rdot, M_vdot),
+  // L^5 (M_rdot).
+  const double th = t_over_h(*in.env);
+  const double k3 = 0.5 * in.env->rho * lpp3_, k4 = k3 * lpp_, k5 = k4 * lpp_;
+  auto c = [&](int i) { return at_depth(retardation[static_cast<std::size_t>(i)], th); };
+  Vec6 f = Vec6::Zero();
+  f[kHeave] =
+      k3 * c(0) * a[kSurge] + k3 * c(1) * std::abs(a[kSway]) + k4 * c(2) * std::abs(a[kYaw]);
+  f[kPitch] = k4 * c(3) * std::abs(a[kSway]) + k5 * c(4) * std::abs(a[kYaw]);
+  return f;
+}
+
+namespace {
+
+/// A table of coefficients vs T/h: its "T/h" column and the named ones (absent -> empty).
+template <std::size_t N>
+void read_coefficients(const io::XmlSection& sec, const char* table,
+                       const std::array<std::string_view, N>& names,
+                       std::array<math::Table1D, N>& out) {
+  const io::XmlTable* t = sec.find_table(table);
+  if (!t) return;
+  math::Axis th;
+  th.name = std::string(table) + ":T/h";
+  th.breakpoints = t->column("T/h", "-");
+  bool any = false;
+  for (std::size_t i = 0; i < N; ++i) {
+    const std::string n(names[i]);
+    if (!t->find_col(n)) continue;
+    out[i] = math::Table1D(th, t->column(n, "-"), t->where());
+    any = true;
+  }
+  // An unknown column is left unread: io::check_consumed names it (with "did you mean").
+  if (!any) throw InputError(t->where(), std::string("table '") + table + "' has no coefficient");
+}
+
+}  // namespace
+
+std::unique_ptr<TabularHull> read_tabular_hull(const io::XmlSection& sec, const ShipModel& m) {
   auto h = std::make_unique<TabularHull>();
-  static const char* dof_names[6] = {"X", "Y", "Z", "K", "M", "N"};
-  static const char* angle_names[3] = {"beta", "gamma", "chi"};
+  DepthTableSpec spec;
+  spec.second = {{"eps", "rad", "deg", true}, {"Fn_h", "-", "-", false}};
+  const DepthTableSpec speed_spec{"-", "-", false, {}};
   int found = 0;
   for (int d = 0; d < 6; ++d)
     for (int a = 0; a < 3; ++a) {
-      h->tables[d][a] = read_depth_table(sec, std::string(dof_names[d]) + "_" + angle_names[a]);
+      const std::string n = std::string(kDofNames[d]) + "_" + kAngleNames[a];
+      h->tables[d][a] = read_depth_table(sec, n, spec);
       found += h->tables[d][a].empty() ? 0 : 1;
+      h->speed_factor[d][a] = read_depth_table(sec, n + "_speed_factor", speed_spec);
+      if (!h->speed_factor[d][a].empty() && h->tables[d][a].empty())
+        throw InputError(sec.find_table(n + "_speed_factor")->where(),
+                         "speed factor for table '" + n + "', which is not given");
+      if (h->tables[d][a].second() == "eps" && m.propellers.empty())
+        throw InputError(sec.find_table(n)->where(),
+                         "table '" + n +
+                             "' takes the propeller loading angle eps but the ship has no "
+                             "propeller");
     }
   if (found == 0) throw InputError(sec.where(), "tabular hull has no coefficient tables");
   for (const auto& t : sec.tables) {
-    bool known = t.name == "added_mass";
+    bool known = t.name == "added_mass" || t.name == "damping" || t.name == "retardation" ||
+                 t.name == "retardation_kernel";
     for (int d = 0; d < 6 && !known; ++d)
-      for (int a = 0; a < 3; ++a)
-        if (t.name == std::string(dof_names[d]) + "_" + angle_names[a]) known = true;
+      for (int a = 0; a < 3; ++a) {
+        const std::string n = std::string(kDofNames[d]) + "_" + kAngleNames[a];
+        if (t.name == n || t.name == n + "_speed_factor") known = true;
+      }
     if (!known) throw InputError(t.where(), "unknown table '" + t.name + "' in tabular hull");
   }
-  if (const io::XmlTable* am = sec.find_table("added_mass")) {
-    math::Axis th;
-    th.name = "added_mass:T/h";
-    th.breakpoints = am->column("T/h", "-");
-    for (std::size_t i = 0; i < TabularHull::kAddedMassNames.size(); ++i) {
-      const std::string n(TabularHull::kAddedMassNames[i]);
-      if (!am->find_col(n)) continue;
-      h->added_mass[i] = math::Table1D(th, am->column(n, "-"), am->where());
-    }
+  read_coefficients(sec, "added_mass", TabularHull::kAddedMassNames, h->added_mass);
+  read_coefficients(sec, "damping", TabularHull::kDampingNames, h->damping);
+  read_coefficients(sec, "retardation", TabularHull::kRetardationNames, h->retardation);
+  if (const io::XmlTable* k = sec.find_table("retardation_kernel")) {
+    if (!h->has_acceleration_forces())
+      throw InputError(k->where(), "retardation_kernel without a retardation table");
+    math::Axis s;
+    s.name = "retardation_kernel:t";
+    s.breakpoints = k->column("t", "s", "s");
+    const std::vector<double> kv = k->column("k", "1/s", "1/s");
+    if (s.breakpoints.size() < 2 || s.breakpoints.front() != 0.0)
+      throw InputError(k->where(), "retardation_kernel: the lag t must start at 0 s (>= 2 rows)");
+    double integral = 0.0;
+    for (std::size_t i = 1; i < kv.size(); ++i)
+      integral += 0.5 * (kv[i] + kv[i - 1]) * (s.breakpoints[i] - s.breakpoints[i - 1]);
+    if (std::abs(integral - 1.0) > 0.01)
+      throw InputError(k->where(), "retardation_kernel: the integral of k over t is " +
+                                       std::to_string(integral) +
+                                       ", must be 1 (the coefficients give the size, the kernel "
+                                       "the time shape)");
+    h->retardation_kernel = math::Table1D(s, kv, k->where());
   }
   return h;
 }

@@ -5,6 +5,7 @@
 
 #include "ftsim/core/units.hpp"
 #include "ftsim/model/ship_loader.hpp"
+#include "ftsim/model/tabular_hull.hpp"
 
 namespace ftsim {
 
@@ -13,6 +14,9 @@ void TabularPropeller::bind(const ShipModel& m) {
   name_ = "propeller" + std::to_string(spec_.id);
   lpp_ = m.particulars.lpp;
   draft_ = m.particulars.draft;
+  induced_ = has_induced();
+  induced_mass_ = false;
+  for (const auto& t : induced_added_mass) induced_mass_ = induced_mass_ || !t.empty();
 }
 
 double TabularPropeller::thrust(double u_p, double n, double th, double rho, double* eps) const {
@@ -25,7 +29,11 @@ double TabularPropeller::thrust(double u_p, double n, double th, double rho, dou
 }
 
 double TabularPropeller::max_t_over_h() const {
-  return std::min({ct_star.max_t_over_h(), thrust_deduction.max_t_over_h(), wake.max_t_over_h()});
+  double m =
+      std::min({ct_star.max_t_over_h(), thrust_deduction.max_t_over_h(), wake.max_t_over_h()});
+  for (const auto& d : induced)
+    for (const auto& t : d) m = std::min(m, t.max_t_over_h());
+  return m;
 }
 
 Vec6 TabularPropeller::forces(const ForceInput& in, ForceScratch& scratch) const {
@@ -58,7 +66,59 @@ Vec6 TabularPropeller::forces(const ForceInput& in, ForceScratch& scratch) const
   f[kSurge] = X;
   f[kPitch] = spec_.z * X;  // moment of the thrust about the origin: M = z_P X
   f[kYaw] = -spec_.y * X;   // off-centre thrust
-  return f;
+  if (!induced_) return f;
+  // Propeller-induced hull forces (3.72)-(3.76) (the acceleration terms are in add_mass).
+  const HydroAngles ang = hydrodynamic_angles(u, v, r, lpp_);
+  static constexpr int kDof[5] = {kSway, kHeave, kRoll, kPitch, kYaw};
+  const double scale[5] = {k1, k3, draft_, lpp_, lpp_};
+  const double osc_scale[5] = {1.0, 1.0, draft_, lpp_, lpp_};
+  const bool osc = !oscillation[0].empty();
+  const double omega = osc ? oscillation[0](eps) : 0.0;
+  Vec6 hull = Vec6::Zero();
+  for (int d = 0; d < 5; ++d) {
+    double c = induced[d][0](ang.beta, eps, th) + induced[d][1](ang.gamma, eps, th);
+    double val = scale[d] * T * c;
+    if (osc && !oscillation[1 + d].empty()) {
+      const double phase = oscillation[6 + d].empty() ? 0.0 : oscillation[6 + d](eps);
+      val += k2 * osc_scale[d] * T * oscillation[1 + d](eps) * std::cos(omega * in.t + phase);
+    }
+    hull[kDof[d]] = val;
+  }
+  if (scratch.terms) {
+    scratch.terms[0] = f;
+    scratch.terms[1] = hull;
+  }
+  return f + hull;
+}
+
+bool TabularPropeller::has_induced() const {
+  for (const auto& d : induced)
+    for (const auto& t : d)
+      if (!t.empty()) return true;
+  if (!oscillation[0].empty()) return true;
+  for (const auto& t : induced_added_mass)
+    if (!t.empty()) return true;
+  return false;
+}
+
+void TabularPropeller::add_mass(const ForceInput& in, Mat6& M) const {
+  if (!induced_mass_) return;
+  const auto& env = *in.env;
+  const double th = std::isfinite(env.depth) && env.depth > 0 ? draft_ / env.depth : 0.0;
+  const double n = in.act->rps[static_cast<std::size_t>(index)];
+  const double load = std::abs(n / spec_.max_rps);
+  const double l3 = 0.5 * env.rho * lpp_ * lpp_ * lpp_, l4 = l3 * lpp_, l5 = l4 * lpp_;
+  auto a = [&](int i) {
+    const auto& t = induced_added_mass[static_cast<std::size_t>(i)];
+    return t.empty() ? 0.0 : load * t(th);
+  };
+  // |n/n_max| (Y_vdot_n v_dot + Y_rdot_n r_dot), ... of (3.72), (3.74), (3.76).
+  M(kSway, kSway) -= a(0) * l3;
+  M(kSway, kYaw) -= a(1) * l4;
+  M(kRoll, kSway) -= a(2) * l4;
+  M(kRoll, kYaw) -= a(3) * l5;
+  M(kYaw, kSway) -= a(4) * l4;
+  M(kYaw, kYaw) -= a(5) * l5;
 }
 
 std::unique_ptr<TabularPropeller> read_tabular_propeller(const io::XmlSection& sec,
@@ -82,6 +142,60 @@ std::unique_ptr<TabularPropeller> read_tabular_propeller(const io::XmlSection& s
   p->xi1 = sec.real_or("xi1", 0.0);
   p->xi3 = sec.real_or("xi3", 0.0);
   p->xi4 = sec.real_or("xi4", 0.0);
+  // Propeller-induced hull forces (3.72)-(3.76), all optional.
+  static const char* dofs[5] = {"Y", "Z", "K", "M", "N"};
+  static const char* angles[2] = {"beta", "gamma"};
+  DepthTableSpec spec;
+  spec.second = {{"eps", "rad", "deg", true}};
+  bool any_y = false, any_z = false;
+  for (int d = 0; d < 5; ++d)
+    for (int a = 0; a < 2; ++a) {
+      p->induced[d][a] = read_depth_table(sec, std::string(dofs[d]) + "_PT_" + angles[a], spec);
+      if (p->induced[d][a].empty()) continue;
+      if (d == 0) any_y = true;
+      if (d == 1) any_z = true;
+    }
+  if (any_y) p->k1 = sec.real("K1", "-");
+  if (any_z) p->k3 = sec.real("K3", "-");
+  if (const io::XmlTable* t = sec.find_table("propeller_oscillation")) {
+    static const char* cols[11] = {"omega", "Y_PTA", "Z_PTA", "K_PTA", "M_PTA", "N_PTA",
+                                   "phi_Y", "phi_Z", "phi_K", "phi_M", "phi_N"};
+    math::Axis e;
+    e.name = "propeller_oscillation:eps";
+    e.breakpoints = t->column("eps", "rad", "deg");
+    e.edge = math::EdgePolicy::Periodic;
+    e.period = 2.0 * units::pi;
+    const bool wrap =
+        e.breakpoints.size() > 1 && e.breakpoints.back() - e.breakpoints.front() >= e.period - 1e-9;
+    if (wrap) e.breakpoints.pop_back();
+    for (int c = 0; c < 11; ++c) {
+      if (!t->find_col(cols[c])) {
+        if (c == 0) throw InputError(t->where(), "propeller_oscillation needs the column omega");
+        continue;
+      }
+      std::vector<double> v = t->column(cols[c],
+                                        c == 0  ? "rad/s"
+                                        : c < 6 ? "-"
+                                                : "rad",
+                                        c == 0  ? "rad/s"
+                                        : c < 6 ? "-"
+                                                : "deg");
+      if (wrap) v.pop_back();
+      p->oscillation[static_cast<std::size_t>(c)] = math::Table1D(e, v, t->where());
+    }
+    p->k2 = sec.real("K2", "-");
+  }
+  if (const io::XmlTable* t = sec.find_table("induced_added_mass")) {
+    static const char* cols[6] = {"Y_vdot_n", "Y_rdot_n", "K_vdot_n",
+                                  "K_rdot_n", "N_vdot_n", "N_rdot_n"};
+    math::Axis th;
+    th.name = "induced_added_mass:T/h";
+    th.breakpoints = t->column("T/h", "-");
+    for (int c = 0; c < 6; ++c)
+      if (t->find_col(cols[c]))
+        p->induced_added_mass[static_cast<std::size_t>(c)] =
+            math::Table1D(th, t->column(cols[c], "-"), t->where());
+  }
   return p;
 }
 

@@ -1,5 +1,6 @@
 #include "ftsim/model/tabular_rudder.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ftsim/core/units.hpp"
@@ -15,7 +16,9 @@ void TabularRudder::bind(const ShipModel& m) {
   diameter_ = propeller >= 0 ? m.propellers.at(static_cast<std::size_t>(propeller)).diameter : 0.0;
 }
 
-double TabularRudder::max_t_over_h() const { return c_n.max_t_over_h(); }
+double TabularRudder::max_t_over_h() const {
+  return std::min(c_n.max_t_over_h(), c_d.max_t_over_h());
+}
 
 Vec6 TabularRudder::forces(const ForceInput& in, ForceScratch& scratch) const {
   const auto& env = *in.env;
@@ -45,17 +48,35 @@ Vec6 TabularRudder::forces(const ForceInput& in, ForceScratch& scratch) const {
   const double v_r = -(v_raw < 0 ? gamma_plus : gamma_minus) * v_raw;
   const double alpha = delta - std::atan2(v_r, std::abs(u_r));
   const double ur2 = u_r * u_r + v_r * v_r;
-  const double fn = 0.5 * rho * spec_.area * ur2 * c_n(alpha, th);
+  const double q = 0.5 * rho * spec_.area * ur2;
+  const double fn = q * c_n(alpha, th);
   const double ah = a_h.empty() ? 0.0 : a_h(th);
   const double xh = (x_h.empty() ? 0.0 : x_h(th)) * lpp_;
-  const double X = -(1.0 - t_r) * fn * std::sin(delta);  // (3.77)
-  const double fy = -fn * std::cos(delta);
-  Vec6 f = Vec6::Zero();
-  f[kSurge] = X;
-  f[kSway] = (1.0 + ah) * fy;                        // (3.78)
-  f[kRoll] = -(spec_.z + ah * z_h) * fy;             // (3.80)
-  f[kPitch] = spec_.z * X;                           // (3.81), z_HX ~ z_R
-  f[kYaw] = (spec_.x + ah * xh) * fy - spec_.y * X;  // (3.82)
+  // The rudder's own force (F_X, F_Y) on the hull, thesis (3.77)-(3.82).
+  auto on_hull = [&](double fx, double fy) {
+    Vec6 f = Vec6::Zero();
+    f[kSurge] = fx;                                     // (3.77)
+    f[kSway] = (1.0 + ah) * fy;                         // (3.78)
+    f[kRoll] = -(spec_.z + ah * z_h) * fy;              // (3.80)
+    f[kPitch] = z_hx * fx;                              // (3.81)
+    f[kYaw] = (spec_.x + ah * xh) * fy - spec_.y * fx;  // (3.82) and the off-centre F_X
+    return f;
+  };
+  // Normal force: F_X = -F_N sin(delta) (times 1 - t_R only where the ship file gives t_R, the
+  // MMG form), F_Y = -F_N cos(delta).
+  const Vec6 lift = on_hull(-(1.0 - t_r) * fn * std::sin(delta), -fn * std::cos(delta));
+  Vec6 f = lift;
+  if (!c_d.empty()) {
+    // Drag along the inflow: the rudder moves through the water at (u_R, v_R).
+    const double ur = std::sqrt(ur2);
+    const double d = q * c_d(alpha, th);
+    const Vec6 drag = ur > 0 ? on_hull(-d * u_r / ur, -d * v_r / ur) : Vec6::Zero();
+    f += drag;
+    if (scratch.terms) {
+      scratch.terms[0] = lift;
+      scratch.terms[1] = drag;
+    }
+  }
   return f;
 }
 
@@ -87,7 +108,11 @@ std::unique_ptr<TabularRudder> read_tabular_rudder(const io::XmlSection& sec, co
   r->a_h = depth_coeff("a_H");
   r->x_h = depth_coeff("x_H");
   r->z_h = sec.real_or("z_H", 0.0, "m");
-  r->t_r = sec.real("t_R", "-");
+  // t_R: the MMG factor (1 - t_R) on the normal-force part of X_R, only where the file asks
+  // for it; without it X_R = F_X as in thesis (3.77).
+  r->t_r = sec.real_or("t_R", 0.0, "-");
+  r->c_d = read_depth_table(sec, "C_D");
+  r->z_hx = sec.real_or("z_HX", m.rudders[static_cast<std::size_t>(r->index)].z, "m");
   r->eps_r = sec.real("epsilon", "-");
   r->kappa = sec.real("kappa", "-");
   r->gamma_plus = sec.real("gamma_R_plus", "-");

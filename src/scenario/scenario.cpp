@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <sstream>
 
+#include "ftsim/autopilot/io/track.hpp"
 #include "ftsim/core/datetime.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
@@ -47,19 +49,64 @@ Scenario load_scenario(const std::string& path) {
     if (name_attr && x.has("name"))
       throw InputError(x.where(*x.find("name")), "name given both as attribute and as a field");
     s.name = name_attr ? *name_attr : x.string_or("name", fs::path(path).stem().string());
-    const auto& ship = x.require("ship");
-    s.ship = resolve(s.base_dir, ship.value);
-    if (!fs::exists(s.ship))
-      throw InputError(x.where(ship), "ship folder/file '" + s.ship + "' does not exist");
+    // The FHR input list of thesis Table 10.1 (docs/scenario.md): its untagged line is the
+    // autopilot file, ALG the track, EQP the ship when it is an ftsim ship (folder with ship.xml
+    // or a <ship> file). The FHR-format entries ftsim does not read are errors.
+    std::optional<autopilot::InputList> list;
+    const io::XmlCoeff* list_field = x.has("input_list") ? &x.require("input_list") : nullptr;
+    if (list_field) {
+      const std::string lp = resolve(s.base_dir, list_field->value);
+      if (!fs::is_regular_file(lp))
+        throw InputError(x.where(*list_field), "input list '" + lp + "' does not exist");
+      list = autopilot::read_input_list(lp);
+      const std::pair<const char*, const std::optional<autopilot::InputList::Entry>*> unread[] = {
+          {"LDC", &list->ldc}, {"BEW", &list->bew}, {"RMP", &list->rmp},
+          {"CNT", &list->cnt}, {"BOD", &list->bod}, {"SNE", &list->sne},
+          {"INI", &list->ini}, {"KAN", &list->kan}, {"OEV", &list->oev}};
+      for (const auto& [tag, e] : unread)
+        if (*e)
+          throw InputError({lp, (*e)->line, std::string("tag ") + tag},
+                           std::string("input-list entry ") + tag +
+                               " is an FHR-format file that ftsim run does not read: give that "
+                               "input in the scenario (ship, <environment>) and drop the line");
+    }
+    if (const auto* ship = x.has("ship") ? &x.require("ship") : nullptr) {
+      if (list && list->eqp)
+        throw InputError(x.where(*ship),
+                         "the ship is given both here and as EQP in the input list");
+      s.ship = resolve(s.base_dir, ship->value);
+      if (!fs::exists(s.ship))
+        throw InputError(x.where(*ship), "ship folder/file '" + s.ship + "' does not exist");
+    } else if (list && list->eqp) {
+      s.ship = list->eqp->path;
+      const bool folder = fs::is_regular_file(fs::path(s.ship) / "ship.xml");
+      if (!folder && !(fs::is_regular_file(s.ship) && io::load_xml(s.ship).tag == "ship"))
+        throw InputError({list->file, list->eqp->line, "tag EQP"},
+                         "EQP '" + s.ship +
+                             "' is not an ftsim ship (a folder with ship.xml or a <ship> file); "
+                             "give the scenario's 'ship' instead");
+    } else {
+      x.require("ship");  // "missing required field 'ship'"
+    }
 
     const auto* ap = x.find("autopilot");
     const auto* ap_sec = x.find_section("autopilot");
     if (ap && ap_sec)
-      throw InputError(x.where(*ap), "give the autopilot either as a file or as a section, not both");
-    if (ap) {
-      s.autopilot_file = resolve(s.base_dir, ap->value);
-      if (!fs::is_regular_file(s.autopilot_file))
-        throw InputError(x.where(*ap), "autopilot file '" + s.autopilot_file + "' does not exist");
+      throw InputError(x.where(*ap),
+                       "give the autopilot either as a file or as a section, not both");
+    if ((ap || ap_sec) && list && list->autopilot)
+      throw InputError(ap ? x.where(*ap) : ap_sec->where(),
+                       "the autopilot is given both here and in the input list (line " +
+                           std::to_string(list->autopilot->line) + ")");
+    if (ap || (list && list->autopilot)) {
+      s.autopilot_file = ap ? resolve(s.base_dir, ap->value) : list->autopilot->path;
+      if (!fs::is_regular_file(s.autopilot_file)) {
+        if (ap)
+          throw InputError(x.where(*ap),
+                           "autopilot file '" + s.autopilot_file + "' does not exist");
+        throw InputError({list->file, list->autopilot->line, "autopilot path"},
+                         "autopilot file '" + s.autopilot_file + "' does not exist");
+      }
       s.autopilot = io::load_xml(s.autopilot_file);
       io::expect_root(s.autopilot, {"autopilot"});
     } else if (ap_sec) {
@@ -67,7 +114,21 @@ Scenario load_scenario(const std::string& path) {
       s.autopilot_file = path;
       ap_sec->mark_used();  // checked when the pilot is made from it (run_scenario)
     } else {
-      throw InputError(x.where(), "missing required field 'autopilot' (file) or <autopilot> section");
+      throw InputError(x.where(),
+                       "missing required field 'autopilot' (file) or <autopilot> section");
+    }
+    if (list && list->alg) {
+      // The track of a TRACKCONTROL / VOLG_BAAN run: the ALG entry (an absolute path), unless the
+      // autopilot file names one itself.
+      if (const auto* t = s.autopilot.find("track"))
+        throw InputError(s.autopilot.where(*t),
+                         "the track is given both here and as ALG in the input list " + list->file);
+      io::XmlCoeff c;
+      c.name = "track";
+      c.type = "string";
+      c.value = fs::absolute(list->alg->path).lexically_normal().string();
+      c.line = list->alg->line;
+      s.autopilot.coeffs.push_back(c);
     }
     s.autopilot.require("type_auto");
 
@@ -107,7 +168,8 @@ Scenario load_scenario(const std::string& path) {
     bool known = false;
     for (const auto& n : integrator_names()) known = known || n == s.integrator;
     if (!known)
-      throw InputError(x.where(x.require("integrator")), "unknown integrator '" + s.integrator + "'");
+      throw InputError(x.where(x.require("integrator")),
+                       "unknown integrator '" + s.integrator + "'");
     io::check_consumed(x);
     return s;
   });
@@ -197,7 +259,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
                      ") m is beyond any waterway (|x|, |y| <= 1e7 m in the local frame)");
   if (s.rps) {
     for (const auto& p : m.propellers)
-      if (std::abs(*s.rps) > p.max_rps)
+      if (p.is_main() && std::abs(*s.rps) > p.max_rps)
         throw InputError("propeller rate " + std::to_string(*s.rps * 60) +
                          " rpm is above the ship's max_rps of propeller " + std::to_string(p.id) +
                          " (" + std::to_string(p.max_rps * 60) + " rpm)");
@@ -301,7 +363,7 @@ void write_run_files(const RunOutput& out, const std::string& dir) {
     std::string detail = e.detail;
     for (char& c : detail)
       if (c == ',' || c == '\n') c = ';';  // keep the CSV one line per event, no quoting needed
-    append_number(ev, e.t);  // shortest round-trip, whatever the magnitude
+    append_number(ev, e.t);                // shortest round-trip, whatever the magnitude
     ev += "," + e.kind + "," + detail + ",";
     append_number(ev, e.x);
     ev += ',';

@@ -7,7 +7,38 @@
 namespace ftsim {
 
 ShipDynamics::ShipDynamics(const ShipModel& model, const Environment& env)
-    : model_(model), env_(env), m_rb_(model.rigid_body_mass()) {}
+    : model_(model), env_(env), m_rb_(model.rigid_body_mass()) {
+  const auto& comps = model.components();
+  accel_history_.resize(comps.size());
+  for (std::size_t k = 0; k < comps.size(); ++k) {
+    term_count_.push_back(comps[k]->term_names().size());
+    if (comps[k]->has_acceleration_forces()) accel_components_.push_back(k);
+  }
+}
+
+Vec6 convolve_kernel(const math::Table1D& kernel,
+                     const std::deque<std::pair<double, Vec6>>& history, double t,
+                     const Vec6& now) {
+  const double s_end = kernel.axis().breakpoints.back();
+  Vec6 sum = Vec6::Zero();
+  double s_prev = 0.0;
+  Vec6 v_prev = now;
+  for (auto it = history.rbegin(); it != history.rend(); ++it) {
+    const double s = t - it->first;
+    if (s <= s_prev) continue;  // not before t
+    const Vec6& v = it->second;
+    if (s >= s_end) {  // last segment, up to the end of the kernel
+      const double f = (s_end - s_prev) / (s - s_prev);
+      const Vec6 v_end = v_prev + f * (v - v_prev);
+      sum += 0.5 * (kernel(s_prev) * v_prev + kernel(s_end) * v_end) * (s_end - s_prev);
+      return sum;
+    }
+    sum += 0.5 * (kernel(s_prev) * v_prev + kernel(s) * v) * (s - s_prev);
+    s_prev = s;
+    v_prev = v;
+  }
+  return sum;
+}
 
 void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& act,
                               StateVector& xdot, DynamicsBreakdown* bd) const {
@@ -61,10 +92,20 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
 
   Mat6 m_a = Mat6::Zero();
   Vec6 tau = Vec6::Zero();
-  if (bd) bd->component_forces.clear();
-  for (const auto& c : model_.components()) {
+  const auto& comps = model_.components();
+  if (bd) {
+    bd->component_forces.clear();
+    bd->term_forces.resize(comps.size());
+  }
+  for (std::size_t k = 0; k < comps.size(); ++k) {
+    const auto& c = comps[k];
     c->add_mass(in, m_a);
+    if (bd) {
+      bd->term_forces[k].assign(term_count_[k], Vec6::Zero());
+      scratch.terms = term_count_[k] ? bd->term_forces[k].data() : nullptr;
+    }
     const Vec6 f = c->forces(in, scratch);
+    scratch.terms = nullptr;
     tau += f;
     if (bd) bd->component_forces.push_back(f);
   }
@@ -74,7 +115,40 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
     m_a_last_ = m_a;
   }
   const Vec6 rhs = tau - model_.rigid_body_coriolis(nu) + m_a * nu_c_dot;
-  const Vec6 nu_dot = lu_.solve(rhs);
+  Vec6 nu_dot = lu_.solve(rhs);
+  if (!accel_components_.empty()) {
+    // Acceleration forces (retardation, thesis 3.52-3.53, nonlinear in |v_dot|): evaluated with
+    // the accelerations of the first solve (relative to the water), then solved again (one
+    // fixed-point step; docs/tabular_model.md).
+    const Vec6 a_r = nu_dot - nu_c_dot;
+    Vec6 extra = Vec6::Zero();
+    for (std::size_t k : accel_components_) {
+      const ForceComponent& c = *comps[k];
+      const Vec6 now = c.acceleration_forces(in, a_r);
+      Vec6 f = now;
+      if (const math::Table1D* ker = c.acceleration_kernel()) {
+        auto& h = accel_history_[k];
+        if (bd) {
+          // Recorded evaluations (one per tick) keep the history; a repeated time replaces.
+          while (!h.empty() && h.back().first >= t) h.pop_back();
+        }
+        f = convolve_kernel(*ker, h, t, now);
+        if (bd) {
+          h.emplace_back(t, now);
+          const double keep = ker->axis().breakpoints.back();
+          while (h.size() > 2 && t - h[1].first > keep) h.pop_front();
+        }
+      }
+      extra += f;
+      if (bd) {
+        bd->component_forces[k] += f;
+        const int ti = c.acceleration_term();
+        if (ti >= 0) bd->term_forces[k][static_cast<std::size_t>(ti)] = f;
+      }
+    }
+    tau += extra;
+    nu_dot = lu_.solve(rhs + extra);
+  }
   xdot.tail<6>() = nu_dot;
 
   if (bd) {

@@ -142,11 +142,20 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
 
   RunResult res;
   std::vector<Column> columns = base_columns(m);
-  if (cfg_.record_forces)
+  if (cfg_.record_forces) {
     for (const auto& c : m.components())
       for (int k = 0; k < 6; ++k)
         columns.push_back(
             {std::string(kForceNames[k]) + "_" + std::string(c->name()), kForceUnits[k]});
+    // The named terms of components that are a sum of several (e.g. X_hull_beta, K_hull_damping,
+    // Y_propeller1_hull, X_rudder1_drag): docs/tabular_model.md.
+    for (const auto& c : m.components())
+      for (const auto& term : c->term_names())
+        for (int k = 0; k < 6; ++k)
+          columns.push_back(
+              {std::string(kForceNames[k]) + "_" + std::string(c->name()) + "_" + term,
+               kForceUnits[k]});
+  }
   const auto pilot_cols = pilot.columns();
   for (const auto& c : pilot_cols) columns.push_back(c);
   const std::size_t ncols = columns.size();
@@ -223,6 +232,10 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     if (cfg_.record_forces)
       for (const auto& f : bd.component_forces)
         for (int k = 0; k < 6; ++k) row.push_back(f[k]);
+    if (cfg_.record_forces)
+      for (const auto& terms : bd.term_forces)
+        for (const auto& f : terms)
+          for (int k = 0; k < 6; ++k) row.push_back(f[k]);
     pilot.values(row);
     row.resize(ncols, std::nan(""));
     sink.row(row);

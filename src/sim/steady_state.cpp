@@ -1,6 +1,7 @@
 #include "ftsim/sim/steady_state.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "ftsim/core/error.hpp"
 #include "ftsim/sim/dynamics.hpp"
@@ -11,7 +12,8 @@ namespace {
 Actuators actuators_at(const ShipModel& m, double rps) {
   Actuators a;
   a.rudder.assign(m.rudders.size(), 0.0);
-  a.rps.assign(m.propellers.size(), rps);
+  a.rps.assign(m.propellers.size(), 0.0);
+  m.set_main_rps(a.rps, rps);  // lateral thrusters idle
   return a;
 }
 
@@ -61,8 +63,11 @@ double self_propulsion_rps(const ShipModel& m, const Environment& env, double u,
   // u is the speed through the water (as in steady_approach): add the current's body components.
   const EnvironmentSample e = env.sample(0.0, s.eta, s.nu, m.particulars);
   s.nu.head<3>() += rotation_body_to_earth(0, 0, heading).transpose() * e.current;
-  double n_max = m.propellers.front().max_rps;
-  for (const auto& p : m.propellers) n_max = std::min(n_max, p.max_rps);
+  double n_max = std::numeric_limits<double>::infinity();
+  for (const auto& p : m.propellers)
+    if (p.is_main()) n_max = std::min(n_max, p.max_rps);
+  if (!std::isfinite(n_max))
+    throw InputError("ship has no main propeller: no self-propulsion rate");
   // Bisection + secant on the surge acceleration (monotone increasing in n for n >= 0).
   double lo = 0.0, hi = n_max;
   for (int outer = 0; outer < 3; ++outer) {

@@ -362,3 +362,24 @@ TEST(AutopilotConfig, RowsMustMatchTheShip) {
   ship.rudders.push_back(RudderSpec{2, 0, 0, 0, 1, 1, units::deg(35), units::deg(2.3)});
   EXPECT_NO_THROW(check_against_ship(c, ship));
 }
+
+// 10.2.2.2 exactly as printed: one `toeren` column and rows of three cells (nr; toeren; type).
+TEST(AutopilotConfig, ThrusterBlockAsPrintedIsRead) {
+  const auto c =
+      read(kCourseBase + kThrusterCount + std::string(kToerenCol) + kToerenRows + kRudders);
+  ASSERT_EQ(c.thrusters.size(), 2u);
+  EXPECT_EQ(c.thrusters[0].nr, 1);
+  EXPECT_EQ(c.thrusters[1].nr, 2);
+  EXPECT_DOUBLE_EQ(c.thrusters[1].rps, 1.0373);
+  EXPECT_EQ(c.thrusters[1].kind, 0);
+  EXPECT_TRUE(c.warnings.empty());
+  // Any other table with rows longer than its header is still the parser's error (the printed
+  // block shape is only accepted for the toeren and auto_positie/auto_snelheid blocks).
+  const std::string e = error_of(kCourseBase + R"(<coeff name="AANTAL_ROEREN" value="1"/>
+    <col name="roerstand" unit="graden"/><row>1; 0; 2</row>)");
+  EXPECT_NE(e.find("row has 3 cells, table has 1 columns"), std::string::npos) << e;
+  // A type code outside 0-4 is named.
+  const std::string k = error_of(kCourseBase + kThrusterCount + std::string(kToerenCol) +
+                                 "<row>1; 1.0; 7</row><row>2; 1.0; 0</row>");
+  EXPECT_NE(k.find("thruster type code 7"), std::string::npos) << k;
+}

@@ -52,8 +52,20 @@ class XmlTable {
   std::string file;
   mutable bool used = false;
   mutable std::set<std::string> asked;  // column names readers looked for (lower case)
+  // Rows of three cells under a shorter header, only in two blocks the thesis prints so (the
+  // thruster block, one column `toeren` with "nr; toeren; type" rows, 10.2.2.2; the speed table
+  // auto_positie, auto_snelheid with a leading row number, 10.2.4): kept whole, and an error (this
+  // message, at ragged_line) for every reader but the one that calls accept_longer_rows().
+  std::string ragged;
+  int ragged_line = 0;
+  mutable bool ragged_accepted = false;
 
   std::size_t rows() const { return cells.size(); }
+  /// The reader takes the rows' extra cells itself (from cells[r]); see `ragged`.
+  void accept_longer_rows() const { ragged_accepted = true; }
+  /// InputError (the parser's "row has N cells" message) if rows are longer than the header
+  /// and the reader did not accept it.
+  void check_shape() const;
   /// Mark the table and all its columns as read (for readers that take every column).
   void mark_used() const;
   /// Index of a column by name (case-insensitive), or nullopt.

@@ -89,8 +89,8 @@ class RudderStepPilot : public ManoeuvrePilot {
 /// ACCELERATION (stop = false) or STOP (stop = true).
 class SpeedChangePilot : public ManoeuvrePilot {
  public:
-  SpeedChangePilot(SpeedChangeSpec s, bool stop)
-      : ManoeuvrePilot(s.common), spec_(s), stop_(stop) {}
+  SpeedChangePilot(SpeedChangeSpec s, bool stop, const ShipModel* ship = nullptr)
+      : ManoeuvrePilot(s.common), spec_(s), stop_(stop), ship_(ship) {}
 
  protected:
   void order(const Measurement& m, double dt, bool first, Commands& cmd) override;
@@ -98,6 +98,7 @@ class SpeedChangePilot : public ManoeuvrePilot {
  private:
   SpeedChangeSpec spec_;
   bool stop_;
+  const ShipModel* ship_;  // the engine order goes to its main propellers (all without a ship)
   double u_last_ = 0, steady_for_ = 0;
 };
 

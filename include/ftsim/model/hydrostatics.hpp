@@ -4,7 +4,8 @@
 // with A_w, GM_T, GM_L from the ship's particulars, plus the added mass and a linear damping of
 // these three modes so that every ship is a stable 6-DOF body (the MMG hull is 3-DOF).
 //
-// The file gives (all required, no silent defaults):
+// The file gives (each required unless another component gives that term, see
+// docs/tabular_model.md "one place decides"; no silent defaults):
 //   heave_added_mass, roll_added_inertia, pitch_added_inertia: A_33 / m, A_44 / I_xx,
 //       A_55 / I_yy (fractions of the rigid-body value about the origin);
 //   heave_damping, roll_damping, pitch_damping: zeta, the fraction of critical damping,
@@ -20,7 +21,13 @@ namespace ftsim {
 struct HydrostaticsCoefficients {
   double heave_added_mass = 0, roll_added_inertia = 0, pitch_added_inertia = 0;
   double heave_damping = 0, roll_damping = 0, pitch_damping = 0;
+  unsigned given = 0;  // VerticalTerm bits of the fields the file gives
 };
+
+/// Field names in VerticalTerm bit order.
+inline constexpr const char* kHydrostaticsFields[6] = {"heave_added_mass",    "roll_added_inertia",
+                                                       "pitch_added_inertia", "heave_damping",
+                                                       "roll_damping",        "pitch_damping"};
 
 HydrostaticsCoefficients read_hydrostatics(const io::XmlSection& s);
 
@@ -30,6 +37,7 @@ class Hydrostatics : public ForceComponent {
   std::string_view name() const override { return "hydrostatics"; }
   void add_mass(const ForceInput& in, Mat6& mass) const override;
   Vec6 forces(const ForceInput& in, ForceScratch& scratch) const override;
+  unsigned provides() const override;
 
   /// Restoring coefficients C_33 (N/m, at the design density), C_44, C_55 (Nm/rad).
   double c33() const { return c33_; }

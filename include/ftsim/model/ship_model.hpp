@@ -2,6 +2,7 @@
 // The ship model: constant after load, shared read-only by every run and thread (model constant,
 // state separate). It is the particulars, the actuator layout, and a list of force components
 // (hull, propellers, rudders, hydrostatics, squat, banks, wind, ...), each with one job.
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "ftsim/core/types.hpp"
 #include "ftsim/environment/sample.hpp"
+#include "ftsim/math/table.hpp"
 
 namespace ftsim {
 
@@ -43,8 +45,16 @@ struct RudderSpec {
   double delay = 0;  // steering dead time (s): the gear acts on the order given this long ago
 };
 
+/// What a <propeller> entry is: a main propeller (thrust, thesis 3.68) or a lateral tunnel
+/// thruster at the bow or the stern (component lateral_thruster; its rate is never set by the
+/// engine or speed orders: the speed controllers and the self-propulsion solver act on the main
+/// propellers only).
+enum class PropellerKind { Main, Bow, Stern };
+
 struct PropellerSpec {
   int id = 0;
+  PropellerKind kind = PropellerKind::Main;
+  bool is_main() const { return kind == PropellerKind::Main; }
   double x = 0, y = 0, z = 0;  // propeller position (m), body axes
   double diameter = 0;         // D_P (m)
   double max_rps = 0;          // n_max (1/s)
@@ -73,6 +83,9 @@ struct ForceScratch {
   std::vector<double> thrust;         // T_P of each propeller (N)
   std::vector<double> advance_angle;  // eps* of each propeller (rad)
   std::vector<double> inflow_speed;   // axial inflow to each propeller u_P (m/s)
+  /// Set (by the dynamics, only for evaluations that are recorded) to room for the terms of the
+  /// component being evaluated (ForceComponent::term_names()); the component writes each term.
+  Vec6* terms = nullptr;
   void resize(std::size_t n_prop) {
     thrust.assign(n_prop, 0.0);
     advance_angle.assign(n_prop, 0.0);
@@ -92,6 +105,19 @@ struct ForceInput {
 
 class ShipModel;
 
+/// Heave/roll/pitch added masses and linear damping: which component gives them (one place
+/// decides, docs/tabular_model.md). Bits of ForceComponent::provides().
+enum VerticalTerm : unsigned {
+  kHeaveAddedMass = 1u << 0,
+  kRollAddedMass = 1u << 1,
+  kPitchAddedMass = 1u << 2,
+  kHeaveDamping = 1u << 3,
+  kRollDamping = 1u << 4,
+  kPitchDamping = 1u << 5,
+};
+/// Names of the VerticalTerm bits, in bit order (e.g. "heave added mass").
+const char* vertical_term_name(unsigned bit);
+
 /// One force/moment contributor. Forces act at the body origin (midship) in body axes.
 class ForceComponent {
  public:
@@ -110,6 +136,26 @@ class ForceComponent {
   /// Evaluation stage: producers of ForceScratch values (propellers, 0) run before the
   /// components that read them (rudders, 2); everything else is 1. ShipModel orders by stage.
   virtual int stage() const { return 1; }
+  /// Names of the terms forces() is the sum of, for the output columns ("beta", "damping",
+  /// ...); empty when the component is a single term. When ForceScratch::terms is set, forces()
+  /// writes term k there (the terms sum to the returned force, except the acceleration term).
+  virtual std::vector<std::string> term_names() const { return {}; }
+  /// The VerticalTerm bits this component gives (a ship where two components give the same
+  /// one is refused at load: it would be counted twice).
+  virtual unsigned provides() const { return 0; }
+  /// Forces that depend on the accelerations other than linearly through the added mass
+  /// (retardation, thesis 3.52-3.53, with |v_dot|). The dynamics solves once without them,
+  /// evaluates them with that nu_dot (relative to the water) and solves again. The result is
+  /// the instantaneous value; with a kernel (acceleration_kernel()) the dynamics applies
+  /// F(t) = integral_0^T k(s) F_inst(t - s) ds over the recorded history.
+  virtual bool has_acceleration_forces() const { return false; }
+  virtual Vec6 acceleration_forces(const ForceInput&, const Vec6& /*nu_r_dot*/) const {
+    return Vec6::Zero();
+  }
+  /// Kernel k(s) (1/s, unit integral) over the time lag s, or nullptr (instantaneous).
+  virtual const math::Table1D* acceleration_kernel() const { return nullptr; }
+  /// Index of the acceleration term in term_names() (-1: none or not listed).
+  virtual int acceleration_term() const { return -1; }
 };
 
 class ShipModel {
@@ -126,6 +172,19 @@ class ShipModel {
   const ForceComponent* find_component(std::string_view name) const;
   /// The smallest max_t_over_h() of the components: tables cover T/h in [0, this].
   double max_t_over_h() const;
+  /// Set the rate of every main propeller to n (lateral thrusters keep theirs).
+  void set_main_rps(std::vector<double>& rps, double n) const {
+    for (std::size_t i = 0; i < rps.size() && i < propellers.size(); ++i)
+      if (propellers[i].is_main()) rps[i] = n;
+  }
+  /// Mean |rate| of the main propellers (0 without).
+  double mean_main_rps(const std::vector<double>& rps) const {
+    double s = 0;
+    int k = 0;
+    for (std::size_t i = 0; i < rps.size() && i < propellers.size(); ++i)
+      if (propellers[i].is_main()) s += std::abs(rps[i]), ++k;
+    return k ? s / k : 0.0;
+  }
 
   /// Rigid-body mass matrix about the origin (Fossen 2011, 3.44), with r_g = (xg, 0, zg).
   Mat6 rigid_body_mass() const;

@@ -8,8 +8,18 @@
 //   phi* = atan(|v| / (0.7 pi n D)),  gamma* = atan(|r L/2| / (0.7 pi n D)) (3.70)-(3.71)
 // (q_j = 1 in quadrant j of eps*). Quadrant 1: n > 0, u_P >= 0 (ahead); 2: n < 0, u_P > 0;
 // 3: n < 0, u_P <= 0; 4: n > 0, u_P < 0. The thrust of an off-centre propeller also gives a yaw
-// moment -y_P X_P. The propeller-induced side forces (3.72)-(3.76) are optional tables of
-// (beta, eps*) not used by the shipped ships (documented in docs/tabular_model.md).
+// moment -y_P X_P. The propeller-induced hull forces (3.72)-(3.76) are optional:
+//   Y_P = |n/n_max| (Y_vdot_n v_dot + Y_rdot_n r_dot) + K1 T_P (Y_PT(beta, eps*) + Y_PT(gamma,
+//   eps*))
+//         + K2 T_P Y_PTA(eps*) cos(omega(eps*) t + phi_Y(eps*))
+//   Z_P = K3 T_P (Z_PT(beta, eps*) + Z_PT(gamma, eps*)) + K2 T_P Z_PTA cos(...)
+//   K_P = |n/n_max| (K_vdot_n v_dot + K_rdot_n r_dot) + T_M T_P (K_PT(beta) + K_PT(gamma)) + K2 T_M
+//   T_P K_PTA cos M_P = L T_P (M_PT(beta) + M_PT(gamma)) + K2 L T_P M_PTA cos(...) N_P = |n/n_max|
+//   (N_vdot_n v_dot + N_rdot_n r_dot) + L T_P (N_PT(beta) + N_PT(gamma)) + K2 L T_P N_PTA cos
+// (tables Y_PT_beta, Y_PT_gamma, ... in (angle, eps, T/h); propeller_oscillation over eps;
+// induced_added_mass vs T/h; docs/tabular_model.md). The shipped ships have none of them.
+#include <array>
+
 #include "ftsim/model/depth_table.hpp"
 #include "ftsim/model/ship_model.hpp"
 
@@ -21,6 +31,10 @@ class TabularPropeller : public ForceComponent {
   void bind(const ShipModel& m) override;
   Vec6 forces(const ForceInput& in, ForceScratch& scratch) const override;
   int stage() const override { return 0; }
+  void add_mass(const ForceInput& in, Mat6& mass) const override;
+  std::vector<std::string> term_names() const override {
+    return induced_ ? std::vector<std::string>{"thrust", "hull"} : std::vector<std::string>{};
+  }
   double max_t_over_h() const override;
 
   int index = 0;                // 0-based propeller index in the model
@@ -28,6 +42,15 @@ class TabularPropeller : public ForceComponent {
   DepthTable thrust_deduction;  // f(eps*, T/h)
   DepthTable wake;              // w(beta_P, T/h)
   double xi1 = 0, xi3 = 0, xi4 = 0;
+  /// Propeller-induced hull forces (3.72)-(3.76): induced[dof][angle], dof Y, Z, K, M, N,
+  /// angle beta, gamma (hull drift and yaw angles), second argument eps*.
+  std::array<std::array<DepthTable, 2>, 5> induced;
+  double k1 = 0, k2 = 0, k3 = 0;
+  /// Over eps*: omega (rad/s), amplitudes Y_PTA..N_PTA, phases phi_Y..phi_N (rad); empty: none.
+  std::array<math::Table1D, 11> oscillation;
+  /// |n/n_max| added masses Y_vdot_n, Y_rdot_n, K_vdot_n, K_rdot_n, N_vdot_n, N_rdot_n vs T/h.
+  std::array<math::Table1D, 6> induced_added_mass;
+  bool has_induced() const;
 
   /// Thrust and advance angle for inflow u_P and rate n (exposed for tests and tools).
   double thrust(double u_p, double n, double t_over_h, double rho, double* eps = nullptr) const;
@@ -36,6 +59,7 @@ class TabularPropeller : public ForceComponent {
   std::string name_ = "propeller";
   PropellerSpec spec_;
   double lpp_ = 0, draft_ = 0;
+  bool induced_ = false, induced_mass_ = false;  // has_induced(), any induced added mass (bind)
 };
 
 std::unique_ptr<TabularPropeller> read_tabular_propeller(const io::XmlSection& sec,

@@ -8,9 +8,13 @@
 //                gamma_R differs with the sign of beta_R = beta - l'_R r')
 //   angle        alpha_R = delta - atan2(v_R, u_R),  U_R^2 = u_R^2 + v_R^2
 //   normal force F_N = 1/2 rho A_R U_R^2 C_N(alpha_R)   (C_N over the four quadrants)
-//   X_R = -(1 - t_R) F_N sin(delta)                                          (3.77)
-//   F_Y = -F_N cos(delta);  Y_R = (1 + a_H) F_Y                               (3.78)
+//   drag (optional table C_D) D = 1/2 rho A_R U_R^2 C_D(alpha_R), along the inflow
+//   F_X = -F_N sin(delta) - D u_R / U_R,  F_Y = -F_N cos(delta) - D v_R / U_R
+//   X_R = F_X                                                                 (3.77)
+//     (the MMG form -(1 - t_R) F_N sin(delta) - D u_R/U_R only when the file gives t_R)
+//   Y_R = (1 + a_H) F_Y                                                       (3.78)
 //   K_R = -(z_R + a_H z_H) F_Y                                                (3.80)
+//   M_R = z_HX X_R  (z_HX default z_R)                                        (3.81)
 //   N_R = (x_R + a_H x_H) F_Y - y_R X_R                                       (3.82)
 // delta > 0 is starboard helm (turns the ship to starboard). Interaction coefficients a_H, x_H
 // may depend on T/h.
@@ -25,6 +29,9 @@ class TabularRudder : public ForceComponent {
   void bind(const ShipModel& m) override;
   Vec6 forces(const ForceInput& in, ForceScratch& scratch) const override;
   int stage() const override { return 2; }
+  std::vector<std::string> term_names() const override {
+    return c_d.empty() ? std::vector<std::string>{} : std::vector<std::string>{"lift", "drag"};
+  }
   double max_t_over_h() const override;
 
   int index = 0;           // rudder index
@@ -32,7 +39,9 @@ class TabularRudder : public ForceComponent {
   DepthTable c_n;          // C_N(alpha, T/h)
   math::Table1D a_h, x_h;  // vs T/h; x_H in units of L_pp
   double z_h = 0;          // m, below the origin
-  double t_r = 0;          // rudder drag-deduction factor t_R
+  double t_r = 0;          // MMG factor t_R (0 unless the file gives t_R: thesis 3.77)
+  DepthTable c_d;          // C_D(alpha, T/h), optional (empty: no drag)
+  double z_hx = 0;         // m, lever of X_R in pitch (3.81)
   double eps_r = 1;        // (1 - w_R)/(1 - w_P)
   double kappa = 0.5;
   double gamma_plus = 0.5, gamma_minus = 0.5;  // gamma_R for beta_R > 0 / beta_R < 0

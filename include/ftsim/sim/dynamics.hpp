@@ -7,7 +7,9 @@
 // unsteady currents). For a uniform steady current this is exactly Galilean: the track relative
 // to the water is the same as without current.
 #include <Eigen/LU>
+#include <deque>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "ftsim/environment/environment.hpp"
@@ -29,6 +31,8 @@ struct DynamicsBreakdown {
   EnvironmentSample env;
   Vec6 nu_r = Vec6::Zero();
   std::vector<Vec6> component_forces;  // in model component order
+  // The named terms of each component (ForceComponent::term_names()), same order.
+  std::vector<std::vector<Vec6>> term_forces;
   Vec6 total = Vec6::Zero();
   Vec6 nu_dot = Vec6::Zero();
   Mat6 added_mass = Mat6::Zero();  // sum of the components' added-mass matrices
@@ -67,6 +71,17 @@ class ShipDynamics {
   mutable BankSample banks_;
   mutable Mat6 m_a_last_ = Mat6::Constant(std::numeric_limits<double>::quiet_NaN());
   mutable Eigen::PartialPivLU<Mat6> lu_;
+  // Output terms per component, and the components with acceleration forces (retardation):
+  // their instantaneous values at the recorded evaluations (one per tick) for the kernel.
+  std::vector<std::size_t> term_count_;
+  std::vector<std::size_t> accel_components_;
+  mutable std::vector<std::deque<std::pair<double, Vec6>>> accel_history_;
 };
+
+/// F(t) = integral_0^{s_end} k(s) F(t - s) ds by the trapezoidal rule over the lags of the
+/// current value (s = 0) and of the history samples (times before t, oldest first); no history
+/// = steady before it (zero acceleration forces). Exposed for tests.
+Vec6 convolve_kernel(const math::Table1D& kernel,
+                     const std::deque<std::pair<double, Vec6>>& history, double t, const Vec6& now);
 
 }  // namespace ftsim

@@ -94,26 +94,49 @@ void read_thrusters(const io::XmlSection& f, AutopilotConfig& cfg) {
   const io::XmlTable* t = table_with(f, "toeren");
   check_count(f, "AANTAL_THRUSTERS", t, "toeren", &cfg.thrusters_where);
   if (!t) return;
-  // The thesis prints only the `toeren` column; its rows are "nr; toeren; type". ftsim takes
-  // the number from a column named nr / nr_thruster / nr_schroef (else the row order) and the
-  // optional type code from a column named type / soort.
+  // The thesis prints only the `toeren` column; its rows are "nr; toeren; type" (10.2.2.2:
+  // `<col name="toeren" .../>` then `<row>1; 1.0373 ; 0</row>`). That block is read as printed:
+  // a single toeren column whose rows have three cells. Otherwise ftsim takes the number from a
+  // column named nr / nr_thruster / nr_schroef (else the row order) and the optional type code
+  // from a column named type / soort.
+  const bool printed_block = t->cols.size() == 1 && !t->ragged.empty();
   std::optional<std::size_t> nr_col;
-  for (const char* n : {"nr", "nr_thruster", "nr_schroef", "nr_thr"})
-    if (auto c = t->find_col(n)) nr_col = c;
   std::optional<std::string> kind_col;
-  for (const char* n : {"type", "soort", "thruster_type"})
-    if (t->find_col(n)) kind_col = n;
+  if (printed_block) {
+    t->accept_longer_rows();
+    t->find_col("toeren");
+  } else {
+    for (const char* n : {"nr", "nr_thruster", "nr_schroef", "nr_thr"})
+      if (auto c = t->find_col(n)) nr_col = c;
+    for (const char* n : {"type", "soort", "thruster_type"})
+      if (t->find_col(n)) kind_col = n;
+  }
   std::vector<int> ids;
   for (std::size_t r = 0; r < t->rows(); ++r) {
     ThrusterSetting s;
-    s.nr =
-        nr_col ? static_cast<int>(t->integer(r, t->cols[*nr_col].name)) : static_cast<int>(r + 1);
-    s.rps = t->number(r, "toeren", "1/s", "1/s");
-    s.kind = kind_col ? static_cast<int>(t->integer(r, *kind_col)) : 0;
-    if (s.kind != 0)
-      cfg.warnings.push_back(t->where(r).str() + ": thruster type code " +
-                             std::to_string(s.kind) + " of thruster " + std::to_string(s.nr) +
-                             " is read but not modelled: it acts as a main propeller");
+    if (printed_block) {
+      const auto& c = t->cells[r];
+      SourceLocation w = t->where(r);
+      if (c.size() != 3)
+        throw InputError(w, "thruster row has " + std::to_string(c.size()) +
+                                " cells: the thesis block (one toeren column) needs 3 (nr; "
+                                "toeren; type)");
+      s.nr = static_cast<int>(io::parse_integer(c[0], w));
+      w.element += ", column 'toeren'";
+      s.rps = io::to_si(io::parse_real(c[1], w), t->cols[0].unit, "1/s", "1/s", w);
+      s.kind = static_cast<int>(io::parse_integer(c[2], t->where(r)));
+    } else {
+      s.nr =
+          nr_col ? static_cast<int>(t->integer(r, t->cols[*nr_col].name)) : static_cast<int>(r + 1);
+      s.rps = t->number(r, "toeren", "1/s", "1/s");
+      s.kind = kind_col ? static_cast<int>(t->integer(r, *kind_col)) : 0;
+    }
+    // Type codes (10.2.2.2 lists port, starboard, bow and stern thrusters; the LNG example
+    // gives 0 for its two main propellers): 0 main, 1 port, 2 starboard, 3 bow, 4 stern. They are
+    // checked against the ship's propeller entries (check_against_ship).
+    if (s.kind < 0 || s.kind > 4)
+      throw InputError(t->where(r), "thruster type code " + std::to_string(s.kind) +
+                                        " (expected 0 main, 1 port, 2 starboard, 3 bow, 4 stern)");
     ids.push_back(s.nr);
     cfg.thrusters.push_back(s);
   }
@@ -155,11 +178,30 @@ void read_speed(const io::XmlSection& f, AutopilotConfig& cfg) {
     if (!t->find_col("auto_snelheid"))
       throw InputError(t->where(), "table with 'auto_positie' has no column 'auto_snelheid'");
     const bool has_nr = t->find_col("nr").has_value();
+    // As printed in 10.2.4: the two columns and rows "nr; positie; snelheid" (three cells).
+    const bool printed_block = t->cols.size() == 2 && !t->ragged.empty();
+    if (printed_block) t->accept_longer_rows();
     for (std::size_t r = 0; r < t->rows(); ++r) {
       if (has_nr && t->integer(r, "nr") != static_cast<long>(r + 1))
         throw InputError(t->where(r), "column 'nr' must number the rows 1, 2, ... in order");
-      SpeedPoint p{t->number(r, "auto_positie", "m", "m"),
-                   t->number(r, "auto_snelheid", "m/s", "m/s")};
+      SpeedPoint p;
+      if (printed_block) {
+        const auto& c = t->cells[r];
+        SourceLocation w = t->where(r);
+        if (c.size() != 3)
+          throw InputError(w, "speed row has " + std::to_string(c.size()) +
+                                  " cells: the thesis block needs 3 (nr; auto_positie; "
+                                  "auto_snelheid)");
+        if (io::parse_integer(c[0], w) != static_cast<long>(r + 1))
+          throw InputError(w, "the row number must number the rows 1, 2, ... in order");
+        const auto& cp = t->cols[*t->find_col("auto_positie")];
+        const auto& cs = t->cols[*t->find_col("auto_snelheid")];
+        const bool pos_first = t->find_col("auto_positie") == 0u;
+        p = {io::to_si(io::parse_real(c[pos_first ? 1 : 2], w), cp.unit, "m", "m", w),
+             io::to_si(io::parse_real(c[pos_first ? 2 : 1], w), cs.unit, "m/s", "m/s", w)};
+      } else {
+        p = {t->number(r, "auto_positie", "m", "m"), t->number(r, "auto_snelheid", "m/s", "m/s")};
+      }
       if (p.speed < 0) throw InputError(t->where(r), "column 'auto_snelheid' must be >= 0");
       if (!sp.table.empty() && !(p.position > sp.table.back().position))
         throw InputError(t->where(r), "column 'auto_positie' must increase from row to row");
@@ -380,6 +422,25 @@ void check_against_ship(const AutopilotConfig& cfg, const ShipModel& ship) {
                                               std::to_string(units::to_deg(-r.delta)) +
                                               " deg exceeds the ship's " +
                                               std::to_string(units::to_deg(max)) + " deg");
+  }
+  for (const auto& t : cfg.thrusters) {
+    const PropellerSpec& p = ship.propellers[static_cast<std::size_t>(t.nr - 1)];
+    const bool ok = t.kind == 3   ? p.kind == PropellerKind::Bow
+                    : t.kind == 4 ? p.kind == PropellerKind::Stern
+                    : t.kind == 1 ? p.is_main() && p.y < 0
+                    : t.kind == 2 ? p.is_main() && p.y > 0
+                                  : p.is_main();
+    if (!ok) {
+      const char* what = p.kind == PropellerKind::Bow     ? "a bow thruster (code 3)"
+                         : p.kind == PropellerKind::Stern ? "a stern thruster (code 4)"
+                         : p.y < 0                        ? "a main propeller to port (code 0 or 1)"
+                         : p.y > 0 ? "a main propeller to starboard (code 0 or 2)"
+                                   : "a centreline main propeller (code 0)";
+      throw InputError(cfg.thrusters_where, "thruster " + std::to_string(t.nr) + " has type code " +
+                                                std::to_string(t.kind) +
+                                                " but the ship's propeller " +
+                                                std::to_string(t.nr) + " is " + what);
+    }
   }
   for (const auto& t : cfg.thrusters) {
     const double max = ship.propellers[static_cast<std::size_t>(t.nr - 1)].max_rps;

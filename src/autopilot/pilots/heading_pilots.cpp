@@ -17,9 +17,12 @@ double rudder_limit(const ShipModel& m) {
 
 Track load_config_track(const AutopilotConfig& cfg) {
   if (cfg.track_file.empty())
-    throw InputError(cfg.type_where, cfg.type_auto +
-                                         " needs a track: add <coeff name=\"track\" "
-                                         "type=\"string\" value=\"path\"/>");
+    throw InputError(cfg.type_where,
+                     cfg.type_auto +
+                         " needs a track and none is given: missing field 'track' in the "
+                         "autopilot file (<coeff name=\"track\" type=\"string\" "
+                         "value=\"path\"/>), or the ALG entry of the scenario's input_list "
+                         "(thesis Table 10.1)");
   return read_track(cfg.track_file);
 }
 
@@ -57,9 +60,7 @@ void HeadingPilot::start(const Measurement& m, Commands& cmd) {
   cmd.rps = cfg_.thrusters.empty() && !m.act.rps.empty() ? m.act.rps : fixed_rps_;
   if (cfg_.thrusters.empty()) fixed_rps_ = cmd.rps;
   if (speed_) {
-    double n0 = 0;
-    for (double n : cmd.rps) n0 += n;
-    speed_->start(cmd.rps.empty() ? 0.0 : n0 / static_cast<double>(cmd.rps.size()));
+    speed_->start(model_->mean_main_rps(cmd.rps));
   }
   g_ = guide(m);
   last_error_ = units::wrap_pi(g_.psi_d - m.eta[5]);
@@ -72,7 +73,7 @@ void HeadingPilot::set_orders(const Measurement& m, double rudder, double dt, Co
     if (cmd.rudder_status.size() <= i || cmd.rudder_status[i] != 0) cmd.rudder[i] = rudder;
   if (speed_) {
     const double n = speed_->update(m.nu_r[0], g_.along_track, dt);
-    std::fill(cmd.rps.begin(), cmd.rps.end(), n);
+    model_->set_main_rps(cmd.rps, n);
   } else {
     cmd.rps = fixed_rps_;
   }
@@ -94,9 +95,7 @@ void HeadingPilot::update(const Measurement& m, double dt, Commands& cmd) {
   in.raw_error = units::wrap_pi(g_.psi_d - m.eta[5]);
   in.error = filter_.input(in.raw_error);
   in.r = m.nu[5];  // psi_d_dot = 0: the set-point is treated as piecewise constant (de/dt = -r)
-  double n = 0;
-  for (double v : m.act.rps) n += std::abs(v);
-  in.n = m.act.rps.empty() ? 0.0 : n / static_cast<double>(m.act.rps.size());
+  in.n = model_->mean_main_rps(m.act.rps);
   in.dt = dt;
   if (cfg_.limit_feedback)
     for (int l : m.rudder_limit)

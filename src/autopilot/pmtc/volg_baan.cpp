@@ -303,7 +303,7 @@ void VolgBaanPilot::update(const Measurement& m, double dt, Commands& cmd) {
     if (prop_due) {
       while (next_prop_t_ <= m.t + eps) next_prop_t_ += p.propeller_period;
       tele_ = ch.telegraph;
-      std::fill(rps_.begin(), rps_.end(), ch.rps);
+      model_->set_main_rps(rps_, ch.rps);
     }
     // Keep the orders the gear may still execute (the longest dead time) and the one before.
     double d = 0;

@@ -22,7 +22,7 @@ namespace ftsim::autopilot {
 struct ThrusterSetting {
   int nr = 0;
   double rps = 0;  // 1/s (or telegraph position for CPP propellers; ftsim treats it as rps)
-  int kind = 0;    // third column of the thesis rows (thruster type code, kept for reference)
+  int kind = 0;    // type code: 0 main, 1 port, 2 starboard, 3 bow, 4 stern (thesis 10.2.2.2)
 };
 
 /// One rudder row (thesis 10.2.2.3).
