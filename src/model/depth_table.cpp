@@ -153,10 +153,11 @@ DepthTable read_depth_table(const io::XmlSection& sec, const std::string& name,
       allowed += (allowed.empty() ? "" : ", ") + s.name;
     }
     const SourceLocation where{t->file, t->cols[1].line, "col '" + t->cols[1].name + "'"};
-    throw InputError(
-        where, "column 2 of table '" + name + "' must be T/h=<value>" +
-                   (allowed.empty() ? std::string() : " or a second argument (" + allowed + ")") +
-                   ", found '" + t->cols[1].name + "'");
+    throw InputError(where,
+                     "depth column must be named T/h=<value>" +
+                         (allowed.empty() ? std::string()
+                                          : " (or column 2 a second argument: " + allowed + ")") +
+                         ", found '" + t->cols[1].name + "' in table '" + name + "'");
   }
   math::Axis arg = make_axis(t->column(t->cols[0].name, spec.arg_si_unit, spec.arg_default_unit),
                              name + ":" + t->cols[0].name, spec.periodic);

@@ -29,8 +29,10 @@ double TabularPropeller::thrust(double u_p, double n, double th, double rho, dou
 }
 
 double TabularPropeller::max_t_over_h() const {
+  // A constant `w` holds at every depth.
   double m =
-      std::min({ct_star.max_t_over_h(), thrust_deduction.max_t_over_h(), wake.max_t_over_h()});
+      std::min({ct_star.max_t_over_h(), thrust_deduction.max_t_over_h(),
+                wake_constant ? std::numeric_limits<double>::infinity() : wake.max_t_over_h()});
   for (const auto& d : induced)
     for (const auto& t : d) m = std::min(m, t.max_t_over_h());
   return m;
@@ -136,6 +138,7 @@ std::unique_ptr<TabularPropeller> read_tabular_propeller(const io::XmlSection& s
     const double w0 = sec.real("w", "-");
     math::Axis one{{0.0}, math::EdgePolicy::Clamp, 0, "w"};
     p->wake = DepthTable(math::Table2D(one, one, {{w0}}, sec.where()));
+    p->wake_constant = true;
   } else {
     p->wake = read_depth_table(sec, "wake", {}, true);
   }

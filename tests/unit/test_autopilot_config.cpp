@@ -345,14 +345,14 @@ TEST(AutopilotConfig, RowsMustMatchTheShip) {
   ShipModel ship;
   ship.particulars.name = "single screw";
   ship.rudders.push_back(RudderSpec{1, 0, 0, 0, 1, 1, units::deg(35), units::deg(2.3)});
-  ship.propellers.push_back(PropellerSpec{1, 0, 0, 0, 1, 3, 0, true});
+  ship.propellers.push_back(PropellerSpec{1, PropellerKind::Main, 0, 0, 0, 1, 3, 0, true});
   try {
     check_against_ship(c, ship);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("AANTAL_THRUSTERS"), std::string::npos) << e.what();
   }
-  ship.propellers.push_back(PropellerSpec{2, 0, 0, 0, 1, 3, 0, true});
+  ship.propellers.push_back(PropellerSpec{2, PropellerKind::Main, 0, 0, 0, 1, 3, 0, true});
   try {
     check_against_ship(c, ship);
     FAIL() << "no error";

@@ -27,7 +27,8 @@ ShipModel twin_ship() {
   for (int i = 1; i <= 2; ++i) {
     s.rudders.push_back(
         RudderSpec{i, -50, i == 1 ? -5.0 : 5.0, 3, 10, 5, units::deg(35), units::deg(3)});
-    s.propellers.push_back(PropellerSpec{i, -48, i == 1 ? -5.0 : 5.0, 4, 5, 3, 0, i == 1});
+    s.propellers.push_back(
+        PropellerSpec{i, PropellerKind::Main, -48, i == 1 ? -5.0 : 5.0, 4, 5, 3, 0, i == 1});
   }
   return s;
 }

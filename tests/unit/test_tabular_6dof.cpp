@@ -146,7 +146,8 @@ TEST(DepthTable6Dof, TwoArgumentTableIsBilinearAndLinearInDepth) {
     read_depth_table(s, "X_beta", {}, true);
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("must be T/h=<value>"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must be named T/h=<value>"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -445,8 +446,9 @@ RunOutput synthetic_zigzag(double first_rudder_deg, double duration) {
 
 // The full ship sails a zigzag in shallow water: finite, every term column in the output, the
 // retardation and propeller-induced terms non-zero; and port/starboard mirror symmetry: the
-// zigzag to port is the mirror image of the one to starboard.
-TEST(Synthetic6Dof, ZigzagRunsAndIsTheMirrorImageOfItsPortTwin) {
+// zigzag to port is the mirror image of the one to starboard. (Slow: two runs with the 30 s
+// retardation kernel, ~20 s at -O1 on a loaded machine.)
+TEST(Synthetic6DofSlow, ZigzagRunsAndIsTheMirrorImageOfItsPortTwin) {
   const RunOutput sb = synthetic_zigzag(10, 300);
   const RunOutput ps = synthetic_zigzag(-10, 300);
   ASSERT_TRUE(sb.result.failure.empty()) << sb.result.failure;
@@ -462,7 +464,7 @@ TEST(Synthetic6Dof, ZigzagRunsAndIsTheMirrorImageOfItsPortTwin) {
   EXPECT_GT(ind, 0.0);
   const auto y1 = tr.series("y"), y2 = ps.result.trajectory.series("y");
   const auto r1 = tr.series("roll"), r2 = ps.result.trajectory.series("roll");
-  const auto z1 = tr.series("heave"), z2 = ps.result.trajectory.series("heave");
+  const auto z1 = tr.series("z"), z2 = ps.result.trajectory.series("z");
   ASSERT_EQ(y1.size(), y2.size());
   double ymax = 0, rmax = 0;
   for (std::size_t i = 0; i < y1.size(); ++i) {

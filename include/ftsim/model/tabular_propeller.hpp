@@ -41,6 +41,7 @@ class TabularPropeller : public ForceComponent {
   DepthTable ct_star;           // C_T*(eps*, T/h), periodic in eps*
   DepthTable thrust_deduction;  // f(eps*, T/h)
   DepthTable wake;              // w(beta_P, T/h)
+  bool wake_constant = false;   // given as one value `w`: valid at every depth
   double xi1 = 0, xi3 = 0, xi4 = 0;
   /// Propeller-induced hull forces (3.72)-(3.76): induced[dof][angle], dof Y, Z, K, M, N,
   /// angle beta, gamma (hull drift and yaw angles), second argument eps*.
