@@ -118,7 +118,10 @@ void RudderStepPilot::order(const Measurement& m, double, bool first, Commands& 
 void SpeedChangePilot::order(const Measurement& m, double dt, bool first, Commands& cmd) {
   const double u = m.nu_r[kSurge];
   if (first) {
-    for (auto& n : cmd.rps) n = spec_.target_rps;
+    if (ship_)
+      ship_->set_main_rps(cmd.rps, spec_.target_rps);
+    else
+      for (auto& n : cmd.rps) n = spec_.target_rps;
     event(m, "engine_order", fmt("propellers to %.3f rps", spec_.target_rps));
     u_last_ = u;
     return;
@@ -159,7 +162,7 @@ std::unique_ptr<Pilot> SpeedChangeSpec::make(const PilotContext& ctx) const {
   check_ranges(*this, spec_location(*this));
   if (ctx.model)
     check_against_ship(common, std::nullopt, target_rps, *ctx.model, spec_location(*this));
-  return std::make_unique<SpeedChangePilot>(*this, stop);
+  return std::make_unique<SpeedChangePilot>(*this, stop, ctx.model);
 }
 
 namespace {
