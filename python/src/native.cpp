@@ -31,7 +31,7 @@
 #include "ftsim/planning/grid_map.hpp"
 #include "ftsim/planning/planner.hpp"
 #include "ftsim/record/array_sink.hpp"
-#include "ftsim/scenario/batch.hpp"
+#include "ftsim/study/batch.hpp"
 #include "ftsim/scenario/manoeuvre_scenario.hpp"
 #include "ftsim/scenario/run_to_folder.hpp"
 #include "ftsim/scenario/scenario.hpp"
