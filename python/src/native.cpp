@@ -1,6 +1,6 @@
 // ftsim._native: the C++ engine in-process for the Python package (python/ftsim). A thin layer:
 // every function calls the library entry points the CLI uses (scenario/scenario.hpp,
-// scenario/manoeuvre_scenario.hpp, scenario/batch.hpp); the Python modules turn the results into
+// scenario/manoeuvre_scenario.hpp, study/batch.hpp); the Python modules turn the results into
 // pandas objects. Runs release the GIL. The trajectory is one row-major buffer of doubles
 // (record/array_sink.hpp) handed to NumPy as is: the array owns the buffer, no value is copied.
 #include <nanobind/nanobind.h>

@@ -263,12 +263,7 @@ SpeedChangeSpec read_acceleration(const io::XmlSection& f, const ShipModel* ship
   s.steady_window = f.real_or("steady_window", 60.0, "s", "s");
   if (!(s.steady_accel > 0) || !(s.steady_window > 0))
     throw InputError(f.where(), "steady_accel and steady_window must be positive");
-  if (ship)
-    for (const auto& p : ship->propellers)
-      if (p.is_main() && std::abs(s.target_rps) > p.max_rps * (1 + 1e-9))
-        throw InputError(f.where(), "propeller rate " + std::to_string(s.target_rps) +
-                                        " rps exceeds the ship's maximum " +
-                                        std::to_string(p.max_rps) + " rps");
+  if (ship) check_against_ship({}, std::nullopt, s.target_rps, *ship, f.where());
   return s;
 }
 
@@ -281,12 +276,7 @@ SpeedChangeSpec read_stop(const io::XmlSection& f, const ShipModel* ship) {
   s.target_rps = target_rps(f, s.common).value_or(0.0);
   s.end_speed = f.real_or("end_speed", 0.1, "m/s");
   if (!(s.end_speed > 0)) throw InputError(f.where(), "end_speed must be positive");
-  if (ship)
-    for (const auto& p : ship->propellers)
-      if (p.is_main() && std::abs(s.target_rps) > p.max_rps * (1 + 1e-9))
-        throw InputError(f.where(), "propeller rate " + std::to_string(s.target_rps) +
-                                        " rps exceeds the ship's maximum " +
-                                        std::to_string(p.max_rps) + " rps");
+  if (ship) check_against_ship({}, std::nullopt, s.target_rps, *ship, f.where());
   return s;
 }
 
@@ -308,7 +298,7 @@ void check_against_ship(const CommonSpec& c, std::optional<double> rudder,
                                     std::to_string(units::to_deg(rs.max_angle)) + " deg");
   if (rps)
     for (const auto& p : ship.propellers)
-      if (std::abs(*rps) > p.max_rps * (1 + 1e-9))
+      if (p.is_main() && std::abs(*rps) > p.max_rps * (1 + 1e-9))  // the order is to main ones
         throw InputError(where, "propeller rate " + std::to_string(*rps) +
                                     " rps exceeds the ship's maximum " + std::to_string(p.max_rps) +
                                     " rps");
@@ -356,9 +346,7 @@ class SpecWriter {
     root_.coeffs.push_back({name, "", "string", value, "", 0});
   }
   void real(const std::string& name, const std::string& unit, double value) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, value);  // shortest round trip
-    root_.coeffs.push_back({name, unit, "real", std::string(buf, r.ptr), "", 0});
+    root_.coeffs.push_back({name, unit, "real", num(value), "", 0});
   }
   void integer(const std::string& name, long value) {
     root_.coeffs.push_back({name, "-", "integer", std::to_string(value), "", 0});
@@ -393,7 +381,7 @@ class SpecWriter {
   }
 
  private:
-  static std::string num(double v) {
+  static std::string num(double v) {  // shortest round trip
     char buf[32];
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
     return std::string(buf, r.ptr);
