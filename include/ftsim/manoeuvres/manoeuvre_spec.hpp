@@ -87,8 +87,9 @@ SpeedChangeSpec read_acceleration(const io::XmlSection& file, const ShipModel* s
 SpeedChangeSpec read_stop(const io::XmlSection& file, const ShipModel* ship = nullptr);
 
 /// The checks of a spec that need the ship (numbers of propeller orders and initial rudder angles,
-/// the rudder magnitude against every rudder's limit, a propeller rate against the main propellers' max_rps), for specs
-/// built by code; the readers make the same checks with the file's line numbers.
+/// the rudder magnitude against every rudder's limit, a propeller rate against the main propellers'
+/// max_rps), for specs built by code; the readers make the same checks with the file's line
+/// numbers.
 void check_against_ship(const CommonSpec& c, std::optional<double> rudder,
                         std::optional<double> rps, const ShipModel& ship,
                         const SourceLocation& where);
