@@ -125,9 +125,13 @@ CalibrationSpec read_calibration_spec(const std::string& path) {
   spec.scale = x.real("scale");
   if (!(spec.scale >= 1)) throw InputError(x.where(x.require("scale")), "scale must be >= 1");
   spec.algorithm = x.string_or("algorithm", spec.algorithm);
-  try {
-    nlopt::opt probe(spec.algorithm.c_str(), 1);
-  } catch (const std::exception&) {
+  // Looked up by name here: nlopt::opt(const char*) stores nlopt_algorithm_from_string's -1 for
+  // an unknown name in the enum before it checks it (undefined behaviour, found by
+  // fuzz_calibration).
+  bool known = false;
+  for (int a = 0; a < NLOPT_NUM_ALGORITHMS && !known; ++a)
+    known = spec.algorithm == nlopt_algorithm_to_string(static_cast<nlopt_algorithm>(a));
+  if (!known) {
     throw InputError(x.where(x.require("algorithm")),
                      "unknown NLopt algorithm '" + spec.algorithm +
                          "' (e.g. LN_BOBYQA, LN_NELDERMEAD, LN_COBYLA)");

@@ -174,6 +174,10 @@ TEST(CalibrationSpec, MalformedInputsAreNamed) {
       bad_bounds + "<row>overshoot1; 8; 20/5; 5.8; 1; absolute</row></table></stage>\n",
       "lower <= initial <= upper");
   expect_input_error("", "no <stage>");
+  // An unknown algorithm is named (found by fuzz_calibration: NLopt's own lookup was UB for it).
+  expect_input_error("  <coeff name=\"algorithm\" type=\"string\" value=\"LN_BOBYQ*\"/>\n" + stage +
+                         "<row>overshoot1; 8; 20/5; 5.8; 1; absolute</row></table></stage>\n",
+                     "unknown NLopt algorithm 'LN_BOBYQ*'");
 }
 
 TEST(CalibrationFactors, ScaleOneDepthColumnOnly) {
