@@ -43,6 +43,18 @@ std::pair<std::string, std::string> axis_units(const std::string& kind) {
   return {"-", ""};
 }
 
+/// A from/to/step range: finite, step > 0, to >= from, and at most kMaxAxisValues values (a
+/// study of millions of runs is a typo, e.g. a step in s where min was meant).
+constexpr double kMaxAxisValues = 100000;
+void check_range(const io::XmlSection& s, double from, double to, double step) {
+  if (!std::isfinite(from) || !std::isfinite(to) || !std::isfinite(step) || !(step > 0) ||
+      !(to >= from))
+    throw InputError(s.where(), "need finite from, to and step, step > 0 and to >= from");
+  if ((to - from) / step + 1 > kMaxAxisValues)
+    throw InputError(s.where(), "the axis would have " + std::to_string((to - from) / step + 1) +
+                                    " values (at most 100000): check the step and its unit");
+}
+
 Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
   Axis a;
   a.kind = text::lower(s.attribute("kind").value_or(""));
@@ -78,7 +90,7 @@ Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
       const double from = parse_utc(s.string("from"), s.where(s.require("from")));
       const double to = parse_utc(s.string("to"), s.where(s.require("to")));
       const double step = s.real("step", "s", "min");
-      if (!(step > 0) || !(to >= from)) throw InputError(s.where(), "need step > 0 and to >= from");
+      check_range(s, from, to, step);
       for (long k = 0; from + static_cast<double>(k) * step <= to + 1e-6; ++k) {
         const double t0 = from + static_cast<double>(k) * step;
         a.numbers.push_back(t0);
@@ -88,7 +100,7 @@ Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
       const auto [si, def] = axis_units(a.kind);
       const double from = s.real("from", si, def), to = s.real("to", si, def),
                    step = s.real("step", si, def);
-      if (!(step > 0) || !(to >= from)) throw InputError(s.where(), "need step > 0 and to >= from");
+      check_range(s, from, to, step);
       for (long k = 0; from + static_cast<double>(k) * step <= to + 1e-9 * std::abs(step); ++k)
         a.numbers.push_back(from + static_cast<double>(k) * step);
       for (double v : a.numbers)

@@ -2,9 +2,9 @@
 // does not stop the rest, sharding 3 ways + merging = byte-identical to one run, and a killed
 // study completed by --resume without redoing finished cases. Short runs (a 60 s zigzag of the
 // KVLCC2 in 30 m of water) keep this fast.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -38,12 +38,14 @@ fs::path fresh_dir(const std::string& name) {
 std::string write_study(const fs::path& d, const std::string& axes, double duration = 60,
                         const std::string& extra = "") {
   std::ofstream(d / "scenario.xml") << R"(<scenario name="zz">
-  <coeff name="ship" type="string" value=")" << kSrc << R"(/config/ships/kvlcc2"/>
+  <coeff name="ship" type="string" value=")"
+                                    << kSrc << R"(/config/ships/kvlcc2"/>
   <coeff name="autopilot" type="string" value=")"
                                     << kSrc << R"(/config/autopilots/zigzag_20_20.xml"/>
   <coeff name="speed" unit="kn" value="12"/>
   <coeff name="output_period" unit="s" value="2"/>
-  <coeff name="duration" unit="s" value=")" << duration << R"("/>
+  <coeff name="duration" unit="s" value=")"
+                                    << duration << R"("/>
   <environment><coeff name="depth" unit="m" value="30"/></environment>
 </scenario>)";
   std::ofstream(d / "study.xml") << R"(<study name="t">
@@ -113,6 +115,12 @@ TEST(Study, ManifestExpandsIntoStableCases) {
       "same number");
   bad(R"(<axis kind="coeff" field="NoSuchGain"><col name="value"/><row>1</row></axis>)",
       "NoSuchGain");
+  // A departure every second over a year (a step in s where min was meant) is refused, not
+  // expanded into 3e7 runs (found by fuzz_study as a hang).
+  bad(R"(<axis kind="departure"><coeff name="from" type="string" value="2018-01-01T00:00Z"/>
+      <coeff name="to" type="string" value="2019-01-01T00:00Z"/>
+      <coeff name="step" unit="s" value="1"/></axis>)",
+      "at most 100000");
 }
 
 TEST(Study, StatisticsWindowsAndFailedCases) {
@@ -139,10 +147,10 @@ TEST(Study, StatisticsWindowsAndFailedCases) {
   ASSERT_EQ(st40["windows"].size(), 1u);
   EXPECT_EQ(st40["windows"][0]["from"], "2018-01-03T00:10:00Z");
   EXPECT_EQ(st40["windows"][0]["to"], "2018-01-03T00:20:00Z");
-  for (const char* f : {"cases.csv", "study.json", "stats/along_route_ukc.csv",
-                        "stats/along_route_ukc.png", "stats/over_departure_rudder.csv",
-                        "stats/windows.csv", "stats/windows.png", "c0001/trajectory.csv",
-                        "c0001/case.json"})
+  for (const char* f :
+       {"cases.csv", "study.json", "stats/along_route_ukc.csv", "stats/along_route_ukc.png",
+        "stats/over_departure_rudder.csv", "stats/windows.csv", "stats/windows.png",
+        "c0001/trajectory.csv", "c0001/case.json"})
     EXPECT_TRUE(fs::exists(d / "out" / f)) << f;
   // Along the route: every case is in the first bin; its percentiles span the three cases.
   std::ifstream a(d / "out" / "stats" / "along_route_ukc.csv");
@@ -196,8 +204,8 @@ TEST(Study, KilledStudyCompletesWithResumeWithoutRedoingCases) {
     const int devnull = ::open("/dev/null", 1);
     dup2(devnull, 1);
     dup2(devnull, 2);
-    execl(bin.c_str(), bin.c_str(), "study", manifest.c_str(), "--out", out.c_str(), "--jobs",
-          "1", static_cast<char*>(nullptr));
+    execl(bin.c_str(), bin.c_str(), "study", manifest.c_str(), "--out", out.c_str(), "--jobs", "1",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   auto complete = [&] {
