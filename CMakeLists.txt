@@ -27,6 +27,7 @@ option(FTSIM_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 # FTSIM_PROGRAMS only the library and the module are built (no CLI, tests, benchmarks).
 option(FTSIM_PYTHON "Build the Python extension module ftsim._native (python/)" OFF)
 option(FTSIM_PROGRAMS "Build the ftsim executable, the tests and the benchmarks" ON)
+option(FTSIM_BENCHMARKS "Build the benchmarks in bench/ (off in the sanitizer build)" ON)
 if(FTSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
@@ -114,6 +115,9 @@ include(GoogleTest)
 gtest_discover_tests(ftsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
 file(GLOB FTSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+if(NOT FTSIM_BENCHMARKS)
+  set(FTSIM_BENCH_SOURCES "")
+endif()
 foreach(src ${FTSIM_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -18,7 +18,7 @@ if [ "${FTSIM_SANITIZERS:-1}" = 1 ]; then
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   cmake -S "$here" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g0" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-    -DFTSIM_SANITIZE=ON -DFTSIM_FUZZ=ON -DFTSIM_WERROR=OFF "${launcher[@]}" >/dev/null
+    -DFTSIM_SANITIZE=ON -DFTSIM_FUZZ=ON -DFTSIM_WERROR=OFF -DFTSIM_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
   cmake --build "$asan" -j"$(nproc)"
   cd "$asan"
   echo "== the test suite under ASan + UBSan"

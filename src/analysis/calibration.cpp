@@ -19,6 +19,7 @@
 
 #include "ftsim/analysis/nomoto.hpp"
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
@@ -103,7 +104,7 @@ std::string target_kind_name(TargetKind k) {
 }
 
 CalibrationSpec read_calibration_spec(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw InputError({path, 0, ""}, "calibration spec not found");
+  if (!paths::is_file(path)) throw InputError({path, 0, ""}, "calibration spec not found");
   const io::XmlSection x = io::load_xml(path);
   CalibrationSpec spec;
   spec.file = path;
@@ -119,7 +120,7 @@ CalibrationSpec read_calibration_spec(const std::string& path) {
   spec.base_ship = resolve(base, x.string("base_ship"));
   spec.output_ship = resolve(base, x.string("output_ship"));
   spec.report = resolve(base, x.string("report"));
-  if (!fs::exists(spec.base_ship))
+  if (!paths::exists(spec.base_ship))
     throw InputError(x.where(x.require("base_ship")),
                      "base ship '" + spec.base_ship + "' does not exist");
   spec.scale = x.real("scale");
@@ -181,7 +182,7 @@ CalibrationSpec read_calibration_spec(const std::string& path) {
       if (!(p.lower > 0 && p.lower < p.upper && p.initial >= p.lower && p.initial <= p.upper))
         throw InputError(p.where, "parameter '" + p.name +
                                       "': need 0 < lower <= initial <= upper, lower < upper");
-      if (!fs::is_regular_file(fs::path(spec.base_ship) / p.file))
+      if (!paths::is_file(fs::path(spec.base_ship) / p.file))
         throw InputError(p.where, "parameter '" + p.name + "': file '" + p.file +
                                       "' is not in the base ship folder");
       st.parameters.push_back(p);

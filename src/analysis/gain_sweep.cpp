@@ -7,6 +7,7 @@
 
 #include "ftsim/autopilot/controllers/tuning.hpp"
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
 #include "ftsim/study/batch.hpp"
@@ -19,7 +20,8 @@ SweepResult sweep_gains(const SweepRequest& q) {
   if (!(q.beta_c > 0) && !(q.beta_ratio > 0))
     throw InputError("tune --sweep needs --beta > 0 or --beta-ratio > 0");
   if (q.out_dir.empty()) throw InputError("tune --sweep needs --out DIR for the zigzag runs");
-  if (!fs::exists(q.ship)) throw InputError("--ship: ship folder '" + q.ship + "' does not exist");
+  if (!paths::exists(q.ship))
+    throw InputError("--ship: ship folder '" + q.ship + "' does not exist");
   std::vector<BatchCase> cases;
   for (double u : q.speeds) {
     if (!(u > 0) || !std::isfinite(u)) throw InputError("--speeds-kn must be positive");

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/sim/simulation.hpp"
 #include "ftsim/sim/steady_state.hpp"
@@ -341,7 +342,7 @@ TabulateReport tabulate_ship(const std::vector<DepthSource>& sources, const std:
   for (const auto& src_dir : sources) {
     const auto src = load_ship(src_dir.dir);
     fs::path file(src_dir.dir);
-    if (fs::is_directory(file)) file /= "ship.xml";
+    if (paths::is_folder(file)) file /= "ship.xml";
     roots.push_back(io::load_xml(file.string()));
     const io::XmlSection& root = roots.back();
     th.push_back(src_dir.t_over_h);

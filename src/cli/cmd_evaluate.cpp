@@ -11,6 +11,7 @@
 #include "ftsim/analysis/grey_relational.hpp"
 #include "ftsim/autopilot/metrics.hpp"
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/io/xml_dialect.hpp"
@@ -32,10 +33,10 @@ struct EvaluateArgs {
 Alternative run_indexes(const std::string& dir, const EvaluateArgs& a, std::string& end_reason) {
   namespace fs = std::filesystem;
   const fs::path traj = fs::path(dir) / "trajectory.csv";
-  if (!fs::exists(traj)) throw InputError(dir + ": no trajectory.csv (give ftsim run folders)");
+  if (!paths::exists(traj)) throw InputError(dir + ": no trajectory.csv (give ftsim run folders)");
   bool course = false;
   const fs::path sp = fs::path(dir) / "summary.json";
-  if (fs::exists(sp)) {
+  if (paths::exists(sp)) {
     std::ifstream in(sp);
     const auto s = nlohmann::json::parse(in);
     course = text::upper(s.value("manoeuvre", "")) == "COURSECONTROL";
@@ -45,9 +46,11 @@ Alternative run_indexes(const std::string& dir, const EvaluateArgs& a, std::stri
                                                 a.from, a.to);
   Alternative alt;
   alt.name = fs::path(dir).lexically_normal().filename().string();
-  if (alt.name.empty() || alt.name == ".") alt.name = fs::path(dir).lexically_normal().parent_path().filename().string();
+  if (alt.name.empty() || alt.name == ".")
+    alt.name = fs::path(dir).lexically_normal().parent_path().filename().string();
   const std::optional<double> none;
-  alt.values = {course ? none : m.mTEI_m, course ? none : m.MTE_m, m.mRI_deg, m.mRTV_deg, m.mHEI_deg};
+  alt.values = {course ? none : m.mTEI_m, course ? none : m.MTE_m, m.mRI_deg, m.mRTV_deg,
+                m.mHEI_deg};
   return alt;
 }
 
@@ -83,9 +86,10 @@ std::vector<Alternative> read_metrics_csv(const std::string& path) {
 
 const ftsim::cli::Registrar reg("evaluate", [](CLI::App& app) {
   auto a = std::make_shared<EvaluateArgs>();
-  auto* s = app.add_subcommand(
-      "evaluate", "Performance indexes (mTEI, MTE, mRI, mRTV, mHEI) of runs and their grey "
-                  "relational ranking");
+  auto* s =
+      app.add_subcommand("evaluate",
+                         "Performance indexes (mTEI, MTE, mRI, mRTV, mHEI) of runs and their grey "
+                         "relational ranking");
   s->add_option("runs", a->runs, "ftsim run folders (one per alternative)");
   s->add_option("--names", a->names, "names of the alternatives (default: folder names)")
       ->delimiter(',');
@@ -123,7 +127,8 @@ const ftsim::cli::Registrar reg("evaluate", [](CLI::App& app) {
       nlohmann::json e;
       e["name"] = alts[i].name;
       for (std::size_t j = 0; j < index_names().size(); ++j)
-        e[index_names()[j]] = alts[i].values[j] ? nlohmann::json(*alts[i].values[j]) : nlohmann::json(nullptr);
+        e[index_names()[j]] =
+            alts[i].values[j] ? nlohmann::json(*alts[i].values[j]) : nlohmann::json(nullptr);
       e["grey_relational_degree"] = g.degree[i];
       e["rank"] = g.rank[i];
       if (!reasons[i].empty()) e["end_reason"] = reasons[i];

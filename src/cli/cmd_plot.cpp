@@ -4,6 +4,7 @@
 
 #include "command.hpp"
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/path_checks.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/plot/run_plot.hpp"
@@ -26,7 +27,7 @@ const ftsim::cli::Registrar reg("plot", [](CLI::App& app) {
   s->add_option("--height", a->height, "image height (px)")->check(CLI::Range(400, 8000));
   s->callback([a] {
     namespace fs = std::filesystem;
-    if (!fs::is_regular_file(a->csv))
+    if (!ftsim::paths::is_file(a->csv))
       throw ftsim::InputError({a->csv, 0, ""}, "CSV file not found");
     const auto traj = ftsim::io::read_trajectory_csv(a->csv);
     const std::string summary = a->summary.empty()

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/model/hydrostatics.hpp"
 
@@ -170,8 +171,8 @@ void check_vertical_terms(const ShipModel& m, const io::XmlSection& root) {
 
 std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
   fs::path file(path);
-  if (fs::is_directory(file)) file /= "ship.xml";
-  if (!fs::is_regular_file(file)) throw InputError({file.string(), 0, ""}, "ship file not found");
+  if (paths::is_folder(file)) file /= "ship.xml";
+  if (!paths::is_file(file)) throw InputError({file.string(), 0, ""}, "ship file not found");
   const io::XmlSection root = io::load_xml(file.string());
   io::expect_root(root, {"ship"});
   return io::reading(root, [&] {

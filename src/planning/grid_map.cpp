@@ -9,11 +9,12 @@
 #include <sstream>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/environment/confined_environment.hpp"
 #include "ftsim/environment/depth_field.hpp"
-#include "ftsim/environment/environment_spec.hpp"
 #include "ftsim/environment/environment_loader.hpp"
+#include "ftsim/environment/environment_spec.hpp"
 #include "ftsim/io/png.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 
@@ -34,9 +35,10 @@ std::size_t GridMap::cell_of(const Point& p) const {
 
 GridMap load_image_map(const std::string& path, double resolution, int threshold) {
   if (!(resolution > 0) || !std::isfinite(resolution))
-    throw InputError({path, 0, "--resolution"}, "resolution must be a positive number of metres "
-                                                "per pixel");
-  if (!fs::exists(path)) throw InputError({path, 0, "--map"}, "map image not found");
+    throw InputError({path, 0, "--resolution"},
+                     "resolution must be a positive number of metres "
+                     "per pixel");
+  if (!paths::exists(path)) throw InputError({path, 0, "--map"}, "map image not found");
   io::GreyImage grey = io::read_png_grey(path);  // PNG through libpng (io/png.hpp)
   const cv::Mat img(grey.height, grey.width, CV_8U, grey.pixels.data());
   if (img.empty()) throw InputError({path, 0, "--map"}, "empty map image");
@@ -58,8 +60,7 @@ GridMap load_image_map(const std::string& path, double resolution, int threshold
       n_free += water;
     }
   }
-  if (n_free == 0)
-    throw InputError({path, 0, "--map"}, "the map has no navigable (light) pixel");
+  if (n_free == 0) throw InputError({path, 0, "--map"}, "the map has no navigable (light) pixel");
   return m;
 }
 
@@ -81,8 +82,9 @@ GridMap bathymetry_map(const DepthField& field, double water_level, const Extent
   m.rows = static_cast<std::size_t>(std::ceil((e.x_max - e.x_min) / cell));
   m.cols = static_cast<std::size_t>(std::ceil((e.y_max - e.y_min) / cell));
   if (m.rows < 2 || m.cols < 2)
-    throw InputError({name, 0, "--cell"}, "planning cell too large for the extent (fewer than "
-                                          "2 x 2 cells)");
+    throw InputError({name, 0, "--cell"},
+                     "planning cell too large for the extent (fewer than "
+                     "2 x 2 cells)");
   if (static_cast<double>(m.rows) * static_cast<double>(m.cols) > 5e7)
     throw InputError({name, 0, "--cell"},
                      "planning grid of " + std::to_string(m.rows) + " x " + std::to_string(m.cols) +
@@ -95,8 +97,7 @@ GridMap bathymetry_map(const DepthField& field, double water_level, const Extent
   std::size_t n_free = 0;
   for (std::size_t i = 0; i < m.rows; ++i)
     for (std::size_t j = 0; j < m.cols; ++j) {
-      const BedQuery q =
-          field.bed(m.x_of(static_cast<double>(i)), m.y_of(static_cast<double>(j)));
+      const BedQuery q = field.bed(m.x_of(static_cast<double>(i)), m.y_of(static_cast<double>(j)));
       const double h = q.depth + water_level;
       const std::size_t k = m.index(i, j);
       m.depth[k] = q.inside ? h : std::numeric_limits<double>::quiet_NaN();
@@ -104,9 +105,9 @@ GridMap bathymetry_map(const DepthField& field, double water_level, const Extent
       n_free += m.free[k];
     }
   if (n_free == 0)
-    throw InputError({name, 0, "--draft"},
-                     "no cell of the bathymetry is navigable: depth " + std::to_string(need) +
-                         " m needed (draft x (1 + UKC_min) + squat)");
+    throw InputError({name, 0, "--draft"}, "no cell of the bathymetry is navigable: depth " +
+                                               std::to_string(need) +
+                                               " m needed (draft x (1 + UKC_min) + squat)");
   return m;
 }
 
@@ -130,11 +131,16 @@ Extent esri_extent(const std::string& path) {
     key = text::lower(key);
     double value = 0;
     if (!(in >> value)) break;
-    if (key == "ncols") ncols = value;
-    else if (key == "nrows") nrows = value;
-    else if (key == "xllcorner" || key == "xllcenter") xll = value, x_centre = key == "xllcenter";
-    else if (key == "yllcorner" || key == "yllcenter") yll = value, y_centre = key == "yllcenter";
-    else if (key == "cellsize") cell = value;
+    if (key == "ncols")
+      ncols = value;
+    else if (key == "nrows")
+      nrows = value;
+    else if (key == "xllcorner" || key == "xllcenter")
+      xll = value, x_centre = key == "xllcenter";
+    else if (key == "yllcorner" || key == "yllcenter")
+      yll = value, y_centre = key == "yllcenter";
+    else if (key == "cellsize")
+      cell = value;
   }
   if (ncols < 2 || nrows < 2 || !(cell > 0))
     throw InputError({path, 1, "header"}, "ESRI grid header needs ncols, nrows and cellsize");
@@ -189,7 +195,8 @@ GridMap load_bathymetry_map(const std::string& path, const BathymetryMapOptions&
     throw InputError({path, 0, "--ukc-min"}, "minimum UKC must be >= 0");
   if (!(opt.squat >= 0) || !std::isfinite(opt.squat))
     throw InputError({path, 0, "--squat"}, "squat allowance must be >= 0");
-  if (!fs::exists(path)) throw InputError({path, 0, "--bathymetry"}, "bathymetry file not found");
+  if (!paths::exists(path))
+    throw InputError({path, 0, "--bathymetry"}, "bathymetry file not found");
   const std::string ext = text::lower(fs::path(path).extension().string());
   const std::string base = fs::path(path).parent_path().string();
   const std::string abs = fs::absolute(path).lexically_normal().string();
@@ -230,8 +237,9 @@ GridMap load_bathymetry_map(const std::string& path, const BathymetryMapOptions&
     } else {
       b.type = "points";
       if (!opt.cell)
-        throw InputError({path, 0, "--cell"}, "scattered depth points need --cell (the gridding "
-                                              "and planning cell size)");
+        throw InputError({path, 0, "--cell"},
+                         "scattered depth points need --cell (the gridding "
+                         "and planning cell size)");
       b.cellsize = *opt.cell;
       b.radius = 3.0 * *opt.cell;  // the environment reader's default search radius
     }
@@ -270,8 +278,9 @@ GridMap load_bathymetry_map(const std::string& path, const BathymetryMapOptions&
     }
   } else {
     if (!opt.extent)
-      throw InputError({path, 0, "--extent"}, "this depth field has no extent of its own: give "
-                                              "--extent");
+      throw InputError({path, 0, "--extent"},
+                       "this depth field has no extent of its own: give "
+                       "--extent");
   }
   if (opt.extent) extent = *opt.extent;
   if (opt.cell) cell = *opt.cell;

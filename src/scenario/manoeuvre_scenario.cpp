@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_writer.hpp"
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
@@ -86,7 +87,8 @@ Scenario manoeuvre_scenario(const ManoeuvreRequest& r, const std::string& autopi
   // zigzag, turn and step start from an approach at the given rate; accel and stop order it.
   const bool rps_is_approach = r.kind == "zigzag" || r.kind == "turn" || r.kind == "step";
   Scenario s;
-  if (!fs::exists(r.ship)) throw InputError("--ship: ship folder '" + r.ship + "' does not exist");
+  if (!paths::exists(r.ship))
+    throw InputError("--ship: ship folder '" + r.ship + "' does not exist");
   s.ship = r.ship;
   s.name = "command line";
   s.speed = finite(r.speed_kn, "--speed-kn") * units::knot;

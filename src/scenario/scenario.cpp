@@ -8,6 +8,7 @@
 
 #include "ftsim/autopilot/io/track.hpp"
 #include "ftsim/core/datetime.hpp"
+#include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
@@ -36,7 +37,7 @@ constexpr double kMaxCoordinate = 1.0e7;  // m: no waterway is 10,000 km from it
 }  // namespace
 
 Scenario load_scenario(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw InputError({path, 0, ""}, "scenario file not found");
+  if (!paths::is_file(path)) throw InputError({path, 0, ""}, "scenario file not found");
   std::string base_dir = fs::path(path).parent_path().string();
   if (base_dir.empty()) base_dir = ".";
   return read_scenario(io::load_xml(path), path, base_dir);
@@ -69,7 +70,7 @@ Scenario read_scenario(const io::XmlSection& x, const std::string& path,
     const io::XmlCoeff* list_field = x.has("input_list") ? &x.require("input_list") : nullptr;
     if (list_field) {
       const std::string lp = resolve(s.base_dir, list_field->value);
-      if (!fs::is_regular_file(lp))
+      if (!paths::is_file(lp))
         throw InputError(x.where(*list_field), "input list '" + lp + "' does not exist");
       list = autopilot::read_input_list(lp);
       const std::pair<const char*, const std::optional<autopilot::InputList::Entry>*> unread[] = {
@@ -88,12 +89,12 @@ Scenario read_scenario(const io::XmlSection& x, const std::string& path,
         throw InputError(x.where(*ship),
                          "the ship is given both here and as EQP in the input list");
       s.ship = resolve(s.base_dir, ship->value);
-      if (!fs::exists(s.ship))
+      if (!paths::exists(s.ship))
         throw InputError(x.where(*ship), "ship folder/file '" + s.ship + "' does not exist");
     } else if (list && list->eqp) {
       s.ship = list->eqp->path;
-      const bool folder = fs::is_regular_file(fs::path(s.ship) / "ship.xml");
-      if (!folder && !(fs::is_regular_file(s.ship) && io::load_xml(s.ship).tag == "ship"))
+      const bool folder = paths::is_file(fs::path(s.ship) / "ship.xml");
+      if (!folder && !(paths::is_file(s.ship) && io::load_xml(s.ship).tag == "ship"))
         throw InputError({list->file, list->eqp->line, "tag EQP"},
                          "EQP '" + s.ship +
                              "' is not an ftsim ship (a folder with ship.xml or a <ship> file); "
@@ -113,7 +114,7 @@ Scenario read_scenario(const io::XmlSection& x, const std::string& path,
                            std::to_string(list->autopilot->line) + ")");
     if (ap || (list && list->autopilot)) {
       s.autopilot_file = ap ? resolve(s.base_dir, ap->value) : list->autopilot->path;
-      if (!fs::is_regular_file(s.autopilot_file)) {
+      if (!paths::is_file(s.autopilot_file)) {
         if (ap)
           throw InputError(x.where(*ap),
                            "autopilot file '" + s.autopilot_file + "' does not exist");

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "ftsim/core/datetime.hpp"
+#include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
@@ -117,7 +118,8 @@ Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
       a.labels.push_back(cell);
       if (a.kind == "autopilot" || a.kind == "ship") {
         const std::string p = text::resolve(base_dir, cell);
-        if (!fs::exists(p)) throw InputError(t->where(r), a.kind + " '" + p + "' does not exist");
+        if (!paths::exists(p))
+          throw InputError(t->where(r), a.kind + " '" + p + "' does not exist");
         a.texts.push_back(p);
       } else if (a.kind == "departure") {
         a.numbers.push_back(parse_utc(cell, t->where(r)));
@@ -166,7 +168,7 @@ std::string axis_name(const Axis& a) { return a.kind == "coeff" ? a.field : a.ki
 }  // namespace
 
 Manifest load_manifest(const std::string& path) {
-  if (!fs::is_regular_file(path)) throw InputError({path, 0, ""}, "study manifest not found");
+  if (!paths::is_file(path)) throw InputError({path, 0, ""}, "study manifest not found");
   const io::XmlSection x = io::load_xml(path);
   if (text::lower(x.tag) != "study")
     throw InputError(x.where(), "root element must be <study>, found <" + x.tag + ">");
@@ -305,7 +307,7 @@ RunSummary run_cases(const Manifest& m, const std::vector<Case>& all_cases,
   fs::create_directories(dir);
   const std::string plan = plan_json(m, all_cases).dump(1) + "\n";
   const fs::path plan_path = fs::path(dir) / "plan.json";
-  if (fs::exists(plan_path)) {
+  if (paths::exists(plan_path)) {
     std::ifstream in(plan_path);
     std::stringstream ss;
     ss << in.rdbuf();
@@ -318,7 +320,7 @@ RunSummary run_cases(const Manifest& m, const std::vector<Case>& all_cases,
   RunSummary sum;
   std::vector<const Case*> todo;
   for (const auto& c : cases) {
-    if (o.resume && fs::exists(fs::path(dir) / c.id / "case.json")) {
+    if (o.resume && paths::exists(fs::path(dir) / c.id / "case.json")) {
       ++sum.skipped;
       continue;
     }
@@ -410,10 +412,10 @@ nlohmann::json finalize_study(const std::string& dir, std::optional<double> ukc_
   for (const auto& c : plan["cases"]) {
     const std::string id = c["id"];
     const fs::path ok = fs::path(dir) / id / "case.json", bad = fs::path(dir) / id / "failed.json";
-    if (fs::exists(ok)) {
+    if (paths::exists(ok)) {
       std::ifstream f(ok);
       records.push_back(json::parse(f));
-    } else if (fs::exists(bad)) {
+    } else if (paths::exists(bad)) {
       std::ifstream f(bad);
       records.push_back(json::parse(f));
     } else {
@@ -450,7 +452,7 @@ nlohmann::json merge_studies(const std::vector<std::string>& dirs, const std::st
     const std::string id = c["id"];
     for (const auto& d : dirs) {
       const fs::path src = fs::path(d) / id;
-      if (fs::exists(src / "case.json") || fs::exists(src / "failed.json")) {
+      if (paths::exists(src / "case.json") || paths::exists(src / "failed.json")) {
         if (fs::weakly_canonical(src) != fs::weakly_canonical(fs::path(out) / id)) {
           fs::remove_all(fs::path(out) / id);
           fs::copy(src, fs::path(out) / id, fs::copy_options::recursive);

@@ -95,6 +95,14 @@ TEST(ScenarioFile, BadFieldsAreNamed) {
           .find("nope"),
       std::string::npos);
   EXPECT_NE(error_of((d.path / "missing.xml").string()).find("not found"), std::string::npos);
+  // a name the OS refuses (longer than NAME_MAX; found by the fuzz_scenario smoke) is a named
+  // "does not exist" of the field, not a filesystem_error out of the reader
+  const std::string overlong(5000, 'x');
+  EXPECT_NE(error_of(d.write("g.xml", "<scenario><coeff name=\"ship\" type=\"string\" value=\"" +
+                                          overlong + "\"/></scenario>"))
+                .find("does not exist"),
+            std::string::npos);
+  EXPECT_NE(error_of((d.path / overlong).string()).find("not found"), std::string::npos);
   // a NaN speed in the file is rejected by the dialect with the file and line
   EXPECT_NE(
       error_of(
