@@ -63,7 +63,9 @@ add_library(ftsim_lib OBJECT ${FTSIM_LIB_SOURCES})
 target_include_directories(ftsim_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(ftsim_lib SYSTEM PUBLIC ${SUNDIALS_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 target_compile_options(ftsim_lib PRIVATE ${FTSIM_WARNINGS})
-target_compile_definitions(ftsim_lib PUBLIC FTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# INTERFACE: the programs, tests and fuzz targets find the shipped files by it; the library does
+# not, so its objects do not depend on where the checkout is (ccache shares them across clones).
+target_compile_definitions(ftsim_lib INTERFACE FTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ftsim_lib PUBLIC Eigen3::Eigen pugixml::pugixml nlohmann_json::nlohmann_json
   NLopt::nlopt Ceres::ceres ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB} opencv_core
   opencv_imgproc PNG::PNG netCDF::netcdf PROJ::proj ${CMAKE_DL_LIBS})
@@ -75,8 +77,15 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/environment/mesh_readers.c
   COMPILE_DEFINITIONS "FTSIM_NETCDF_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:netCDF::netcdf>\"")
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/environment/geo_frame.cpp PROPERTIES
   COMPILE_DEFINITIONS "FTSIM_PROJ_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:PROJ::proj>\"")
+# Position-independent in every build: the Python module (python/, built by scikit-build-core in
+# build-python/) links these same objects, so its compile lines equal build/'s and ccache serves
+# them instead of compiling the library a second time. -fno-semantic-interposition (GCC; clang's
+# default) keeps the inlining across functions of a non-PIC build.
+set_target_properties(ftsim_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(ftsim_lib PRIVATE -fno-semantic-interposition)
+endif()
 if(FTSIM_PYTHON)
-  set_target_properties(ftsim_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_subdirectory(python)
 endif()
 if(NOT FTSIM_PROGRAMS)

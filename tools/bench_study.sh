@@ -11,8 +11,12 @@ manifest="${1:-$here/config/studies/western_scheldt_tidal.xml}"
 shard=(); [ -n "${2:-}" ] && shard=(--shard "$2")
 [ -x "$bin" ] || { echo "bench_study: $bin not built" >&2; exit 1; }
 [ -f "$manifest" ] || { echo "bench_study: no manifest $manifest" >&2; exit 1; }
-out="$(mktemp -d)"
-trap 'rm -rf "$out"' EXIT
+# BENCH_STUDY_OUT=DIR keeps the two studies' outputs (DIR/j1, DIR/j2) for their results.
+if [ -n "${BENCH_STUDY_OUT:-}" ]; then
+  out="$BENCH_STUDY_OUT"; rm -rf "$out/j1" "$out/j2"; mkdir -p "$out"
+else
+  out="$(mktemp -d)"; trap 'rm -rf "$out"' EXIT
+fi
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 for j in 1 2; do
   rc=0

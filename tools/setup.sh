@@ -30,7 +30,11 @@ if [ "${FTSIM_PYTHON:-1}" = 1 ]; then
   venv="$here/.venv"
   [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
   "$venv/bin/python" -m pip install -q --disable-pip-version-check -r "$here/python/requirements.txt"
-  skb=(-Cbuild-dir="$build-python")
+  # The same compiler as the build above: the library's compile lines are then identical
+  # (CMakeLists.txt: position-independent everywhere) and ccache serves the objects instead of
+  # compiling the library a second time (scikit-build-core would find g++, the build c++).
+  cxx="$(sed -n 's/^CMAKE_CXX_COMPILER:FILEPATH=//p' "$build/CMakeCache.txt")"
+  skb=(-Cbuild-dir="$build-python" -Ccmake.define.CMAKE_CXX_COMPILER="$cxx")
   command -v ccache >/dev/null && skb+=(-Ccmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache)
   "$venv/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation \
     --no-deps --force-reinstall "${skb[@]}" "$here/python"

@@ -5,15 +5,22 @@ time, process CPU time (user + sys of all threads) and the speed-up. On a shared
 the wall times vary with the load: CPU time shows that the work is the same, the wall ratio is
 what the threads gain. Usage: python/bench/bench_threads.py [repeats]  (from the project root)."""
 import os
+import statistics
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-import ftsim
+# NumPy's OpenBLAS starts a pool of threads that spin while idle; they take CPU from ftsim's
+# threads (measured: CPU time 10-15 % higher on 2 threads, speed-up 1.63-1.73x instead of
+# 1.90-1.96x). ftsim makes no BLAS calls; set it before NumPy is imported (docs/python.md).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+import ftsim  # noqa: E402
 
 SCENARIO = "config/scenarios/panama_canal.xml"
-CASES = [dict(duration=d) for d in (2500, 2750, 3000, 3250, 3500, 3750, 4000, 4250)]
-repeats = int(sys.argv[1]) if len(sys.argv) > 1 else 3
+# Longest first (the usual batch order): two threads then finish together. In the ascending
+# order the last case starts late and the makespan alone bounds the speed-up at 1.93x.
+CASES = [dict(duration=d) for d in (4250, 4000, 3750, 3500, 3250, 3000, 2750, 2500)]
+repeats = int(sys.argv[1]) if len(sys.argv) > 1 else 10
 ship = ftsim.Ship.load("config/ships/qflex_lng")
 
 
@@ -40,10 +47,15 @@ def batch(k):
 assert threads(1) == threads(2)  # warm-up, and the same results
 print(f"8 cases of {SCENARIO} (2500-4250 s each), best of {repeats}; wall / CPU in s")
 for name, f in (("Python threads", threads), ("ftsim.batch", batch)):
-    res = {}
+    runs = {1: [], 2: []}
+    for _ in range(repeats):  # 1 and 2 threads interleaved: both see the same machine
+        for k in (1, 2):
+            runs[k].append(timed(lambda: f(k)))
+    res = {k: min(v) for k, v in runs.items()}
     for k in (1, 2):
-        runs = [timed(lambda: f(k)) for _ in range(repeats)]
-        res[k] = min(runs)
         print(f"{name:15} {k} thread{'s' if k > 1 else ' '}: wall {res[k][0]:7.3f}  CPU {res[k][1]:7.3f}")
-    print(f"{name:15} speed-up 2 vs 1 thread: {res[1][0] / res[2][0]:.2f}x wall "
-          f"(CPU 2/1: {res[2][1] / res[1][1]:.2f})")
+    # The machine's speed drifts (a shared VM: the same 1-thread work varies by up to 40 % over
+    # seconds), so the ratio of each adjacent 1-thread/2-thread pair is the robust figure.
+    paired = statistics.median(a[0] / b[0] for a, b in zip(runs[1], runs[2]))
+    print(f"{name:15} speed-up 2 vs 1 thread: {paired:.2f}x wall (median of {repeats} adjacent "
+          f"pairs; best-of ratio {res[1][0] / res[2][0]:.2f}x; CPU 2/1: {res[2][1] / res[1][1]:.2f})")
