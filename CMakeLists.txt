@@ -122,6 +122,8 @@ target_compile_definitions(ftsim_tests PRIVATE FTSIM_BINARY_DIR="${PROJECT_BINAR
 add_dependencies(ftsim_tests ftsim)
 include(GoogleTest)
 gtest_discover_tests(ftsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+# Style: every C++ source is clang-formatted (.clang-format); fails when clang-format is missing.
+add_test(NAME Style.ClangFormat COMMAND ${PROJECT_SOURCE_DIR}/tools/format_check.sh)
 
 file(GLOB FTSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
 if(NOT FTSIM_BENCHMARKS)

@@ -9,9 +9,10 @@
 
 namespace {
 std::shared_ptr<const ftsim::MeshData> mesh() {
-  static auto d = ftsim::load_mesh(std::string(FTSIM_SOURCE_DIR) +
-                                       "/../shared/data/waterways/western_scheldt/westerscheldt_net.nc",
-                                   {});
+  static auto d =
+      ftsim::load_mesh(std::string(FTSIM_SOURCE_DIR) +
+                           "/../shared/data/waterways/western_scheldt/westerscheldt_net.nc",
+                       {});
   return d;
 }
 

@@ -47,8 +47,8 @@ void BM_FastMarching1000(benchmark::State& state) {
                            point_sources(m.rows, m.cols, m.cell, speed, 10, 10), o);
     benchmark::DoNotOptimize(t.data());
   }
-  state.counters["cells/s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * m.size()), benchmark::Counter::kIsRate);
+  state.counters["cells/s"] = benchmark::Counter(static_cast<double>(state.iterations() * m.size()),
+                                                 benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FastMarching1000)
     ->Args({1, 4})

@@ -8,9 +8,9 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/model/ship_loader.hpp"
-#include "ftsim/study/batch.hpp"
 #include "ftsim/scenario/scenario.hpp"
 #include "ftsim/sim/dynamics.hpp"
+#include "ftsim/study/batch.hpp"
 
 using namespace ftsim;
 

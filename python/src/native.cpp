@@ -31,11 +31,11 @@
 #include "ftsim/planning/grid_map.hpp"
 #include "ftsim/planning/planner.hpp"
 #include "ftsim/record/array_sink.hpp"
-#include "ftsim/study/batch.hpp"
 #include "ftsim/scenario/manoeuvre_scenario.hpp"
 #include "ftsim/scenario/run_to_folder.hpp"
 #include "ftsim/scenario/scenario.hpp"
 #include "ftsim/scenario/scenario_reader.hpp"
+#include "ftsim/study/batch.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -326,11 +326,11 @@ NB_MODULE(_native, m) {
       .def_ro("autopilot_file", &ftsim::Scenario::autopilot_file)
       .def_prop_ro("speed_kn",
                    [](const ftsim::Scenario& s) { return ftsim::units::to_kn(s.speed); })
-      .def_prop_ro(
-          "manoeuvre",
-          [](const ftsim::Scenario& s) {
-            return s.pilot ? s.pilot->type() : ftsim::manoeuvres::manoeuvre_type(s.autopilot);
-          })
+      .def_prop_ro("manoeuvre",
+                   [](const ftsim::Scenario& s) {
+                     return s.pilot ? s.pilot->type()
+                                    : ftsim::manoeuvres::manoeuvre_type(s.autopilot);
+                   })
       .def(
           "with_duration",
           [](const ftsim::Scenario& s, double duration) {
@@ -342,8 +342,7 @@ NB_MODULE(_native, m) {
             return c;
           },
           "duration"_a, "A copy with another time limit (s), as `ftsim run --duration`.")
-      .def("autopilot_xml",
-           [](const ftsim::Scenario& s) { return ftsim::autopilot_xml(s); });
+      .def("autopilot_xml", [](const ftsim::Scenario& s) { return ftsim::autopilot_xml(s); });
 
   nb::class_<ftsim::ManoeuvreRequest>(m, "ManoeuvreRequest")
       .def(nb::init<>())

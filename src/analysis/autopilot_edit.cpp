@@ -1,8 +1,8 @@
 #include "ftsim/analysis/autopilot_edit.hpp"
 
-#include <cstdio>
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <vector>
 
 #include "ftsim/core/error.hpp"
@@ -62,7 +62,8 @@ std::vector<Attr> attributes(const std::string& s, std::size_t pos, std::size_t&
 }
 }  // namespace
 
-std::string set_coeff_values(const std::string& xml, const std::map<std::string, std::string>& values,
+std::string set_coeff_values(const std::string& xml,
+                             const std::map<std::string, std::string>& values,
                              const std::string& file) {
   struct Edit {
     std::size_t begin, end;
@@ -95,7 +96,8 @@ std::string set_coeff_values(const std::string& xml, const std::map<std::string,
       if (a.name == "value") value = &a;
     }
     if (!name) continue;
-    const std::string nm = text::lower(xml.substr(name->value_begin, name->value_end - name->value_begin));
+    const std::string nm =
+        text::lower(xml.substr(name->value_begin, name->value_end - name->value_begin));
     auto it = wanted.find(nm);
     if (it == wanted.end()) continue;
     if (found_line.count(nm))
@@ -103,15 +105,18 @@ std::string set_coeff_values(const std::string& xml, const std::map<std::string,
                        "appears twice (first on line " + std::to_string(found_line[nm]) + ")");
     found_line[nm] = line_of(xml, t);
     if (!value)
-      throw InputError({file, line_of(xml, t), "coeff '" + it->first + "'"}, "has no value attribute");
+      throw InputError({file, line_of(xml, t), "coeff '" + it->first + "'"},
+                       "has no value attribute");
     edits.push_back({value->value_begin, value->value_end, it->second});
   }
   for (const auto& [k, v] : wanted)
     if (!found_line.count(k))
-      throw InputError({file, 0, "coeff '" + k + "'"},
-                       "not in the autopilot file (only existing fields are updated; add it first)");
+      throw InputError(
+          {file, 0, "coeff '" + k + "'"},
+          "not in the autopilot file (only existing fields are updated; add it first)");
   std::string out = xml;
-  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return a.begin > b.begin; });
+  std::sort(edits.begin(), edits.end(),
+            [](const Edit& a, const Edit& b) { return a.begin > b.begin; });
   for (const auto& e : edits) out.replace(e.begin, e.end - e.begin, e.text);
   return out;
 }

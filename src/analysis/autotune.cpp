@@ -28,7 +28,8 @@ Scenario with_autopilot_values(const Scenario& s, const std::map<std::string, do
       io::XmlCoeff k;
       k.name = name;
       k.type = name == "ControllerType" || name == "Strategy" ? "integer" : "real";
-      k.value = name == "ControllerType" || name == "Strategy" ? std::to_string(std::lround(v)) : buf;
+      k.value =
+          name == "ControllerType" || name == "Strategy" ? std::to_string(std::lround(v)) : buf;
       c.autopilot.coeffs.push_back(k);
     }
   }

@@ -46,10 +46,12 @@ GreyRanking grey_relational_ranking(const std::vector<Alternative>& alts,
       }
     if (defined == 0 || w[j] == 0 || worst == 0) continue;
     if (defined != n)
-      throw InputError(label(j) + " is defined for some alternatives only (e.g. course control "
+      throw InputError(label(j) +
+                       " is defined for some alternatives only (e.g. course control "
                        "has no cross-track error); give it weight 0 to leave it out");
     if (best == 0)
-      throw InputError(label(j) + ": the best value is 0, so x / x0 (thesis 5.67) is undefined; "
+      throw InputError(label(j) +
+                       ": the best value is 0, so x / x0 (thesis 5.67) is undefined; "
                        "give it weight 0 to leave it out");
     g.used[j] = true;
     for (std::size_t i = 0; i < n; ++i) delta[i][j] = std::abs(1.0 - *alts[i].values[j] / best);

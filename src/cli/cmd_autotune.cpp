@@ -146,7 +146,8 @@ const ftsim::cli::Registrar reg("autotune", [](CLI::App& app) {
     for (const auto& sc : q.scenarios) {
       if (sc.autopilot_file.empty() || !done.insert(sc.autopilot_file).second) continue;
       const std::string dst = (fs::path(a->out) / fs::path(sc.autopilot_file).filename()).string();
-      io::write_file_atomic(dst, set_coeff_values(slurp(sc.autopilot_file), values, sc.autopilot_file));
+      io::write_file_atomic(dst,
+                            set_coeff_values(slurp(sc.autopilot_file), values, sc.autopilot_file));
       written.push_back(dst);
     }
     io::write_file_atomic(a->out + "/before_after.csv", autotune_table_csv(r));

@@ -83,7 +83,8 @@ void run(const std::string& dir, bool json) {
 const ftsim::cli::Registrar reg("bankcheck", [](CLI::App& app) {
   auto* s = app.add_subcommand("bankcheck",
                                "bank and squat models vs the Lataire et al. (2009) open data");
-  auto dir = std::make_shared<std::string>(std::string(FTSIM_SOURCE_DIR) + "/../shared/data/bank_open_data");
+  auto dir = std::make_shared<std::string>(std::string(FTSIM_SOURCE_DIR) +
+                                           "/../shared/data/bank_open_data");
   auto json = std::make_shared<bool>(false);
   s->add_option("--data", *dir, "folder of the open data set (with csv/)");
   s->add_flag("--json", *json, "JSON output");

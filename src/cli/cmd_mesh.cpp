@@ -53,8 +53,8 @@ const ftsim::cli::Registrar reg("mesh", [](CLI::App& app) {
       std::string tri = "n0,n1,n2\n";
       for (std::size_t t = 0; t < d->mesh->triangles(); ++t) {
         const auto& n = d->mesh->triangle_nodes(t);
-        tri += std::to_string(n[0]) + "," + std::to_string(n[1]) + "," + std::to_string(n[2]) +
-               "\n";
+        tri +=
+            std::to_string(n[0]) + "," + std::to_string(n[1]) + "," + std::to_string(n[2]) + "\n";
       }
       ftsim::io::write_file_atomic(a->nodes + ".triangles.csv", tri);
     }

@@ -94,8 +94,8 @@ void run(const PlanArgs& a, const CLI::App& cmd) {
     if (given("--squat-speed")) {
       if (!(a.cb > 0 && a.cb < 1))
         throw ftsim::InputError({"", 0, "--cb"}, "--squat-speed needs --cb in (0, 1)");
-      o.squat = pl::barrass_open_water_squat(a.cb, finite(a.squat_speed_kn, "--squat-speed") *
-                                                       1852.0 / 3600.0);
+      o.squat = pl::barrass_open_water_squat(
+          a.cb, finite(a.squat_speed_kn, "--squat-speed") * 1852.0 / 3600.0);
     }
     if (given("--water-level")) o.water_level = finite(a.water_level, "--water-level");
     o.time = finite(a.time, "--time");
@@ -141,8 +141,7 @@ void run(const PlanArgs& a, const CLI::App& cmd) {
                             "--saturation applies to --method tfms and atfms only");
   const pl::Point start = point(a.start, "--start"), goal = point(a.goal, "--goal");
   const pl::PlanResult r = pl::plan(map, start, goal, po);
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::ostringstream how;
   how << "Planned by ftsim plan (docs/path_planning.md): method " << pl::method_name(r.method)
@@ -154,8 +153,7 @@ void run(const PlanArgs& a, const CLI::App& cmd) {
   if (r.method == pl::Method::atfms)
     how << ", heading " << a.heading_deg << " deg, turning angle " << a.turning_deg
         << " deg, range " << a.range << " m";
-  if (has_bathy)
-    how << ", draft " << a.draft << " m, UKC_min " << a.ukc_min_pct << " %";
+  if (has_bathy) how << ", draft " << a.draft << " m, UKC_min " << a.ukc_min_pct << " %";
   if (r.method != pl::Method::fmm) how << ", safety potential by " << a.safety;
   how << ", FMM order " << a.order << " / " << a.neighbours << " neighbours, Douglas-Peucker "
       << "tolerance " << r.tolerance << " m. Frame: x north, y east (m)";

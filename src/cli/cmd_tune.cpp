@@ -84,7 +84,8 @@ nlohmann::json tune_pid(const TuneArgs& a) {
   if (a.method == "fossen") {
     const double zeta = finite(a.zeta, "--zeta");
     if (!(zeta > 0)) throw InputError("--zeta must be > 0");
-    if (a.o_wn->count() && a.o_wb->count()) throw InputError("give --omega-n or --omega-b, not both");
+    if (a.o_wn->count() && a.o_wb->count())
+      throw InputError("give --omega-n or --omega-b, not both");
     if (a.o_wn->count()) {
       if (!(finite(a.omega_n, "--omega-n") > 0)) throw InputError("--omega-n must be > 0");
       g = autopilot::fossen_pid_wn(K, T, zeta, a.omega_n);  // Table 10.2 steps 4-6
@@ -132,7 +133,8 @@ nlohmann::json tune_pid(const TuneArgs& a) {
     if (cfg.controller == autopilot::ControllerCode::Fuzzy ||
         cfg.controller == autopilot::ControllerCode::Backstepping)
       throw InputError("--write-autopilot: " + a.write + " has ControllerType " +
-                       std::to_string(static_cast<int>(cfg.controller)) + ", which has no PID gains");
+                       std::to_string(static_cast<int>(cfg.controller)) +
+                       ", which has no PID gains");
     if (adaptive != static_cast<bool>(a.o_n->count()))
       throw InputError("--write-autopilot: " + a.write + " has ControllerType " +
                        std::to_string(static_cast<int>(cfg.controller)) +
@@ -161,9 +163,10 @@ nlohmann::json tune_speed(const TuneArgs& a) {
   }
   const SpeedGains g = speed_controller_gains(n, u);
   nlohmann::json j{{"method", "speed"}, {"alpha_m", g.alpha}, {"Kpu", g.kpu},
-                   {"Kiu", g.kiu},      {"r2", g.r2},        {"points", pts}};
+                   {"Kiu", g.kiu},      {"r2", g.r2},         {"points", pts}};
   if (!a.write.empty()) {
-    write_autopilot(a.write, {{"Psnelheid", g.kpu}, {"Isnelheid", g.kiu}, {"Zelfpropulsie", g.alpha}});
+    write_autopilot(a.write,
+                    {{"Psnelheid", g.kpu}, {"Isnelheid", g.kiu}, {"Zelfpropulsie", g.alpha}});
     j["written"] = a.write;
   }
   return j;
@@ -195,9 +198,17 @@ nlohmann::json tune_sweep(const TuneArgs& a) {
   const SweepResult r = sweep_gains(q);
   nlohmann::json pts = nlohmann::json::array();
   for (const auto& p : r.points)
-    pts.push_back({{"speed_kn", units::to_kn(p.speed)}, {"n_rps", p.n}, {"K_per_s", p.fit.p.K},
-                   {"T_s", p.fit.p.T}, {"beta_c_s", p.beta_c}, {"rmse_deg_s", units::to_deg(p.fit.rmse)}, {"Kp", p.kp},
-                   {"Ki", p.ki}, {"Kd", p.kd}, {"Ki_over_n", p.ki / p.n}, {"Kd_times_n", p.kd * p.n}});
+    pts.push_back({{"speed_kn", units::to_kn(p.speed)},
+                   {"n_rps", p.n},
+                   {"K_per_s", p.fit.p.K},
+                   {"T_s", p.fit.p.T},
+                   {"beta_c_s", p.beta_c},
+                   {"rmse_deg_s", units::to_deg(p.fit.rmse)},
+                   {"Kp", p.kp},
+                   {"Ki", p.ki},
+                   {"Kd", p.kd},
+                   {"Ki_over_n", p.ki / p.n},
+                   {"Kd_times_n", p.kd * p.n}});
   nlohmann::json fit{{"Kpn", r.fit.Kpn},
                      {"Kin", r.fit.Kin},
                      {"Kdn", r.fit.Kdn},
@@ -206,27 +217,28 @@ nlohmann::json tune_sweep(const TuneArgs& a) {
                      {"Kp_r2", r.fit.kp_line.r2},
                      {"Ki_r2", r.fit.ki_fit.r2},
                      {"Kd_r2", r.fit.kd_fit.r2}};
-  nlohmann::json j{{"method", "imc"}, {"sweep", true}, {"speeds", pts},
-                   {"fit", fit}};
+  nlohmann::json j{{"method", "imc"}, {"sweep", true}, {"speeds", pts}, {"fit", fit}};
   io::write_file_atomic(a.out + "/sweep.json", j.dump(2) + "\n");
   return j;
 }
 
 void print_table(const nlohmann::json& j) {
   if (j.contains("speeds")) {
-    std::printf("%8s %8s %10s %8s %8s %9s %9s %9s %9s %9s\n", "speed kn", "n rps", "K 1/s",
-                "T s", "beta s", "Kp", "Ki 1/s", "Kd s", "Ki/n", "Kd*n");
+    std::printf("%8s %8s %10s %8s %8s %9s %9s %9s %9s %9s\n", "speed kn", "n rps", "K 1/s", "T s",
+                "beta s", "Kp", "Ki 1/s", "Kd s", "Ki/n", "Kd*n");
     for (const auto& p : j["speeds"])
       std::printf("%8.2f %8.4f %10.5f %8.2f %8.2f %9.4f %9.5f %9.3f %9.5f %9.3f\n",
                   p["speed_kn"].get<double>(), p["n_rps"].get<double>(), p["K_per_s"].get<double>(),
-                  p["T_s"].get<double>(), p["beta_c_s"].get<double>(), p["Kp"].get<double>(), p["Ki"].get<double>(),
-                  p["Kd"].get<double>(), p["Ki_over_n"].get<double>(), p["Kd_times_n"].get<double>());
+                  p["T_s"].get<double>(), p["beta_c_s"].get<double>(), p["Kp"].get<double>(),
+                  p["Ki"].get<double>(), p["Kd"].get<double>(), p["Ki_over_n"].get<double>(),
+                  p["Kd_times_n"].get<double>());
     const auto& f = j["fit"];
-    std::printf("Kp = %.4f n + %.4f (R2 %.3f): Kpn = %.4f\nKi = %.5f n (R2 %.3f)\nKd = %.3f / n "
-                "(R2 %.3f)\n",
-                f["Kp_slope"].get<double>(), f["Kp_intercept"].get<double>(), f["Kp_r2"].get<double>(),
-                f["Kpn"].get<double>(), f["Kin"].get<double>(), f["Ki_r2"].get<double>(),
-                f["Kdn"].get<double>(), f["Kd_r2"].get<double>());
+    std::printf(
+        "Kp = %.4f n + %.4f (R2 %.3f): Kpn = %.4f\nKi = %.5f n (R2 %.3f)\nKd = %.3f / n "
+        "(R2 %.3f)\n",
+        f["Kp_slope"].get<double>(), f["Kp_intercept"].get<double>(), f["Kp_r2"].get<double>(),
+        f["Kpn"].get<double>(), f["Kin"].get<double>(), f["Ki_r2"].get<double>(),
+        f["Kdn"].get<double>(), f["Kd_r2"].get<double>());
     return;
   }
   for (const auto& [k, v] : j.items())
@@ -235,8 +247,9 @@ void print_table(const nlohmann::json& j) {
 
 const ftsim::cli::Registrar reg("tune", [](CLI::App& app) {
   auto a = std::make_shared<TuneArgs>();
-  auto* s = app.add_subcommand("tune", "Controller gains: Fossen / IMC / adaptive PID, speed "
-                                       "controller, gains across speed (--sweep)");
+  auto* s = app.add_subcommand("tune",
+                               "Controller gains: Fossen / IMC / adaptive PID, speed "
+                               "controller, gains across speed (--sweep)");
   s->add_option("--method", a->method, "fossen | imc | speed (default imc)")
       ->check(CLI::IsMember({"fossen", "imc", "speed"}));
   a->o_K = s->add_option("--K", a->K, "Nomoto gain K (1/s)");

@@ -28,8 +28,8 @@ double utc_seconds(long year, int month, int day, int hour, int minute, double s
     throw InputError(where, "not a valid date-time: " + std::to_string(year) + "-" +
                                 std::to_string(month) + "-" + std::to_string(day) + " " +
                                 std::to_string(hour) + ":" + std::to_string(minute));
-  return static_cast<double>(days_from_civil(year, static_cast<unsigned>(month),
-                                             static_cast<unsigned>(day))) *
+  return static_cast<double>(
+             days_from_civil(year, static_cast<unsigned>(month), static_cast<unsigned>(day))) *
              86400.0 +
          hour * 3600.0 + minute * 60.0 + second;
 }

@@ -339,11 +339,12 @@ std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec,
     throw InputError(spec.where, "water level offset must be finite");
   if (const auto& wf = spec.water_level_field) {
     if (!spec.start_time)
-      throw InputError(wf->where, "a " + wf->type +
-                                      " water level needs the run's start time (start_time, UTC)");
+      throw InputError(
+          wf->where, "a " + wf->type + " water level needs the run's start time (start_time, UTC)");
     env->epoch = *spec.start_time;
     if (wf->type == "mesh") {
-      env->level_field = std::make_shared<MeshWaterLevel>(load_mesh(wf->mesh.file, wf->mesh.options));
+      env->level_field =
+          std::make_shared<MeshWaterLevel>(load_mesh(wf->mesh.file, wf->mesh.options));
     } else {
       GaugeRecord rec = read_gauge(wf->file);
       double gn = 0, ge = 0;
@@ -353,8 +354,9 @@ std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec,
         if (!pos) throw InputError(wf->where, "a lag (celerity > 0) needs the gauge position");
         const auto* mb = dynamic_cast<const MeshBathymetry*>(env->depth.get());
         if (!mb)
-          throw InputError(wf->where, "a lag along the route needs a <bathymetry type=\"mesh\"> "
-                                      "(its local frame places the gauge)");
+          throw InputError(wf->where,
+                           "a lag along the route needs a <bathymetry type=\"mesh\"> "
+                           "(its local frame places the gauge)");
         std::vector<double> n, e;
         mb->data().frame.to_local("EPSG:4326", {pos->lon}, {pos->lat}, n, e, wf->where);
         gn = n[0];

@@ -1,10 +1,11 @@
+#include "ftsim/environment/mesh_data.hpp"
+
 #include <cmath>
 #include <map>
 #include <mutex>
 
 #include "ftsim/core/datetime.hpp"
 #include "ftsim/core/text.hpp"
-#include "ftsim/environment/mesh_data.hpp"
 
 namespace ftsim {
 
@@ -35,8 +36,9 @@ std::shared_ptr<const MeshData> build_mesh_data(RawMesh raw, const MeshReadOptio
   d->crs = opt.crs.empty() ? raw.crs : opt.crs;
   const SourceLocation& w = raw.where;
   if (d->crs.empty())
-    throw InputError(w, "the file states no coordinate reference system: give crs=\"EPSG:...\" "
-                        "(or crs=\"local\" for coordinates already in metres, x east y north)");
+    throw InputError(w,
+                     "the file states no coordinate reference system: give crs=\"EPSG:...\" "
+                     "(or crs=\"local\" for coordinates already in metres, x east y north)");
   const std::size_t nn = raw.x.size();
   auto check_frames = [&](const std::vector<std::vector<double>>& fr, const char* what) {
     if (fr.empty()) return;
@@ -72,7 +74,8 @@ std::shared_ptr<const MeshData> build_mesh_data(RawMesh raw, const MeshReadOptio
     if (!raw.bed.empty() && !std::isfinite(raw.bed[n])) node_ok[n] = false;
     for (const auto& f : raw.level) node_ok[n] = node_ok[n] && std::isfinite(f[n]);
     for (std::size_t k = 0; k < raw.u_east.size(); ++k)
-      node_ok[n] = node_ok[n] && std::isfinite(raw.u_east[k][n]) && std::isfinite(raw.v_north[k][n]);
+      node_ok[n] =
+          node_ok[n] && std::isfinite(raw.u_east[k][n]) && std::isfinite(raw.v_north[k][n]);
   }
   std::vector<bool> active(nc, true);
   for (std::size_t c = 0; c < nc; ++c)
@@ -107,8 +110,7 @@ std::shared_ptr<const MeshData> load_mesh(const std::string& path, const MeshRea
                           "|" + opt.total_depth_variable + "|" + opt.u_variable + "|" +
                           opt.v_variable;
   std::lock_guard<std::mutex> lock(mu);
-  if (auto it = cache.find(key); it != cache.end())
-    return it->second;
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
   auto d = build_mesh_data(read_raw_mesh(path, opt), opt, path);
   cache[key] = d;
   return d;

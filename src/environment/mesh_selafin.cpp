@@ -35,9 +35,7 @@ class RecordReader {
     in_.seekg(0);
   }
   SourceLocation where(const std::string& what = "") const { return {path_, 0, what}; }
-  bool at_end() {
-    return in_.peek() == std::char_traits<char>::eof();
-  }
+  bool at_end() { return in_.peek() == std::char_traits<char>::eof(); }
   /// Next record's bytes; InputError naming `what` if the file ends or the trailer differs.
   std::vector<unsigned char> record(const std::string& what) {
     const std::uint32_t n = u32(what);
@@ -82,9 +80,8 @@ class RecordReader {
     const auto r = record(what);
     if (size == 0 && expect > 0) size = r.size() / expect;
     if ((size != 4 && size != 8) || r.size() != size * expect)
-      throw InputError(where(what), "record of " + std::to_string(r.size()) +
-                                        " bytes, expected " + std::to_string(expect) +
-                                        " reals of 4 or 8 bytes");
+      throw InputError(where(what), "record of " + std::to_string(r.size()) + " bytes, expected " +
+                                        std::to_string(expect) + " reals of 4 or 8 bytes");
     std::vector<double> v(expect);
     for (std::size_t i = 0; i < expect; ++i) v[i] = real(r.data() + size * i, size);
     return v;
@@ -176,8 +173,8 @@ RawMesh read_selafin(const std::string& path, const MeshReadOptions&) {
     m.times.push_back(epoch + t[0]);
     frames.emplace_back();
     for (int v = 0; v < nbv[0]; ++v)
-      frames.back().push_back(r.reals(names[static_cast<std::size_t>(v)],
-                                      static_cast<std::size_t>(npoin), size));
+      frames.back().push_back(
+          r.reals(names[static_cast<std::size_t>(v)], static_cast<std::size_t>(npoin), size));
   }
   if (i_b >= 0 && !frames.empty()) {
     m.bed = frames.front()[static_cast<std::size_t>(i_b)];  // BOTTOM is a level (up): negate

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -26,8 +26,8 @@ std::string trim(const std::string& s) {
 
 void push(GaugeRecord& r, double t, double v, const SourceLocation& w) {
   if (!r.times.empty() && !(t > r.times.back()))
-    throw InputError(w, "time " + format_utc(t) + " is not after the previous " +
-                            format_utc(r.times.back()));
+    throw InputError(
+        w, "time " + format_utc(t) + " is not after the previous " + format_utc(r.times.back()));
   r.times.push_back(t);
   r.values.push_back(v);
 }
@@ -136,8 +136,8 @@ LevelQuery GaugeWaterLevel::at(double t_abs, double x, double y) const {
                           " s) is outside the tide record of " + r_.file + " (" +
                           format_utc(ts.front()) + " .. " + format_utc(ts.back()) + ")");
   const auto it = std::upper_bound(ts.begin(), ts.end(), t);
-  const std::size_t k1 = std::min<std::size_t>(static_cast<std::size_t>(it - ts.begin()),
-                                               ts.size() - 1);
+  const std::size_t k1 =
+      std::min<std::size_t>(static_cast<std::size_t>(it - ts.begin()), ts.size() - 1);
   const std::size_t k0 = k1 - 1;
   const double span = ts[k1] - ts[k0];
   if (span > max_gap_)

@@ -22,8 +22,7 @@ void no_flush(png_structp) {}
 void warn(png_structp, png_const_charp) {}
 }  // namespace
 
-std::string encode_png_bgr(const std::uint8_t* pixels, int width, int height,
-                           std::size_t stride) {
+std::string encode_png_bgr(const std::uint8_t* pixels, int width, int height, std::size_t stride) {
   std::string out;
   png_structp p = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, fail, warn);
   if (!p) throw SimulationError("PNG encoding failed: no memory");

@@ -28,10 +28,14 @@ double wrap_pi(double a) {
 
 std::string method_name(Method m) {
   switch (m) {
-    case Method::fmm: return "fmm";
-    case Method::fms: return "fms";
-    case Method::tfms: return "tfms";
-    case Method::atfms: return "atfms";
+    case Method::fmm:
+      return "fmm";
+    case Method::fms:
+      return "fms";
+    case Method::tfms:
+      return "tfms";
+    case Method::atfms:
+      return "atfms";
   }
   return "?";
 }
@@ -50,11 +54,16 @@ Method parse_method(const std::string& name) {
 
 std::string PlanningError::name(Kind k) {
   switch (k) {
-    case Kind::start_off_map: return "start_off_map";
-    case Kind::goal_off_map: return "goal_off_map";
-    case Kind::start_on_obstacle: return "start_on_obstacle";
-    case Kind::goal_on_obstacle: return "goal_on_obstacle";
-    case Kind::unreachable_goal: return "unreachable_goal";
+    case Kind::start_off_map:
+      return "start_off_map";
+    case Kind::goal_off_map:
+      return "goal_off_map";
+    case Kind::start_on_obstacle:
+      return "start_on_obstacle";
+    case Kind::goal_on_obstacle:
+      return "goal_on_obstacle";
+    case Kind::unreachable_goal:
+      return "unreachable_goal";
   }
   return "?";
 }
@@ -108,8 +117,8 @@ std::vector<double> obstacle_distance(const GridMap& map, const FmmOptions& opt,
       for (long di = -1; di <= 1 && !edge; ++di)
         for (long dj = -1; dj <= 1 && !edge; ++dj) {
           const long a = i + di, b = j + dj;
-          edge = a >= 0 && b >= 0 && a < R && b < C &&
-                 map.free[static_cast<std::size_t>(a * C + b)];
+          edge =
+              a >= 0 && b >= 0 && a < R && b < C && map.free[static_cast<std::size_t>(a * C + b)];
         }
       if (edge) src.push_back({k, 0.0});
     }
@@ -120,8 +129,7 @@ std::vector<double> obstacle_distance(const GridMap& map, const FmmOptions& opt,
 }
 
 std::vector<double> method_speed(const GridMap& map, Method m, double sat,
-                                 const std::vector<double>& distance,
-                                 std::vector<double>* safety) {
+                                 const std::vector<double>& distance, std::vector<double>* safety) {
   std::vector<double> v(map.size(), 0.0);
   if (m == Method::fmm) {
     for (std::size_t k = 0; k < v.size(); ++k) v[k] = map.free[k] ? 1.0 : 0.0;

@@ -109,8 +109,7 @@ cv::Mat render_bands(const Band& b, const std::string& title, const std::string&
       std::snprintf(buf, sizeof buf, "%.4g", xv / 1000.0);
       xl = buf;
     }
-    cv::putText(img, xl, {px(xv) - 30, H - B + 25}, font, 0.5, cv::Scalar(0, 0, 0), 1,
-                cv::LINE_AA);
+    cv::putText(img, xl, {px(xv) - 30, H - B + 25}, font, 0.5, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   }
   cv::rectangle(img, {L, T}, {W - R, H - B}, cv::Scalar(0, 0, 0), 1);
   auto poly_band = [&](int lo, int hi, const cv::Scalar& colour) {
@@ -172,9 +171,9 @@ void plot_windows(const std::vector<double>& dep, const std::vector<int>& state,
   if (!(x1 > x0)) x1 = x0 + 1;
   for (std::size_t i = 0; i < dep.size(); ++i) {
     const int x = L + static_cast<int>((dep[i] - x0) / (x1 - x0) * (W - L - R));
-    const cv::Scalar c = state[i] == 1 ? cv::Scalar(60, 170, 60)
-                                       : (state[i] == 0 ? cv::Scalar(40, 40, 210)
-                                                        : cv::Scalar(150, 150, 150));
+    const cv::Scalar c =
+        state[i] == 1 ? cv::Scalar(60, 170, 60)
+                      : (state[i] == 0 ? cv::Scalar(40, 40, 210) : cv::Scalar(150, 150, 150));
     cv::rectangle(img, {x - 4, H - 55}, {x + 4, H - 45}, c, -1);
   }
   write_png(img, path);
@@ -206,7 +205,8 @@ json case_record(const RunOutput& out, const Case& c, double bin) {
   std::vector<double> along = has("along_track") ? tr.series("along_track") : std::vector<double>();
   std::vector<std::vector<double>> rudders;
   for (const auto& col : tr.columns)
-    if (col.name.rfind("rudder", 0) == 0 && col.unit == "deg") rudders.push_back(tr.series(col.name));
+    if (col.name.rfind("rudder", 0) == 0 && col.unit == "deg")
+      rudders.push_back(tr.series(col.name));
   std::size_t n = t.size();
   // A run stopped by leaving the mesh ends on a row whose bow or stern is outside (bed "at the
   // datum" there): that row is not waterway data, leave it out of the statistics.
@@ -323,9 +323,10 @@ json write_statistics(const std::string& dir, const json& plan, const std::vecto
     for (const auto& p : records.front()["params"]) pnames.push_back(p[0]);
   std::string csv = "id,status";
   for (const auto& p : pnames) csv += "," + p;
-  csv += ",min_ukc [%],min_ukc_where,min_ukc_time,min_ukc_t [s],min_ukc_x [m],min_ukc_y [m],"
-         "min_ukc_distance [m],max_abs_xte [m],mean_abs_xte [m],max_abs_rudder [deg],events,"
-         "end_reason,sailed_time [s],error\n";
+  csv +=
+      ",min_ukc [%],min_ukc_where,min_ukc_time,min_ukc_t [s],min_ukc_x [m],min_ukc_y [m],"
+      "min_ukc_distance [m],max_abs_xte [m],mean_abs_xte [m],max_abs_rudder [deg],events,"
+      "end_reason,sailed_time [s],error\n";
   auto g = [](const json& j, const char* k) -> std::string {
     if (!j.contains(k) || j[k].is_null()) return "";
     if (j[k].is_number()) return fmt(j[k].get<double>());
@@ -343,11 +344,10 @@ json write_statistics(const std::string& dir, const json& plan, const std::vecto
     if (r.contains("events"))
       for (const auto& e : r["events"]) evs += (evs.empty() ? "" : " ") + e.get<std::string>();
     csv += "," + g(r, "min_ukc_pct") + "," + g(r, "min_ukc_where") + "," + g(r, "min_ukc_time") +
-           "," + g(r, "min_ukc_t_s") + "," + g(r, "min_ukc_x_m") + "," + g(r, "min_ukc_y_m") +
-           "," + g(r, "min_ukc_distance_m") + "," + g(r, "max_abs_xte_m") + "," +
-           g(r, "mean_abs_xte_m") + "," + g(r, "max_abs_rudder_deg") + "," + clean(evs) + "," +
-           clean(g(r, "end_reason")) + "," + g(r, "sailed_time_s") + "," +
-           clean(g(r, "error")) + "\n";
+           "," + g(r, "min_ukc_t_s") + "," + g(r, "min_ukc_x_m") + "," + g(r, "min_ukc_y_m") + "," +
+           g(r, "min_ukc_distance_m") + "," + g(r, "max_abs_xte_m") + "," + g(r, "mean_abs_xte_m") +
+           "," + g(r, "max_abs_rudder_deg") + "," + clean(evs) + "," + clean(g(r, "end_reason")) +
+           "," + g(r, "sailed_time_s") + "," + clean(g(r, "error")) + "\n";
   }
   io::write_file_atomic((fs::path(dir) / "cases.csv").string(), csv);
 
@@ -370,10 +370,10 @@ json write_statistics(const std::string& dir, const json& plan, const std::vecto
   st["failed"] = failed;
   if (best) {
     const json& b = *best;
-    st["min_ukc_pct"] = {{"value", b["min_ukc_pct"]},      {"case", b["id"]},
-                         {"departure", b["departure"]},    {"time", b["min_ukc_time"]},
-                         {"t_s", b["min_ukc_t_s"]},        {"x_m", b["min_ukc_x_m"]},
-                         {"y_m", b["min_ukc_y_m"]},        {"distance_m", b["min_ukc_distance_m"]},
+    st["min_ukc_pct"] = {{"value", b["min_ukc_pct"]},   {"case", b["id"]},
+                         {"departure", b["departure"]}, {"time", b["min_ukc_time"]},
+                         {"t_s", b["min_ukc_t_s"]},     {"x_m", b["min_ukc_x_m"]},
+                         {"y_m", b["min_ukc_y_m"]},     {"distance_m", b["min_ukc_distance_m"]},
                          {"where", b["min_ukc_where"]}};
   } else {
     st["min_ukc_pct"] = nullptr;
@@ -387,7 +387,8 @@ json write_statistics(const std::string& dir, const json& plan, const std::vecto
                : static_cast<double>(i);
   };
   std::vector<std::pair<double, const json*>> order;
-  for (std::size_t i = 0; i < by_dep.size(); ++i) order.emplace_back(dep_of(by_dep[i], i), by_dep[i]);
+  for (std::size_t i = 0; i < by_dep.size(); ++i)
+    order.emplace_back(dep_of(by_dep[i], i), by_dep[i]);
   std::stable_sort(order.begin(), order.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   st["ukc_rule_pct"] = rule ? json(*rule) : json(nullptr);
@@ -459,8 +460,9 @@ json write_statistics(const std::string& dir, const json& plan, const std::vecto
       }
     }
     io::write_file_atomic((sd / (std::string("along_route_") + qn.name + ".csv")).string(), a);
-    const std::string ylab = std::string(qn.name) + " [" + qn.unit + "]" +
-                             (qn.minimum ? " (per-bin minimum of each case)" : " (per-bin maximum)");
+    const std::string ylab =
+        std::string(qn.name) + " [" + qn.unit + "]" +
+        (qn.minimum ? " (per-bin minimum of each case)" : " (per-bin maximum)");
     if (!band.x.empty())
       plot_bands(band, std::string(plan["study"]) + ": " + qn.name + " along the route",
                  "running distance [km]", ylab,

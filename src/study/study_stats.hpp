@@ -3,11 +3,10 @@
 // with where and when, cross-track error, rudder and currents, binned along the running distance;
 // across cases their percentiles (5/25/50/75/95, min, max) against running distance and against
 // departure time, and the admissible departure windows of a UKC rule.
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "ftsim/study/study.hpp"
 

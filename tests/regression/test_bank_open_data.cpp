@@ -1,6 +1,6 @@
 // Bank interaction and squat against the Lataire, Vantorre & Eloot (2009) open data (model
-// scale, ../shared/data/bank_open_data from the project root). Tolerances are the errors measured when the model
-// was built (docs/bank_model.md) plus a small margin; they are not tuned to pass.
+// scale, ../shared/data/bank_open_data from the project root). Tolerances are the errors measured
+// when the model was built (docs/bank_model.md) plus a small margin; they are not tuned to pass.
 #include <gtest/gtest.h>
 
 #include <filesystem>

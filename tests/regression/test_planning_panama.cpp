@@ -33,10 +33,9 @@ TEST(PlanningPanama, TfmsPlanStaysInsideTheNavigableCanal) {
   }
   // The exact canal (not the raster): every point of the track, and the points half a beam to
   // either side of it, have water deeper than T (1 + UKC_min) = 13.2 m.
-  const auto env_xml = io::parse_xml(
-      "<environment><bathymetry type=\"canal\" file=\"" + root +
-          "/bathymetry/panama_canal_section.xml\"/></environment>",
-      "test");
+  const auto env_xml = io::parse_xml("<environment><bathymetry type=\"canal\" file=\"" + root +
+                                         "/bathymetry/panama_canal_section.xml\"/></environment>",
+                                     "test");
   Particulars ship;
   ship.draft = 12.0;
   const auto env = make_environment(env_xml, root, ship);

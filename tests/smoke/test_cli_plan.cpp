@@ -26,16 +26,15 @@ fs::path tmp(const std::string& name) {
   return fs::temp_directory_path() / ("ftsim_plan_" + std::to_string(getpid()) + "_" + name);
 }
 
-
 const std::string kTank =
     "plan --map config/maps/towing_tank.png --resolution 0.2 --start 4.5,4.5 --goal 58.1,4.5 ";
 }  // namespace
 
 TEST(CliPlan, AtfmsTankWritesTrackCsvPngAndJson) {
   const fs::path out = tmp("tank");
-  const Result r = run_ftsim(kTank +
-                             "--method atfms --heading 0 --turning-angle 30 --range 4 --out " +
-                         out.string() + " --json");
+  const Result r =
+      run_ftsim(kTank + "--method atfms --heading 0 --turning-angle 30 --range 4 --out " +
+                out.string() + " --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);  // stdout is one JSON object
   for (const char* key : {"length_m", "min_clearance_m", "waypoints", "method", "cells", "time_s"})
@@ -74,8 +73,7 @@ TEST(CliPlan, NamedErrorsExitWithCodeTwo) {
   EXPECT_NE(err(kTank + "--method atfms --heading 0").find("--range"), std::string::npos);
   EXPECT_NE(err(kTank + "--saturation 1.2").find("[0, 1]"), std::string::npos);
   EXPECT_NE(err(kTank + "--heading 10").find("atfms only"), std::string::npos);
-  EXPECT_NE(err(kTank.substr(0, kTank.find("--start")) + "--start 4.5 --goal 58.1,4.5")
-                .find("X,Y"),
+  EXPECT_NE(err(kTank.substr(0, kTank.find("--start")) + "--start 4.5 --goal 58.1,4.5").find("X,Y"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(out / "track.xml"));  // nothing written by a failed plan
   fs::remove_all(out);

@@ -69,8 +69,9 @@ TEST(EnvCanalFast, ClosedFormBanksAgreeWithTheStepSearch) {
           bool straight = true;
           for (double along : {-150.0, 0.0, 150.0})
             for (double o = -170.0; o <= 170.0; o += 10.0)
-              straight = straight && c.project(sx + along * ax + o * nx, sy + along * ay + o * ny)
-                                             .heading == st.heading;
+              straight = straight &&
+                         c.project(sx + along * ax + o * nx, sy + along * ay + o * ny).heading ==
+                             st.heading;
           if (!straight) continue;
           ++compared;
           EXPECT_NEAR(st.lateral, lateral_by_scan(c.spec(), sx, sy), 1e-9);

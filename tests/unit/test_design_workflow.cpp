@@ -29,12 +29,13 @@ TEST(DesignTuning, ImcGainsAreTheImcControllerInPidForm) {
     const double gamma = bc / 3.0;
     for (double w : {0.001, 0.03, 0.5, 4.0}) {
       const cd s(0.0, w);
-      const cd G = K / (s * (1.0 + T * s));                                          // (5.16)
-      const cd Q = (3.0 * bc * s + 1.0) * s * (1.0 + T * s) / (std::pow(1.0 + bc * s, 3) * K);  // (5.17)
-      const cd C = Q / (1.0 - Q * G);                                                // (5.13)
+      const cd G = K / (s * (1.0 + T * s));  // (5.16)
+      const cd Q =
+          (3.0 * bc * s + 1.0) * s * (1.0 + T * s) / (std::pow(1.0 + bc * s, 3) * K);  // (5.17)
+      const cd C = Q / (1.0 - Q * G);                                                  // (5.13)
       const cd C18 = (3.0 * bc * T * s * s + (3.0 * bc + T) * s + 1.0) /
                      (bc * bc * bc * K * s * s + 3.0 * bc * bc * K * s);  // (5.18)
-      const cd pid = g.kp + g.ki / s + g.kd * s / (gamma * s + 1.0);     // (5.19)
+      const cd pid = g.kp + g.ki / s + g.kd * s / (gamma * s + 1.0);      // (5.19)
       EXPECT_LT(std::abs(C - C18) / std::abs(C18), 1e-9);
       EXPECT_LT(std::abs(pid - C18) / std::abs(C18), 1e-12) << "bc " << bc << " w " << w;
     }
@@ -181,12 +182,13 @@ TEST(DesignAutopilotEdit, ChangesOnlyTheValues) {
   const std::string xml =
       "<?xml version=\"1.0\"?>\n<!-- <coeff name=\"COURSECONTROL_P\" value=\"keep\"/> -->\n"
       "<autopilot>\n"
-      "  <coeff name=\"COURSECONTROL_P\" unit=\"-\" type=\"real\" value=\"8.80\" comment=\"Kpn\"/>\n"
+      "  <coeff name=\"COURSECONTROL_P\" unit=\"-\" type=\"real\" value=\"8.80\" "
+      "comment=\"Kpn\"/>\n"
       "  <coeff Type='real' value='0.1235' NAME='course_control_i'/>\n"
       "  <coeff name=\"COURSECONTROL_D\"   value = \"117.4\"></coeff>\n"
       "</autopilot>\n";
-  const auto out = set_coeff_values(
-      xml, {{"COURSECONTROL_P", "13.5"}, {"COURSECONTROL_D", "185"}}, "x.xml");
+  const auto out =
+      set_coeff_values(xml, {{"COURSECONTROL_P", "13.5"}, {"COURSECONTROL_D", "185"}}, "x.xml");
   std::string expect = xml;
   expect.replace(expect.find("\"8.80\""), 6, "\"13.5\"");
   expect.replace(expect.find("\"117.4\""), 7, "\"185\"");

@@ -37,10 +37,10 @@ TriMesh mixed_mesh(std::vector<double>& xs, std::vector<double>& ys) {
       ys.push_back(10.0 * j);
     }
   // nodes: n(i, j) = 3 i + j
-  const std::vector<std::int32_t> cells = {0, 1, 4, 3,     // quad
-                                           1, 2, 5,        // triangles
-                                           1, 5, 4,        //
-                                           3, 4, 7, 6,     // quad, the other orientation
+  const std::vector<std::int32_t> cells = {0, 1, 4, 3,  // quad
+                                           1, 2, 5,     // triangles
+                                           1, 5, 4,     //
+                                           3, 4, 7, 6,  // quad, the other orientation
                                            4, 5, 8, 4, 8, 7};
   const std::vector<std::int32_t> offsets = {0, 4, 7, 10, 14, 17, 20};
   return TriMesh(xs, ys, cells, offsets, {"mixed", 0, ""});
@@ -107,7 +107,7 @@ TEST(EnvMesh, WesternScheldtNetworkFile) {
   const RawMesh raw = read_raw_mesh(data("western_scheldt/westerscheldt_net.nc"), o);
   EXPECT_EQ(raw.format, "dflowfm_net");
   EXPECT_EQ(raw.crs, "EPSG:28992");
-  ASSERT_EQ(raw.x.size(), 8916u);                // ncdump: nNetNode
+  ASSERT_EQ(raw.x.size(), 8916u);                 // ncdump: nNetNode
   ASSERT_EQ(raw.cell_offsets.size(), 8355u + 1);  // ncdump: nNetElem
   int quads = 0, tris = 0;
   for (std::size_t c = 0; c + 1 < raw.cell_offsets.size(); ++c)
@@ -170,9 +170,9 @@ TEST(EnvMesh, FrameAxisOrderAndProjection) {
   f.to_local("EPSG:28992", {155000.0, 156000.0, 155000.0}, {463000.0, 463000.0, 464000.0}, n, e,
              {});
   EXPECT_LT(std::hypot(n[0], e[0]), 150.0);  // the Bessel/WGS84 datum shift, ~0.1 km
-  EXPECT_NEAR(e[1] - e[0], 1000.0, 1.0);  // RD x is east -> ftsim y
-  EXPECT_NEAR(n[1] - n[0], 0.0, 20.0);    // (RD grid convergence is small here)
-  EXPECT_NEAR(n[2] - n[0], 1000.0, 1.0);  // RD y is north -> ftsim x
+  EXPECT_NEAR(e[1] - e[0], 1000.0, 1.0);     // RD x is east -> ftsim y
+  EXPECT_NEAR(n[1] - n[0], 0.0, 20.0);       // (RD grid convergence is small here)
+  EXPECT_NEAR(n[2] - n[0], 1000.0, 1.0);     // RD y is north -> ftsim x
   // lon/lat in (GIS order lon first).
   f.to_local("EPSG:4326", {5.38720621}, {52.15517440 + 0.01}, n, e, {});
   EXPECT_NEAR(n[0], 1113.0, 2.0);  // 0.01 deg of latitude
@@ -197,7 +197,7 @@ TEST(EnvMesh, FvcomSanFranciscoBay) {
   EXPECT_EQ(format_utc(d->times.front()), "2024-05-23T00:00:00Z");  // ncdump: Times
   EXPECT_EQ(format_utc(d->times.back()), "2024-05-23T09:00:00Z");
   const double x0 = d->mesh->x()[0], y0 = d->mesh->y()[0];
-  EXPECT_NEAR(MeshBathymetry(d).bed(x0, y0).depth, 5.11, 1e-5);        // ncdump: h[0]
+  EXPECT_NEAR(MeshBathymetry(d).bed(x0, y0).depth, 5.11, 1e-5);                   // ncdump: h[0]
   EXPECT_NEAR(MeshWaterLevel(d).at(d->times[0], x0, y0).level, 0.0651072, 1e-6);  // zeta[0][0]
   // Node 1 (1-based) belongs to element 1 only: its depth average (ncdump + siglev weights).
   const MeshCurrent c(d, d->times[0]);
@@ -235,7 +235,7 @@ TEST(EnvMesh, UgridSanDiegoBay) {
   o.crs = "EPSG:32611";  // UTM 11N (x ~ 476 km E, y ~ 3621 km N)
   const auto d = load_mesh(data("san_diego_bay/adh_san_diego_ugrid.nc"), o);
   EXPECT_EQ(d->format, "ugrid");
-  EXPECT_EQ(d->mesh->nodes(), 9140u);  // ncdump: node
+  EXPECT_EQ(d->mesh->nodes(), 9140u);   // ncdump: node
   EXPECT_EQ(d->mesh->cells(), 16869u);  // ncdump: face
   ASSERT_EQ(d->times.size(), 49u);
   EXPECT_EQ(format_utc(d->times.front()), "2000-01-01T00:00:00Z");  // seconds since 2000-01-01
@@ -286,9 +286,7 @@ TEST(EnvMesh, BadFilesGiveNamedErrors) {
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
     }
   };
-  {
-    std::ofstream(dir / "text.nc") << "not a netcdf file\n";
-  }
+  { std::ofstream(dir / "text.nc") << "not a netcdf file\n"; }
   expect((dir / "text.nc").string(), {}, "cannot open as NetCDF");
   expect((dir / "missing.nc").string(), {}, "not found");
   // A truncated SELAFIN file (cut inside the coordinates).

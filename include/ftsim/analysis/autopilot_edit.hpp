@@ -10,7 +10,8 @@ namespace ftsim::analysis {
 /// Replace the value attribute of each <coeff name="NAME" ...> (names case-insensitive) with the
 /// given text. InputError naming the file when a name is missing or appears more than once, or a
 /// coeff has no value attribute. Coeffs inside XML comments are left alone.
-std::string set_coeff_values(const std::string& xml, const std::map<std::string, std::string>& values,
+std::string set_coeff_values(const std::string& xml,
+                             const std::map<std::string, std::string>& values,
                              const std::string& file_name);
 
 /// A gain as written into an autopilot file: 6 significant digits.

@@ -16,7 +16,7 @@ namespace ftsim::analysis {
 
 /// A tuned field of the autopilot file: the coeff name, its start value and bounds.
 struct TunedField {
-  std::string name;        // e.g. COURSECONTROL_P, TuningParameter, cLookAhead
+  std::string name;  // e.g. COURSECONTROL_P, TuningParameter, cLookAhead
   double start = 0;
   double lower = 0, upper = 0;  // absolute bounds (> 0)
 };

@@ -13,15 +13,15 @@
 namespace ftsim::analysis {
 
 struct SweepRequest {
-  std::string ship;                // ship folder
-  std::vector<double> speeds;      // m/s
-  EnvironmentSpec environment;     // e.g. uniform_environment(depth, ukc)
+  std::string ship;                          // ship folder
+  std::vector<double> speeds;                // m/s
+  EnvironmentSpec environment;               // e.g. uniform_environment(depth, ukc)
   double rudder_deg = 20, heading_deg = 20;  // zigzag a/b
-  double beta_c = 0;               // IMC design parameter at the simulated scale (s), or
-  double beta_ratio = 0;           // > 0: beta_c = beta_ratio T at each speed (closed loop
-                                   // as fast relative to the ship at every speed)
+  double beta_c = 0;                         // IMC design parameter at the simulated scale (s), or
+  double beta_ratio = 0;  // > 0: beta_c = beta_ratio T at each speed (closed loop
+                          // as fast relative to the ship at every speed)
   IdentMethod method = IdentMethod::NonlinearLeastSquares;
-  std::string out_dir;             // zigzag runs go to out_dir/<id>/ (required)
+  std::string out_dir;  // zigzag runs go to out_dir/<id>/ (required)
   int jobs = 2;
 };
 

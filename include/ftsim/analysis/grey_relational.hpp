@@ -23,10 +23,10 @@ struct Alternative {
 };
 
 struct GreyRanking {
-  std::vector<double> degree;                  // gamma_i per alternative
-  std::vector<int> rank;                       // 1 = best
+  std::vector<double> degree;                    // gamma_i per alternative
+  std::vector<int> rank;                         // 1 = best
   std::vector<std::vector<double>> coefficient;  // xi_i(j); NaN for attributes left out
-  std::vector<bool> used;                      // attributes that entered the degree
+  std::vector<bool> used;                        // attributes that entered the degree
 };
 
 /// Rank the alternatives. weights: one per attribute (empty = all 1). An attribute left out of

@@ -1,8 +1,8 @@
 #pragma once
 // The ship-bank interaction open data of Lataire, Vantorre & Eloot (2009) (captive tests A-J of
 // an 8000 TEU container carrier model along seven bank geometries, and the squat sweep of
-// subset 1; ../shared/data/bank_open_data/README.md from the project root) and the comparison of the bank and squat
-// models of model/bank_model.hpp with it (`ftsim bankcheck`).
+// subset 1; ../shared/data/bank_open_data/README.md from the project root) and the comparison of
+// the bank and squat models of model/bank_model.hpp with it (`ftsim bankcheck`).
 #include <string>
 #include <vector>
 

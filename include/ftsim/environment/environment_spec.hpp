@@ -21,8 +21,8 @@ struct MeshSourceSpec {
 
 /// <bathymetry type="grid|points|canal|mesh">; file names already resolved.
 struct BathymetrySpec {
-  std::string type;  // grid, points, canal, mesh
-  std::string file;  // grid / points
+  std::string type;     // grid, points, canal, mesh
+  std::string file;     // grid / points
   MeshSourceSpec mesh;  // mesh
   GridReadOptions grid;
   double cellsize = 0, radius = 0;  // points
@@ -32,23 +32,23 @@ struct BathymetrySpec {
 
 /// <current type="uniform|series|grid|mesh">, or the uniform current_speed / current_direction_to.
 struct CurrentSpec {
-  std::string type;                        // uniform, series, grid, mesh
-  MeshSourceSpec mesh;                     // mesh
-  double speed = 0, direction_to = 0;      // uniform: m/s, rad (flowing TOWARDS, from north)
-  TimeSeries series;                       // series: time -> (north, east) m/s
-  std::string north_file, east_file;       // grid
-  GridReadOptions grid;                    // grid
-  std::optional<TimeSeries> factor;        // grid: time -> factor
+  std::string type;                    // uniform, series, grid, mesh
+  MeshSourceSpec mesh;                 // mesh
+  double speed = 0, direction_to = 0;  // uniform: m/s, rad (flowing TOWARDS, from north)
+  TimeSeries series;                   // series: time -> (north, east) m/s
+  std::string north_file, east_file;   // grid
+  GridReadOptions grid;                // grid
+  std::optional<TimeSeries> factor;    // grid: time -> factor
   SourceLocation where;
 };
 
 /// <water_level type="mesh|gauge">: a water level in space and absolute time.
 struct WaterLevelFieldSpec {
-  std::string type;     // mesh, gauge
-  MeshSourceSpec mesh;  // mesh
-  std::string file;     // gauge: NOOS or CSV, resolved
-  double celerity = 0;  // gauge: m/s of the tidal wave (0 = no lag)
-  double max_gap = 3600;  // gauge: s
+  std::string type;                        // mesh, gauge
+  MeshSourceSpec mesh;                     // mesh
+  std::string file;                        // gauge: NOOS or CSV, resolved
+  double celerity = 0;                     // gauge: m/s of the tidal wave (0 = no lag)
+  double max_gap = 3600;                   // gauge: s
   std::optional<GeoPoint> gauge_position;  // gauge: overrides the NOOS header's
   SourceLocation where;
 };

@@ -21,22 +21,22 @@ struct RawMesh {
   std::string crs;     // from the file ("" = unknown)
   std::vector<double> x, y;
   std::vector<std::int32_t> cell_nodes, cell_offsets;
-  std::vector<double> bed;    // depth below datum, positive DOWN (m); empty = none
-  std::vector<double> times;  // frames, s since 1970-01-01 UTC
-  std::vector<std::vector<double>> level;           // [frame][node] above datum (m)
+  std::vector<double> bed;                 // depth below datum, positive DOWN (m); empty = none
+  std::vector<double> times;               // frames, s since 1970-01-01 UTC
+  std::vector<std::vector<double>> level;  // [frame][node] above datum (m)
   std::vector<std::vector<double>> u_east, v_north;  // [frame][node] m/s, flowing towards
   SourceLocation where;
 };
 
 struct MeshReadOptions {
-  std::string format = "auto";  // auto | dflowfm_net | ugrid | fvcom | selafin
-  std::string crs;              // overrides the file's CRS; required when the file has none
+  std::string format = "auto";     // auto | dflowfm_net | ugrid | fvcom | selafin
+  std::string crs;                 // overrides the file's CRS; required when the file has none
   std::optional<GeoPoint> origin;  // frame origin; default: the nodes' centroid
   // UGRID variable names (defaults: the D-Flow FM map names when present).
-  std::string bed_variable;     // bed level or depth at nodes
-  std::string bed_positive;     // "up" (a level, negated) | "down" (a depth); default from file
-  std::string level_variable;   // water level at nodes or faces
-  std::string total_depth_variable;  // total water depth (level = depth - bed depth)
+  std::string bed_variable;    // bed level or depth at nodes
+  std::string bed_positive;    // "up" (a level, negated) | "down" (a depth); default from file
+  std::string level_variable;  // water level at nodes or faces
+  std::string total_depth_variable;    // total water depth (level = depth - bed depth)
   std::string u_variable, v_variable;  // east / north velocity at nodes or faces
 };
 

@@ -53,8 +53,8 @@ class Table1D {
   Table1D() = default;
   Table1D(Axis axis, std::vector<double> values, const SourceLocation& where = {});
   double operator()(double x) const;
-  Bracket bracket(double x) const;       // locate x on the axis
-  double at(const Bracket& b) const;     // value at a bracket located on this (or an equal) axis
+  Bracket bracket(double x) const;    // locate x on the axis
+  double at(const Bracket& b) const;  // value at a bracket located on this (or an equal) axis
   const Axis& axis() const { return axis_; }
   const std::vector<double>& values() const { return values_; }
   bool empty() const { return values_.empty(); }

@@ -54,14 +54,14 @@ struct Extent {
 };
 
 struct BathymetryMapOptions {
-  double draft = 0;                // T (m), required
-  double ukc_min = 0;              // minimum under-keel clearance as a fraction of T
-  double squat = 0;                // sinkage allowance at the planning speed (m)
+  double draft = 0;                   // T (m), required
+  double ukc_min = 0;                 // minimum under-keel clearance as a fraction of T
+  double squat = 0;                   // sinkage allowance at the planning speed (m)
   std::optional<double> water_level;  // constant level above datum (m); default: the file's
-  double time = 0;                 // time for a water-level series of a scenario (s)
-  std::optional<double> cell;      // planning cell (m); default: the grid's, or a canal's
-                                   // bottom width / 12
-  std::optional<Extent> extent;    // default: the bathymetry's own extent
+  double time = 0;                    // time for a water-level series of a scenario (s)
+  std::optional<double> cell;         // planning cell (m); default: the grid's, or a canal's
+                                      // bottom width / 12
+  std::optional<Extent> extent;       // default: the bathymetry's own extent
 };
 
 /// Squat allowance by Barrass (2004) for open water, s = C_B V^2 / 100 (s in m, V in knots):

@@ -14,7 +14,7 @@ std::string track_xml(const PlanResult& r, const std::string& name, const std::s
 /// The track as plain CSV (`x [m],y [m],radius [m]`).
 std::string track_csv(const PlanResult& r, const std::string& comment);
 /// Four panels (map, speed map, arrival time, path over the map), x (north) up, y (east) right.
-void write_plan_png(const GridMap& map, const PlanResult& r, const Point& start,
-                    const Point& goal, const std::string& path);
+void write_plan_png(const GridMap& map, const PlanResult& r, const Point& start, const Point& goal,
+                    const std::string& path);
 
 }  // namespace ftsim::planning

@@ -56,8 +56,13 @@ struct PlanOptions {
 /// The named planning failures (InputError: the request cannot be planned as given).
 class PlanningError : public InputError {
  public:
-  enum class Kind { start_off_map, goal_off_map, start_on_obstacle, goal_on_obstacle,
-                    unreachable_goal };
+  enum class Kind {
+    start_off_map,
+    goal_off_map,
+    start_on_obstacle,
+    goal_on_obstacle,
+    unreachable_goal
+  };
   PlanningError(Kind kind, const std::string& message);
   Kind kind() const { return kind_; }
   static std::string name(Kind k);
@@ -78,11 +83,11 @@ struct PlanResult {
   std::vector<double> arrival;  // arrival time T from the start (m / unit speed)
   std::vector<Point> path;      // dense gradient-descent path, start -> goal
   std::vector<Waypoint> waypoints;
-  double tolerance = 0;              // Douglas-Peucker tolerance used (m)
-  double path_length = 0;            // m
-  double length = 0;                 // waypoint track length (m)
-  double path_min_clearance = 0;     // m to the nearest obstacle cell (inf = no obstacle)
-  double min_clearance = 0;          // the same along the waypoint track
+  double tolerance = 0;           // Douglas-Peucker tolerance used (m)
+  double path_length = 0;         // m
+  double length = 0;              // waypoint track length (m)
+  double path_min_clearance = 0;  // m to the nearest obstacle cell (inf = no obstacle)
+  double min_clearance = 0;       // the same along the waypoint track
 };
 
 /// Distance (m) from every cell centre to the nearest obstacle cell centre (0 on obstacles), the
@@ -122,7 +127,6 @@ double polyline_length(const std::vector<Point>& pts);
 
 /// Plan a path from start to goal. PlanningError if the start or the goal is off the map or on
 /// an obstacle, or the goal cannot be reached; InputError for bad options.
-PlanResult plan(const GridMap& map, const Point& start, const Point& goal,
-                const PlanOptions& opt);
+PlanResult plan(const GridMap& map, const Point& start, const Point& goal, const PlanOptions& opt);
 
 }  // namespace ftsim::planning

@@ -2,8 +2,9 @@
 // The standard manoeuvres as scenarios built in memory: what `ftsim zigzag | turn | step | accel |
 // stop` and the Python functions ftsim.zigzag() ... run (one implementation for both). Each
 // builds the manoeuvre's typed spec (manoeuvres/manoeuvre_spec.hpp), checked like a file's when
-// the pilot is made; autopilot_xml() writes it in the thesis dialect (docs/manoeuvres.md). Messages name the values by their command-line options (--rudder, ...), so
-// the CLI and Python report a bad value in the same words.
+// the pilot is made; autopilot_xml() writes it in the thesis dialect (docs/manoeuvres.md). Messages
+// name the values by their command-line options (--rudder, ...), so the CLI and Python report a bad
+// value in the same words.
 #include <optional>
 #include <string>
 #include <vector>

@@ -11,8 +11,9 @@ TunedPid fossen_pid(double K, double T, double zeta, double wb) {
     throw InputError("fossen_pid needs K != 0, T > 0, zeta > 0");
   if (!(wb > 0)) wb = 1.0 / T;  // (5.8)
   const double z2 = zeta * zeta;
-  return fossen_pid_wn(K, T, zeta,
-                       wb / std::sqrt(1.0 - 2.0 * z2 + std::sqrt(4.0 * z2 * z2 - 4.0 * z2 + 2.0)));  // (5.9)
+  return fossen_pid_wn(
+      K, T, zeta,
+      wb / std::sqrt(1.0 - 2.0 * z2 + std::sqrt(4.0 * z2 * z2 - 4.0 * z2 + 2.0)));  // (5.9)
 }
 
 TunedPid fossen_pid_wn(double K, double T, double zeta, double wn) {
@@ -20,9 +21,9 @@ TunedPid fossen_pid_wn(double K, double T, double zeta, double wn) {
     throw InputError("fossen_pid needs K != 0, T > 0, zeta > 0, omega_n > 0");
   TunedPid p;
   p.wn = wn;
-  p.kp = p.wn * p.wn * T / K;                                                         // (5.10)
-  p.ki = p.wn * p.wn * p.wn * T / (10.0 * K);                                         // (5.11)
-  p.kd = (2.0 * zeta * p.wn * T - 1.0) / K;                                           // (5.12)
+  p.kp = p.wn * p.wn * T / K;                  // (5.10)
+  p.ki = p.wn * p.wn * p.wn * T / (10.0 * K);  // (5.11)
+  p.kd = (2.0 * zeta * p.wn * T - 1.0) / K;    // (5.12)
   return p;
 }
 

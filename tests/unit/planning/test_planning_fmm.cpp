@@ -43,8 +43,10 @@ TEST(PlanningFmm, EmptyMapMatchesEuclideanDistance) {
   const double e2_8 = euclid_error(201, 0.5, 100.0, 100.0, {2, 8});
   const double e1 = euclid_error(201, 0.5, 100.0, 100.0, {1, 4});
   const double e1_8 = euclid_error(201, 0.5, 100.0, 100.0, {1, 8});
-  std::printf("max rel. error vs Euclid: 2nd/4 %.4f (sub-cell %.4f), 2nd/8 %.4f, 1st/4 %.4f, "
-              "1st/8 %.4f\n", e2, e2s, e2_8, e1, e1_8);
+  std::printf(
+      "max rel. error vs Euclid: 2nd/4 %.4f (sub-cell %.4f), 2nd/8 %.4f, 1st/4 %.4f, "
+      "1st/8 %.4f\n",
+      e2, e2s, e2_8, e1, e1_8);
   EXPECT_LT(e2, 0.02);
   EXPECT_LT(e2s, 0.02);
   // The 8-neighbour multi-stencil keeps the smaller of two second-order estimates, and so the
@@ -126,8 +128,8 @@ TEST(PlanningFmm, MatchesScikitFmmWithSpeedMapAndObstacle) {
       const std::size_t k = i * cols + j;
       phi[k] = (u - 20.5) * h;
       speed[k] = 1.0 + 0.5 * std::sin(u / 9.0) * std::cos(v / 13.0);
-      if (i >= 50 && i <= 58 && (j <= 60 || j >= 75)) speed[k] = 0;   // wall with a gap
-      if (i >= 85 && i <= 100 && j >= 40 && j <= 70) speed[k] = 0;    // block
+      if (i >= 50 && i <= 58 && (j <= 60 || j >= 75)) speed[k] = 0;  // wall with a gap
+      if (i >= 85 && i <= 100 && j >= 40 && j <= 70) speed[k] = 0;   // block
     }
   // scikit-fmm marches each side of the zero contour on its own from the band values
   // |phi| / V; on the side compared here that is row 21 at h / 2V, with nothing behind it (so

@@ -20,8 +20,7 @@ namespace {
 
 /// An open rectangular map (h = 1 m) with disc obstacles (x, y, r in m).
 GridMap disc_map(std::size_t rows, std::size_t cols,
-                 const std::vector<std::array<double, 3>>& discs,
-                 double h = 1.0) {
+                 const std::vector<std::array<double, 3>>& discs, double h = 1.0) {
   GridMap m;
   m.rows = rows;
   m.cols = cols;
@@ -88,7 +87,6 @@ TEST(PlanningMethods, FmsClearsObstaclesFurtherThanFmm) {
   EXPECT_GT(fms.path_min_clearance, fmm.path_min_clearance + 5.0);
   EXPECT_GT(fms.min_clearance, fmm.min_clearance + 5.0);  // the waypoint tracks too
   EXPECT_GT(fms.path_length, fmm.path_length);            // bought with a longer route
-
 }
 
 // Done-when: the TFMS clearance grows monotonically with the saturation, and sat 0 is FMM and
