@@ -190,6 +190,27 @@ TEST(SteeringIdentificationSlow, WithTable311NoiseWithinThreePercent) {
   }
 }
 
+TEST(SteeringIdentificationSlow, Nomoto2WithTable311NoiseWithinThreePercentOnALongEnoughRecord) {
+  // The standard error shrinks as 1/sqrt(record length): at 0.057 deg/s three times the 900 s
+  // record (2.0 / 1.4 % expected on T2 / T3), at 0.172 deg/s fifteen times (2.5 / 1.8 %) bring
+  // the maximum-likelihood (output-error) fit within 3 % on every parameter. Least squares and
+  // NLSSVM-BAS do not get there: equation error carries the noise in its regressors (a bias a
+  // longer record does not remove), and the LSSVM's dense kernel limits it to short records.
+  const auto c = cases()[2];
+  ASSERT_EQ(c.model, SteeringModel::Nomoto2);
+  for (const auto& [noise, duration] : {std::pair{0.057, 2700.0}, std::pair{0.172, 13500.0}}) {
+    SCOPED_TRACE("noise " + std::to_string(noise) + " deg/s, " + std::to_string(duration) + " s");
+    ZigzagSpec z;
+    z.noise_deg_s = noise;
+    z.duration = duration;
+    const auto rec = zigzag(c.model, c.p, z);
+    const SteeringFit f = identify_steering(rec, c.model, IdentMethod::NonlinearLeastSquares);
+    expect_params(c.model, f, c.p, 0.03);
+    EXPECT_LT(f.std_error.at("T2") / c.p.T2, 0.03);
+    EXPECT_NEAR(f.rmse, noise * kDeg, 0.05 * noise * kDeg);
+  }
+}
+
 TEST(SteeringIdentificationSlow, Nomoto2StandardErrorIsTheSpreadOverNoiseSeeds) {
   // The claim above that T2 is not in the record to 3 %: over 8 noise seeds at 0.172 deg/s the
   // output-error estimates of T2 scatter as their standard error says (the estimate is
