@@ -4,6 +4,7 @@
 #   tools/fuzz.sh [build-dir] [seconds per target] [extra libFuzzer flags...]
 # CI (tools/test.sh) runs a short smoke; the long run of fuzz/README.md is
 #   tools/fuzz.sh build-asan 0 -runs=10000000
+# FTSIM_FUZZ_TARGETS="fuzz_track fuzz_grid" runs only those targets (default: every fuzz_*).
 # Exits non-zero when a target finds a crash (its reproducer is left in the corpus folder).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -33,6 +34,7 @@ status=0
 for exe in "$build"/fuzz_*; do
   [ -x "$exe" ] || continue
   t="$(basename "$exe")"
+  if [ -n "${FTSIM_FUZZ_TARGETS:-}" ] && [[ " $FTSIM_FUZZ_TARGETS " != *" $t "* ]]; then continue; fi
   mkdir -p "$work/$t"
   flags=(-max_len=65536 -timeout=20 -rss_limit_mb=4096 -print_final_stats=1)
   [ "$seconds" != 0 ] && flags+=(-max_total_time="$seconds")
@@ -41,6 +43,6 @@ for exe in "$build"/fuzz_*; do
           > "$work/$t.log" 2>&1); then
     echo "fuzz: $t FAILED, see $work/$t.log"; tail -40 "$work/$t.log"; status=1
   fi
-  grep -E "stat::number_of_executed_units" "$work/$t.log" | sed "s/^/fuzz: $t /" || true
+  grep -E "stat::(number_of_executed_units|average_exec_per_sec)" "$work/$t.log" | sed "s/^/fuzz: $t /" || true
 done
 exit $status
