@@ -10,13 +10,9 @@ if [ "${1:-}" = --fix ]; then
   clang-format -i "${files[@]}"
   exit 0
 fi
-bad=()
-for f in "${files[@]}"; do
-  clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
-done
-if [ ${#bad[@]} -gt 0 ]; then
-  printf 'format_check: not clang-formatted (run tools/format_check.sh --fix):\n' >&2
-  printf '  %s\n' "${bad[@]}" >&2
+# One clang-format call; its diagnostics name each file and line that differs.
+if ! clang-format --dry-run --Werror "${files[@]}"; then
+  echo "format_check: not clang-formatted (run tools/format_check.sh --fix)" >&2
   exit 1
 fi
 echo "format_check: ${#files[@]} files clang-formatted"
