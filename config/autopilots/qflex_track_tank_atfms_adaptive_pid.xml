@@ -13,8 +13,8 @@
   <coeff name="type_auto" unit="-" type="string" value="TRACKCONTROL"/>
   <coeff name="vaarlengte" unit="-" type="real" value="4149.9" comment="baanafstand (m): the length of the planned track"/>
   <coeff name="track" unit="-" type="string" value="../../tracks/towing_tank_atfms_full_scale.xml"/>
-  <coeff name="cLookAhead" unit="-" type="real" value="1.0"/>
-  <coeff name="WaypointSelect" unit="-" type="real" value="0.25" comment="R_k = 0.25 L for the short tank segments"/>
+  <coeff name="cLookAhead" unit="-" type="real" value="1.5" comment="the thesis default (10.2.2.4); with the recalibrated ship (issue 15) 1.0 oscillates into the obstacles"/>
+  <coeff name="WaypointSelect" unit="-" type="real" value="0.5" comment="the thesis default"/>
   <coeff name="AANTAL_THRUSTERS" unit="-" type="integer" value="2" comment="aantal THRUSTERS"/>
   <col name="nr" type="integer" unit="-"/>
   <col name="toeren" type="real" unit="omw/s" comment="schroeftoerental in omw/s"/>

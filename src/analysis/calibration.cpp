@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <Eigen/Dense>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -43,6 +44,12 @@ std::vector<std::string> split_ws(const std::string& s) {
   return out;
 }
 
+std::string fmt_g(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
 std::string trim(const std::string& s) {
   const auto a = s.find_first_not_of(" \t\r\n");
   if (a == std::string::npos) return "";
@@ -57,9 +64,11 @@ TargetKind parse_kind(const std::string& s, const SourceLocation& where) {
   if (k == "overshoot2") return TargetKind::Overshoot2;
   if (k == "nomoto_k") return TargetKind::NomotoK;
   if (k == "nomoto_t") return TargetKind::NomotoT;
+  if (k == "nomoto_k_ratio") return TargetKind::NomotoKRatio;
+  if (k == "nomoto_t_ratio") return TargetKind::NomotoTRatio;
   throw InputError(where, "unknown target kind '" + s +
                               "' (known: self_propulsion, overshoot1, overshoot2, nomoto_K, "
-                              "nomoto_T)");
+                              "nomoto_T, nomoto_K_ratio, nomoto_T_ratio)");
 }
 
 /// "+20/5" or "-10/2.5": side, a, b.
@@ -81,9 +90,26 @@ void parse_zigzag(const std::string& text, const SourceLocation& where, Calibrat
     throw InputError(where, "zigzag a/b needs 0 < a <= 90 and 0 < b < 90 (got '" + text + "')");
 }
 
-const std::set<std::string> kSpecFields = {
-    "name",      "description",     "base_ship",     "output_ship", "report",         "scale",
-    "algorithm", "max_evaluations", "rel_tolerance", "dt",          "zigzag_executes"};
+const std::set<std::string> kSpecFields = {"name",        "description",     "base_ship",
+                                           "output_ship", "report",          "scale",
+                                           "algorithm",   "max_evaluations", "rel_tolerance",
+                                           "dt",          "zigzag_executes", "prior_weight"};
+
+/// The `rows` cell of a parameter: all | taper:A | at:V.
+RowSelect parse_rows(const std::string& text, const SourceLocation& where) {
+  const std::string s = lower(trim(text));
+  RowSelect r;
+  if (s.empty() || s == "all") return r;
+  const auto colon = s.find(':');
+  const std::string kind = trim(s.substr(0, colon));
+  if (colon == std::string::npos || (kind != "taper" && kind != "at"))
+    throw InputError(where, "rows must be all, taper:<A> or at:<value> (got '" + text + "')");
+  r.kind = kind == "taper" ? RowSelect::Kind::Taper : RowSelect::Kind::At;
+  r.value = io::parse_real(trim(s.substr(colon + 1)), where);
+  if (r.kind == RowSelect::Kind::Taper && !(r.value > 0))
+    throw InputError(where, "taper:<A> needs A > 0 (got '" + text + "')");
+  return r;
+}
 
 }  // namespace
 
@@ -99,6 +125,10 @@ std::string target_kind_name(TargetKind k) {
       return "nomoto_K";
     case TargetKind::NomotoT:
       return "nomoto_T";
+    case TargetKind::NomotoKRatio:
+      return "nomoto_K_ratio";
+    case TargetKind::NomotoTRatio:
+      return "nomoto_T_ratio";
   }
   return "?";
 }
@@ -149,10 +179,40 @@ CalibrationSpec read_calibration_spec(const std::string& path) {
   if (spec.zigzag_executes < 3)
     throw InputError(x.where(x.require("zigzag_executes")),
                      "zigzag_executes must be >= 3 (two overshoots need three reversals)");
+  spec.prior_weight = x.real_or("prior_weight", 0.0);
+  if (!(spec.prior_weight >= 0))
+    throw InputError(x.where(x.require("prior_weight")), "prior_weight must be >= 0");
   for (const auto& t : x.tables) throw InputError(t.where(), "tables belong inside a <stage>");
   for (const auto& s : x.sections) {
+    if (lower(s.tag) == "speed_factor") {
+      SpeedFactorTable sf;
+      sf.where = s.where();
+      for (const auto& [key, value] : s.attributes)
+        if (key != "file" && key != "table" && key != "Fn_h")
+          throw InputError(s.where(), "unknown attribute '" + key +
+                                          "' of <speed_factor> (known: file, table, Fn_h)");
+      const auto file = s.attribute("file");
+      const auto table = s.attribute("table");
+      const auto fn = s.attribute("Fn_h");
+      if (!file || !table || !fn)
+        throw InputError(s.where(), "<speed_factor> needs file, table and Fn_h attributes");
+      sf.file = *file;
+      sf.table = *table;
+      for (const auto& w : split_ws(*fn)) sf.fn_h.push_back(io::parse_real(w, s.where()));
+      if (sf.fn_h.size() < 2)
+        throw InputError(s.where(), "<speed_factor> needs at least two Fn_h values");
+      for (std::size_t i = 0; i < sf.fn_h.size(); ++i)
+        if (!(sf.fn_h[i] >= 0) || (i > 0 && !(sf.fn_h[i] > sf.fn_h[i - 1])))
+          throw InputError(s.where(), "<speed_factor> Fn_h values must be >= 0 and increasing");
+      if (!paths::is_file(fs::path(spec.base_ship) / sf.file))
+        throw InputError(s.where(),
+                         "<speed_factor>: file '" + sf.file + "' is not in the base ship folder");
+      spec.speed_factors.push_back(sf);
+      continue;
+    }
     if (lower(s.tag) != "stage")
-      throw InputError(s.where(), "unknown section <" + s.tag + "> (expected <stage>)");
+      throw InputError(s.where(),
+                       "unknown section <" + s.tag + "> (expected <stage> or <speed_factor>)");
     CalibrationStage st;
     st.name = s.attribute("name").value_or("stage " + std::to_string(spec.stages.size() + 1));
     const auto ukc = s.attribute("ukc");
@@ -177,6 +237,7 @@ CalibrationSpec read_calibration_spec(const std::string& path) {
       p.lower = pt.number(r, "lower", "-");
       p.upper = pt.number(r, "upper", "-");
       p.initial = pt.find_col("initial") ? pt.number(r, "initial", "-") : 1.0;
+      if (pt.find_col("rows")) p.rows = parse_rows(cell("rows"), p.where);
       if (p.name.empty() || p.file.empty() || p.table.empty() || p.columns.empty())
         throw InputError(p.where, "a parameter needs name, file, table and columns");
       if (!(p.lower > 0 && p.lower < p.upper && p.initial >= p.lower && p.initial <= p.upper))
@@ -201,6 +262,14 @@ CalibrationSpec read_calibration_spec(const std::string& path) {
         if (!zc) throw InputError(tt.where(), "targets table needs a column 'zigzag'");
         parse_zigzag(tt.cells[r][*zc], t.where, t);
       }
+      if (t.kind == TargetKind::NomotoKRatio || t.kind == TargetKind::NomotoTRatio) {
+        if (!tt.find_col("ref_speed"))
+          throw InputError(tt.where(), "a " + target_kind_name(t.kind) +
+                                           " target needs a column 'ref_speed' (kn)");
+        t.ref_speed_kn = tt.number(r, "ref_speed", "m/s", "kn") / units::knot;
+        if (!(t.ref_speed_kn > 0) || std::abs(t.ref_speed_kn - t.speed_kn) < 1e-9)
+          throw InputError(t.where, "ref_speed must be positive and differ from speed");
+      }
       t.recorded = tt.number(r, "value", "-");
       t.weight = tt.find_col("weight") ? tt.number(r, "weight", "-") : 1.0;
       t.tolerance = tt.number(r, "tolerance", "-");
@@ -215,6 +284,9 @@ CalibrationSpec read_calibration_spec(const std::string& path) {
       char buf[96];
       if (t.kind == TargetKind::SelfPropulsion)
         std::snprintf(buf, sizeof buf, "%g kn", t.speed_kn);
+      else if (t.ref_speed_kn > 0)
+        std::snprintf(buf, sizeof buf, "%s%g/%g %g/%g kn", t.side > 0 ? "+" : "-", t.rudder_deg,
+                      t.heading_deg, t.speed_kn, t.ref_speed_kn);
       else
         std::snprintf(buf, sizeof buf, "%s%g/%g %g kn", t.side > 0 ? "+" : "-", t.rudder_deg,
                       t.heading_deg, t.speed_kn);
@@ -251,28 +323,87 @@ ShipFiles load_ship_files(const std::string& base_dir) {
 }
 
 namespace {
+/// The multiplier of row r under a parameter's row selection (x = the row's first cell).
+double row_factor(const RowSelect& sel, double x, double f) {
+  switch (sel.kind) {
+    case RowSelect::Kind::All:
+      return f;
+    case RowSelect::Kind::Taper:
+      return 1.0 + (f - 1.0) * std::max(0.0, 1.0 - std::abs(x) / sel.value);
+    case RowSelect::Kind::At:
+      return std::abs(x - sel.value) <= 1e-9 * std::max(1.0, std::abs(sel.value)) ? f : 1.0;
+  }
+  return f;
+}
+
 int scale_tables(io::XmlSection& s, const CalibrationParameter& p, double f) {
   int n = 0;
   for (auto& t : s.tables) {
     if (t.name != p.table) continue;
+    int touched = 0;
     for (const auto& col : p.columns) {
       const auto c = t.find_col(col);
       if (!c)
         throw InputError(p.where, "parameter '" + p.name + "': table " + p.table +
                                       " has no column '" + col + "'");
       for (std::size_t r = 0; r < t.rows(); ++r) {
+        const double x =
+            p.rows.kind == RowSelect::Kind::All ? 0.0 : io::parse_real(t.cells[r][0], t.where(r));
+        const double m = row_factor(p.rows, x, f);
+        if (p.rows.kind == RowSelect::Kind::At && m == 1.0 && f != 1.0) continue;
+        ++touched;
+        if (m == 1.0) continue;
         const double v = io::parse_real(t.cells[r][*c], t.where(r));
         char buf[40];
-        std::snprintf(buf, sizeof buf, "%.10g", v * f);
+        std::snprintf(buf, sizeof buf, "%.10g", v * m);
         t.cells[r][*c] = buf;
       }
     }
+    if (p.rows.kind == RowSelect::Kind::At && touched == 0 && f != 1.0)
+      throw InputError(p.where, "parameter '" + p.name + "': table " + p.table + " has no row at " +
+                                    fmt_g(p.rows.value));
     ++n;
   }
   for (auto& sub : s.sections) n += scale_tables(sub, p, f);
   return n;
 }
+
+const io::XmlTable* find_table_deep(const io::XmlSection& s, const std::string& name) {
+  for (const auto& t : s.tables)
+    if (t.name == name) return &t;
+  for (const auto& sub : s.sections)
+    if (const auto* t = find_table_deep(sub, name)) return t;
+  return nullptr;
+}
 }  // namespace
+
+void add_speed_factor_tables(ShipFiles& files, const std::vector<SpeedFactorTable>& tables) {
+  for (const auto& sf : tables) {
+    const auto it = files.find(sf.file);
+    if (it == files.end())
+      throw InputError(sf.where,
+                       "<speed_factor>: '" + sf.file + "' is not ship.xml or a file it references");
+    const io::XmlTable* base = find_table_deep(it->second, sf.table);
+    if (!base)
+      throw InputError(sf.where, "<speed_factor>: no table '" + sf.table + "' in " + sf.file);
+    const std::string name = sf.table + "_speed_factor";
+    if (find_table_deep(it->second, name))
+      throw InputError(sf.where, "<speed_factor>: " + sf.file + " already has a table " + name);
+    io::XmlTable t;
+    t.name = name;
+    t.file = base->file;
+    t.line = base->line;
+    t.cols.push_back({"Fn_h", "-", "", "", base->line});
+    for (std::size_t c = 1; c < base->cols.size(); ++c) t.cols.push_back(base->cols[c]);
+    for (double fn : sf.fn_h) {
+      std::vector<std::string> row{fmt_g(fn)};
+      row.resize(t.cols.size(), "1");
+      t.cells.push_back(row);
+      t.row_lines.push_back(base->line);
+    }
+    it->second.tables.push_back(std::move(t));
+  }
+}
 
 void apply_factors(ShipFiles& files, const std::vector<CalibrationParameter>& params,
                    const std::vector<double>& factors) {
@@ -389,12 +520,21 @@ std::vector<TargetResult> evaluate_stage(const ShipModel& ship_ref, const Calibr
       } catch (const SimulationError&) {
       }
     } else {
-      char key[96];
-      std::snprintf(key, sizeof key, "%g|%g|%g|%d", t.speed_kn, t.rudder_deg, t.heading_deg,
-                    t.side);
-      auto it = runs.find(key);
-      if (it == runs.end()) it = runs.emplace(key, run_zigzag(ship, spec, stage.ukc_pct, t)).first;
-      const ZigzagOutcome& z = it->second;
+      auto zigzag = [&](double speed_kn) -> const ZigzagOutcome& {
+        char key[96];
+        std::snprintf(key, sizeof key, "%g|%g|%g|%d", speed_kn, t.rudder_deg, t.heading_deg,
+                      t.side);
+        auto it = runs.find(key);
+        if (it == runs.end()) {
+          CalibrationTarget at = t;
+          at.speed_kn = speed_kn;
+          it = runs.emplace(key, run_zigzag(ship, spec, stage.ukc_pct, at)).first;
+        }
+        return it->second;
+      };
+      const ZigzagOutcome& z = zigzag(t.speed_kn);
+      // K' = K L / U, T' = T U / L: the ratio at two speeds is K2 U1 / (K1 U2), T2 U2 / (T1 U1).
+      const double u_ratio = t.ref_speed_kn > 0 ? t.speed_kn / t.ref_speed_kn : 1.0;
       switch (t.kind) {
         case TargetKind::Overshoot1:
           r.simulated = z.o1;
@@ -407,6 +547,12 @@ std::vector<TargetResult> evaluate_stage(const ShipModel& ship_ref, const Calibr
           break;
         case TargetKind::NomotoT:
           r.simulated = z.T / sq;
+          break;
+        case TargetKind::NomotoKRatio:
+          r.simulated = z.K / zigzag(t.ref_speed_kn).K / u_ratio;
+          break;
+        case TargetKind::NomotoTRatio:
+          r.simulated = z.T / zigzag(t.ref_speed_kn).T * u_ratio;
           break;
         default:
           break;
@@ -442,33 +588,88 @@ std::shared_ptr<const ShipModel> ship_with(const ShipFiles& base, const Calibrat
   return load_ship(dir);
 }
 
+double round_factor(double f) {
+  const double k = std::pow(10.0, kFactorDecimals);
+  return std::round(f * k) / k;
+}
+
+/// Normalised residuals sqrt(w) e / tol of the targets (NaN: a large residual).
+std::vector<double> residuals(const std::vector<TargetResult>& rs, bool unit_weights) {
+  std::vector<double> out;
+  for (const auto& r : rs) {
+    const double w = unit_weights ? 1.0 : r.target.weight;
+    out.push_back(std::isfinite(r.simulated) ? std::sqrt(w) * r.error() / r.target.tolerance : 1e3);
+  }
+  return out;
+}
+
+/// Singular values (descending) and right singular vectors of J (rows: residuals).
+void svd(const std::vector<std::vector<double>>& cols, std::vector<double>& sv,
+         std::vector<std::vector<double>>* weakest) {
+  const Eigen::Index n = static_cast<Eigen::Index>(cols.size());
+  const Eigen::Index m = n ? static_cast<Eigen::Index>(cols[0].size()) : 0;
+  Eigen::MatrixXd J(m, n);
+  for (Eigen::Index k = 0; k < n; ++k)
+    for (Eigen::Index i = 0; i < m; ++i)
+      J(i, k) = cols[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+  Eigen::JacobiSVD<Eigen::MatrixXd> d(J, Eigen::ComputeThinV);
+  sv.assign(d.singularValues().data(), d.singularValues().data() + d.singularValues().size());
+  if (weakest) {
+    weakest->clear();
+    const Eigen::Index q = d.singularValues().size();
+    for (Eigen::Index j = q - 1; j >= std::max<Eigen::Index>(0, q - 2); --j) {
+      std::vector<double> v(static_cast<std::size_t>(n));
+      Eigen::Index big = 0;
+      for (Eigen::Index k = 0; k < n; ++k)
+        if (std::abs(d.matrixV()(k, j)) > std::abs(d.matrixV()(big, j))) big = k;
+      const double sign = d.matrixV()(big, j) < 0 ? -1.0 : 1.0;  // largest entry positive
+      for (Eigen::Index k = 0; k < n; ++k)
+        v[static_cast<std::size_t>(k)] = sign * d.matrixV()(k, j);
+      weakest->push_back(v);
+    }
+  }
+}
+
 StageFit fit_stage(const CalibrationSpec& spec, const CalibrationStage& st, const ShipFiles& base,
-                   const std::string& work_dir, std::ostream* log, std::mutex& log_mutex) {
+                   const std::string& work_dir, const CalibrateOptions& opts,
+                   std::mutex& log_mutex) {
+  std::ostream* log = opts.progress;
   StageFit fit;
   fit.stage = st.name;
   const std::size_t n = st.parameters.size();
+  // The optimiser works in ln(factor): factors multiply, and the prior is symmetric in them.
   std::vector<double> x0(n), lo(n), hi(n);
   for (std::size_t i = 0; i < n; ++i) {
-    x0[i] = st.parameters[i].initial;
-    lo[i] = st.parameters[i].lower;
-    hi[i] = st.parameters[i].upper;
+    x0[i] = std::log(st.parameters[i].initial);
+    lo[i] = std::log(st.parameters[i].lower);
+    hi[i] = std::log(st.parameters[i].upper);
   }
+  auto factors_of = [&](const std::vector<double>& x) {
+    std::vector<double> f(n);
+    for (std::size_t i = 0; i < n; ++i) f[i] = std::exp(x[i]);
+    return f;
+  };
   {
     const auto ship = ship_with(base, st, std::vector<double>(n, 1.0), work_dir);
     fit.before = evaluate_stage(*ship, spec, st);
     fit.cost_before = calibration_cost(fit.before);
   }
-  // Targets of weight 0 are reported but not fitted (and not simulated while fitting).
+  // Targets of weight 0 (or at the left-out speed) are reported but not fitted (and not
+  // simulated while fitting).
   CalibrationStage fitted = st;
   fitted.targets.clear();
-  for (const auto& t : st.targets)
-    if (t.weight > 0) fitted.targets.push_back(t);
+  for (const auto& t : st.targets) {
+    const bool left_out =
+        opts.exclude_speed_kn && std::abs(t.speed_kn - *opts.exclude_speed_kn) < 1e-9;
+    if (t.weight > 0 && !left_out) fitted.targets.push_back(t);
+  }
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_x = x0;
   int evals = 0;
   auto objective = [&](const std::vector<double>& x) {
-    const auto ship = ship_with(base, st, x, work_dir);
-    const double c = calibration_cost(evaluate_stage(*ship, spec, fitted));
+    const auto ship = ship_with(base, st, factors_of(x), work_dir);
+    double c = calibration_cost(evaluate_stage(*ship, spec, fitted));
+    for (double v : x) c += spec.prior_weight * v * v;
     ++evals;
     if (c < best) {
       best = c;
@@ -476,8 +677,8 @@ StageFit fit_stage(const CalibrationSpec& spec, const CalibrationStage& st, cons
     }
     if (log) {
       std::lock_guard<std::mutex> lk(log_mutex);
-      *log << "  [" << st.name << "] eval " << evals << " cost " << c << "  x =";
-      for (double v : x) *log << " " << v;
+      *log << "  [" << st.name << "] eval " << evals << " cost " << c << "  f =";
+      for (double v : x) *log << " " << std::exp(v);
       *log << "\n" << std::flush;
     }
     return c;
@@ -488,9 +689,10 @@ StageFit fit_stage(const CalibrationSpec& spec, const CalibrationStage& st, cons
     opt.set_upper_bounds(hi);
     opt.set_maxeval(spec.max_evaluations);
     opt.set_xtol_rel(spec.rel_tolerance);
+    // Initial steps: 20 % in ln f, less where a bound is closer (half the distance to it).
     std::vector<double> step(n);
     for (std::size_t i = 0; i < n; ++i)
-      step[i] = 0.25 * std::min(hi[i] - x0[i], x0[i] - lo[i]) + 1e-3;
+      step[i] = std::max(1e-3, std::min(0.2, 0.5 * std::min(hi[i] - x0[i], x0[i] - lo[i])));
     opt.set_initial_step(step);
     std::function<double(const std::vector<double>&)> fn = objective;
     opt.set_min_objective(
@@ -512,16 +714,59 @@ StageFit fit_stage(const CalibrationSpec& spec, const CalibrationStage& st, cons
       }
     }
   }
-  fit.factors = best_x;
+  fit.factors = factors_of(best_x);
+  for (double& f : fit.factors) f = round_factor(f);
   fit.evaluations = evals;
+
+  if (opts.identifiability && n > 0) {
+    // Central differences in ln f (step 0.02, i.e. +-2 %) about the rounded fit.
+    const double h = 0.02;
+    std::vector<std::vector<double>> jf(n), ja(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      std::vector<double> up = fit.factors, dn = fit.factors;
+      up[k] *= std::exp(h);
+      dn[k] *= std::exp(-h);
+      const auto ru = evaluate_stage(*ship_with(base, st, up, work_dir), spec, st);
+      const auto rd = evaluate_stage(*ship_with(base, st, dn, work_dir), spec, st);
+      std::vector<TargetResult> fu, fd;
+      for (std::size_t i = 0; i < st.targets.size(); ++i)
+        for (const auto& t : fitted.targets)
+          if (t.label == st.targets[i].label && t.kind == st.targets[i].kind) {
+            fu.push_back(ru[i]);
+            fd.push_back(rd[i]);
+          }
+      for (const auto* set : {&jf, &ja}) {
+        const bool all = set == &ja;
+        const auto a = residuals(all ? ru : fu, all);
+        const auto b = residuals(all ? rd : fd, all);
+        std::vector<double> col(a.size());
+        for (std::size_t i = 0; i < a.size(); ++i) col[i] = (a[i] - b[i]) / (2 * h);
+        (all ? ja : jf)[k] = col;
+      }
+    }
+    svd(jf, fit.identifiability.singular_fitted, &fit.identifiability.weakest_fitted);
+    svd(ja, fit.identifiability.singular_all_cases, nullptr);
+  }
   return fit;
 }
 
 }  // namespace
 
 CalibrationResult calibrate(const CalibrationSpec& spec, int threads, std::ostream* log) {
+  CalibrateOptions o;
+  o.threads = threads;
+  o.progress = log;
+  return calibrate(spec, o);
+}
+
+CalibrationResult calibrate(const CalibrationSpec& spec, const CalibrateOptions& opts) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ShipFiles base = load_ship_files(spec.base_ship);
+  ShipFiles base = load_ship_files(spec.base_ship);
+  add_speed_factor_tables(base, spec.speed_factors);
+  const std::string out_dir = opts.output_dir.empty() ? spec.output_ship : opts.output_dir;
+  const std::string report_path =
+      opts.output_dir.empty() ? spec.report
+                              : (fs::path(opts.output_dir) / "calibration_report.md").string();
   CalibrationResult res;
   res.stages.resize(spec.stages.size());
   std::mutex log_mutex;
@@ -533,51 +778,67 @@ CalibrationResult calibrate(const CalibrationSpec& spec, int threads, std::ostre
     for (std::size_t i = next++; i < spec.stages.size(); i = next++) {
       try {
         res.stages[i] = fit_stage(spec, spec.stages[i], base,
-                                  (work / ("stage" + std::to_string(i))).string(), log, log_mutex);
+                                  (work / ("stage" + std::to_string(i))).string(), opts, log_mutex);
       } catch (const std::exception& e) {
         errors[i] = e.what();
       }
     }
   };
   std::vector<std::thread> pool;
-  for (int k = 0; k < std::max(1, threads); ++k) pool.emplace_back(worker);
+  for (int k = 0; k < std::max(1, opts.threads); ++k) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  fs::remove_all(work);
   for (std::size_t i = 0; i < errors.size(); ++i)
     if (!errors[i].empty())
       throw SimulationError("calibration stage '" + spec.stages[i].name + "' failed: " + errors[i]);
 
-  // The calibrated ship: every stage's factors on the base ship.
+  // The calibrated ship: every stage's (rounded) factors on the base ship. Nothing in the files
+  // depends on the run (no time, no path of a temporary folder): a rerun writes the same bytes.
   ShipFiles files = base;
   std::ostringstream hdr;
-  hdr << "Written by `ftsim calibrate " << spec.file << "` from " << spec.base_ship
-      << " (do not edit by hand). Factors:";
+  hdr << "Written by `ftsim calibrate` from the calibration spec "
+      << fs::path(spec.file).filename().string()
+      << " and its base_ship (do not edit by hand). Factors:";
+  std::ostringstream csv;
+  csv << "stage,ukc_pct,parameter,file,table,columns,rows,factor,lower,upper\n";
   for (std::size_t i = 0; i < spec.stages.size(); ++i) {
     apply_factors(files, spec.stages[i].parameters, res.stages[i].factors);
     for (std::size_t k = 0; k < spec.stages[i].parameters.size(); ++k) {
+      const auto& p = spec.stages[i].parameters[k];
       char buf[160];
-      std::snprintf(buf, sizeof buf, " %s=%.4f", spec.stages[i].parameters[k].name.c_str(),
+      std::snprintf(buf, sizeof buf, " %s=%.*f", p.name.c_str(), kFactorDecimals,
                     res.stages[i].factors[k]);
       hdr << buf;
+      std::string cols;
+      for (const auto& c : p.columns) cols += (cols.empty() ? "" : " ") + c;
+      const std::string rows = p.rows.kind == RowSelect::Kind::All ? "all"
+                               : p.rows.kind == RowSelect::Kind::Taper
+                                   ? "taper:" + fmt_g(p.rows.value)
+                                   : "at:" + fmt_g(p.rows.value);
+      std::snprintf(buf, sizeof buf, "%.*f", kFactorDecimals, res.stages[i].factors[k]);
+      csv << "\"" << spec.stages[i].name << "\"," << spec.stages[i].ukc_pct << "," << p.name << ","
+          << p.file << "," << p.table << "," << cols << "," << rows << "," << buf << ","
+          << fmt_g(p.lower) << "," << fmt_g(p.upper) << "\n";
     }
   }
-  hdr << ". See calibration_report.md.";
-  write_ship_files(files, spec.output_ship, hdr.str());
-  fs::remove_all(work);
+  hdr << ". See calibration_report.md and calibration_factors.csv.";
+  write_ship_files(files, out_dir, hdr.str());
+  io::write_file_atomic((fs::path(out_dir) / "calibration_factors.csv").string(), csv.str());
 
   // "After": the written ship, evaluated exactly as the regression does.
-  const auto ship = load_ship(spec.output_ship);
+  const auto ship = load_ship(out_dir);
   for (std::size_t i = 0; i < spec.stages.size(); ++i) {
     res.stages[i].after = evaluate_stage(*ship, spec, spec.stages[i]);
     res.stages[i].cost_after = calibration_cost(res.stages[i].after);
   }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  io::write_file_atomic(spec.report, report_markdown(spec, res));
+  io::write_file_atomic(report_path, report_markdown(spec, res, opts));
   std::vector<TargetResult> after, before;
   for (const auto& s : res.stages) {
     after.insert(after.end(), s.after.begin(), s.after.end());
     before.insert(before.end(), s.before.begin(), s.before.end());
   }
-  io::write_file_atomic(fs::path(spec.report).replace_extension(".csv").string(),
+  io::write_file_atomic(fs::path(report_path).replace_extension(".csv").string(),
                         results_csv(after, &before));
   return res;
 }
@@ -610,6 +871,9 @@ std::string unit_of(TargetKind k) {
       return "1/s (model)";
     case TargetKind::NomotoT:
       return "s (model)";
+    case TargetKind::NomotoKRatio:
+    case TargetKind::NomotoTRatio:
+      return "-";
   }
   return "";
 }
@@ -623,28 +887,68 @@ std::string tol_text(const CalibrationTarget& t) {
 }  // namespace
 
 std::string report_markdown(const CalibrationSpec& spec, const CalibrationResult& res) {
+  return report_markdown(spec, res, CalibrateOptions{});
+}
+
+std::string report_markdown(const CalibrationSpec& spec, const CalibrationResult& res,
+                            const CalibrateOptions& opts) {
   std::ostringstream o;
   o << "# Calibration report: " << spec.name << "\n\n";
-  o << "Written by `ftsim calibrate " << spec.file << "` (" << spec.algorithm << ", at most "
-    << spec.max_evaluations << " evaluations per stage). Run time " << fmt("%.0f", res.seconds)
-    << " s.\n\n";
-  o << "Base ship `" << spec.base_ship << "`, calibrated ship `" << spec.output_ship << "`.\n"
-    << "Recorded values are MODEL scale (1/" << spec.scale
+  o << "Written by `ftsim calibrate " << fs::path(spec.file).filename().string() << "` ("
+    << spec.algorithm << " in ln(factor), at most " << spec.max_evaluations
+    << " evaluations per stage, prior weight " << spec.prior_weight << ", factors rounded to "
+    << kFactorDecimals << " decimals).";
+  if (opts.exclude_speed_kn)
+    o << " **Leave-one-speed-out:** the " << *opts.exclude_speed_kn
+      << " kn targets were not fitted; their 'after' values are predictions.";
+  o << "\n\n";
+  o << "Recorded values are MODEL scale (1/" << spec.scale
     << "); the full-scale simulation is Froude-scaled (rps x sqrt(lambda), K x sqrt(lambda), "
        "T / sqrt(lambda)); overshoots are angles. K and T come from `identify_nomoto` on the "
        "simulated zigzag (rudder order to the last reversal). 'before' = base ship (all factors "
-       "1), 'after' = the written ship.\n\n";
-  o << "## Factors\n\n| stage | parameter | table | columns | factor | bounds "
-       "|\n|---|---|---|---|---|---|\n";
+       "1), 'after' = the written ship. Targets of weight 0 are evaluated, not fitted.\n\n";
+  o << "## Factors\n\n| stage | parameter | table | columns | rows | factor | bounds "
+       "|\n|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < spec.stages.size(); ++i)
     for (std::size_t k = 0; k < spec.stages[i].parameters.size(); ++k) {
       const auto& p = spec.stages[i].parameters[k];
       std::string cols;
       for (const auto& c : p.columns) cols += (cols.empty() ? "" : " ") + c;
+      const std::string rows = p.rows.kind == RowSelect::Kind::All ? "all"
+                               : p.rows.kind == RowSelect::Kind::Taper
+                                   ? "taper:" + fmt_g(p.rows.value)
+                                   : "at:" + fmt_g(p.rows.value);
       o << "| " << spec.stages[i].name << " | " << p.name << " | " << p.file << ":" << p.table
-        << " | " << cols << " | " << fmt("%.4f", res.stages[i].factors[k]) << " | [" << p.lower
-        << ", " << p.upper << "] |\n";
+        << " | " << cols << " | " << rows << " | " << fmt("%.4f", res.stages[i].factors[k])
+        << " | [" << p.lower << ", " << p.upper << "] |\n";
     }
+  if (!res.stages.empty() && !res.stages[0].identifiability.singular_fitted.empty()) {
+    o << "\n## Identifiability\n\nSingular values of the Jacobian of the normalised residuals "
+         "sqrt(w) error / tolerance with respect to ln(factor) at the fit (central differences, "
+         "+-2 %). A singular value well below 1 means a factor combination the targets cannot "
+         "pin down (a change of it along the vector by 1 in ln f moves the cost by less than one "
+         "tolerance). 'all cases': every recorded case of the stage with weight 1.\n\n"
+      << "| stage | singular values (fitted targets) | all cases | weakest combination "
+         "(fitted) |\n|---|---|---|---|\n";
+    for (std::size_t i = 0; i < res.stages.size(); ++i) {
+      const auto& id = res.stages[i].identifiability;
+      auto list = [](const std::vector<double>& v) {
+        std::string t;
+        for (double x : v) t += (t.empty() ? "" : " ") + fmt("%.3g", x);
+        return t;
+      };
+      std::string weak;
+      if (!id.weakest_fitted.empty()) {
+        const auto& v = id.weakest_fitted[0];
+        for (std::size_t k = 0; k < v.size(); ++k)
+          if (std::abs(v[k]) >= 0.2)
+            weak += (weak.empty() ? "" : " ") + fmt("%+.2f", v[k]) + " " +
+                    spec.stages[i].parameters[k].name;
+      }
+      o << "| " << res.stages[i].stage << " | " << list(id.singular_fitted) << " | "
+        << list(id.singular_all_cases) << " | " << weak << " |\n";
+    }
+  }
   o << "\n## Targets\n\n| stage | UKC % | target | case | unit | recorded | before | after | error "
        "| tolerance | ok |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|\n";

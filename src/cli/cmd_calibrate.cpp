@@ -17,6 +17,9 @@ struct CalibrateArgs {
   std::string spec;
   int threads = 2;
   bool quiet = false;
+  std::string output;
+  std::vector<double> exclude_speed;
+  bool no_identifiability = false;
 };
 
 const ftsim::cli::Registrar kCalibrate("calibrate", [](CLI::App& app) {
@@ -26,14 +29,36 @@ const ftsim::cli::Registrar kCalibrate("calibrate", [](CLI::App& app) {
       ->required();
   s->add_option("--threads", args->threads, "stages fitted in parallel (default 2)");
   s->add_flag("--quiet", args->quiet, "no per-evaluation log");
+  s->add_option("--output", args->output,
+                "write the calibrated ship (and its calibration_report.md) into this folder "
+                "instead of the spec's output_ship, e.g. to compare it with the committed one");
+  s->add_option("--exclude-speed", args->exclude_speed,
+                "leave-one-speed-out: do not fit the targets at this speed (kn); the report "
+                "shows them as predictions (use with --output)")
+      ->expected(1);
+  s->add_flag("--no-identifiability", args->no_identifiability,
+              "skip the Jacobian / singular-value analysis (2 x parameters runs per stage)");
   s->callback([args] {
     using namespace ftsim::analysis;
     const CalibrationSpec spec = read_calibration_spec(args->spec);
-    const CalibrationResult res =
-        calibrate(spec, args->threads, args->quiet ? nullptr : &std::cerr);
-    std::cout << report_markdown(spec, res);
-    std::cout << "\nwrote " << spec.output_ship << " and " << spec.report << " ("
-              << std::lround(res.seconds) << " s)\n";
+    CalibrateOptions o;
+    o.threads = args->threads;
+    o.progress = args->quiet ? nullptr : &std::cerr;
+    o.output_dir = args->output;
+    if (!args->exclude_speed.empty()) {
+      if (args->output.empty())
+        throw ftsim::InputError(
+            "--exclude-speed writes a different ship: give --output DIR so that the spec's "
+            "output_ship is not overwritten");
+      o.exclude_speed_kn = args->exclude_speed[0];
+    }
+    o.identifiability = !args->no_identifiability;
+    const CalibrationResult res = calibrate(spec, o);
+    std::cout << report_markdown(spec, res, o);
+    const std::string out = args->output.empty() ? spec.output_ship : args->output;
+    std::cout << "\nwrote " << out
+              << " (ship, calibration_factors.csv, calibration_report.md/.csv) in "
+              << std::lround(res.seconds) << " s\n";
   });
 });
 

@@ -1,7 +1,10 @@
 // The full 6-DOF tabular model (issue 15) leaves the shipped ships' results unchanged: zigzags
 // of every shipped ship family give the KPIs and end positions recorded with ftsim before the
 // change (commit 35a61c3, `ftsim run --json`, recorded 2026-12-17), within 0.5 % (the shipped
-// ship files give t_R, so X_R keeps its MMG factor; none has the new terms).
+// ship files give t_R, so X_R keeps its MMG factor; none has the new terms). The calibrated
+// config/ships/qflex_lng is not in the list since its recalibration on every recorded case
+// (issue 15 item 3: new factors and speed factor tables, so its results changed on purpose); the
+// LNG family is here through qflex_lng_base, whose tables did not change.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,8 +33,6 @@ const Case kCases[] = {
     {"kvlcc2", 10, 31.2, 20, 5, -1, 4.3864362675098505, 6.434553330442502, 395.0723830675356, 3708.412538194254, -5.820348997822568},
     {"kvlcc2_l7", 1.179, 0, 20, 20, 1, 8.493253564631653, 13.818973751917857, 122.53882921651544, 120.54903596415815, -2.902731540343047},
     {"kvlcc2_mmg", 15.5, 0, 20, 20, 1, 10.613698781422588, 15.85025777959543, 443.5669193307655, 5636.216483082416, -129.76444426329724},
-    {"qflex_lng", 6, 13.2, 10, 2.5, -1, 1.0405125332148257, 1.060087550472189, 328.7476665803078, 2206.97038391902, -2.604991698896593},
-    {"qflex_lng", 8, 14.4, 20, 5, 1, 3.5365853644274563, 4.2924763018438625, 279.23494992140843, 2376.927501719228, -5.938559296564081},
     {"qflex_lng_base", 8, 14.4, 20, 5, 1, 4.904216427957047, 6.576695570141574, 255.25323349798902, 2040.6440602761568, -15.383928245997108},
 };
 // clang-format on

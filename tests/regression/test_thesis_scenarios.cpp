@@ -61,20 +61,50 @@ TEST(ThesisScenarios, PanamaCanalLngAdaptivePidWithSpeedControl) {
 // RK4, cached LU, shared table brackets) left the Panama results of the code before it unchanged
 // (bench/BASELINE.md: MTE 11.0393 m, mTEI 1.66722 m with the autotuned gains, identical to every
 // printed digit). Since then the actuator layer feeds limit flags to the controllers, and the
-// design chain re-run on that code rewrote the shipped autopilot (docs/design_workflow.md); this
-// pins the current values (MTE 12.0264 m, mTEI 1.79323 m) within 1 %, with the 39 waypoint
-// events and the track end, so later speed work is checked against them.
+// design chain re-run on that code rewrote the shipped autopilot (docs/design_workflow.md), and
+// the LNG carrier was recalibrated on every recorded case (issue 15, session 5: MTE 12.0264 ->
+// 16.8808 m, mTEI 1.79323 -> 3.60101 m with the same autopilot, within the thesis's +-20 m); this
+// pins the current values within 1 %, with the 39 waypoint events and the track end, so later speed
+// work is checked against them.
 TEST(ThesisScenarios, PanamaResultsUnchangedByTheFastTimeWork) {
   Scenario s = load_scenario(std::string(FTSIM_SOURCE_DIR) + "/config/scenarios/panama_canal.xml");
   const RunOutput stage = run_scenario(s, nullptr, RunRecording{nullptr, false});
   const double mte = stage.kpis["MTE_m"].get<double>(), mtei = stage.kpis["mTEI_m"].get<double>();
-  EXPECT_NEAR(mte, 12.0264, 0.01 * 12.0264);
-  EXPECT_NEAR(mtei, 1.79323, 0.01 * 1.79323);
+  EXPECT_NEAR(mte, 16.8808, 0.01 * 16.8808);
+  EXPECT_NEAR(mtei, 3.60101, 0.01 * 3.60101);
   std::vector<double> wp;
   for (const auto& e : stage.result.events)
     if (e.kind == "waypoint") wp.push_back(e.t);
   ASSERT_EQ(wp.size(), 39u);
   EXPECT_EQ(stage.result.events.back().kind, "track_end");
-  EXPECT_NEAR(stage.result.sailed_time, 6456.75, 0.01 * 6456.75);
+  EXPECT_NEAR(stage.result.sailed_time, 6431.0, 0.01 * 6431.0);
   EXPECT_EQ(stage.result.end_reason, "end of track");
+}
+
+// Issue 15 item 5, thesis 7.4.2: with the thesis's own gains (adaptive PID Kpn 3.71, Kin 0.03,
+// Kdn 43.18; IMC Kp 3.73, Ki 0.03 1/s, Kd 48.65 s; fuzzy Ke 0.33 1/deg, Kc 0.75, Ku 11.66 deg)
+// the LNG carrier follows the folding line at 8 kn, 20 % UKC with a maximum trajectory error of
+// 0.16 m model scale (the thesis) and the heading deviation within +-6 deg. ftsim runs the
+// Froude-scaled full-scale equivalent (x 75). The LOS settings 7.4.2 leaves open are chosen in the
+// autopilot files (docs/autopilot.md). Measured: adaptive PID and IMC within 20 % of 0.16 m;
+// the fuzzy controller 35 % above it (the note and the doc say so), checked here at 40 %.
+TEST(ThesisScenarios, FoldingLineWithTheThesisGains) {
+  const struct {
+    const char* scenario;
+    double rel_tolerance;
+  } cases[] = {{"tank_folding_line_thesis_adaptive_pid.xml", 0.20},
+               {"tank_folding_line_thesis_imc.xml", 0.20},
+               {"tank_folding_line_thesis_fuzzy.xml", 0.40}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.scenario);
+    const RunOutput out = run(c.scenario);
+    EXPECT_EQ(out.result.end_reason, "end of track");
+    EXPECT_EQ(count(out.result, "bank_contact"), 0);
+    const double mte_model = out.kpis["MTE_m"].get<double>() / 75.0;
+    EXPECT_NEAR(mte_model, 0.16, c.rel_tolerance * 0.16);
+    double max_heading_error = 0;
+    for (double e : out.result.trajectory.series("heading_error"))
+      max_heading_error = std::max(max_heading_error, std::abs(e));
+    EXPECT_LT(max_heading_error, 6.0);
+  }
 }

@@ -36,19 +36,25 @@ const fs::path& lng_zigzag() {
 }  // namespace
 
 TEST(DesignCli, IdentifyASimulatedZigzagWithinTenPercentRmse) {
-  for (const char* args :
-       {"--model nomoto1 --method nls", "--model nomoto1 --method ls",
-        "--model nomoto1 --method nlssvm-bas", "--model nonlinear", "--model nonlinear --method ls",
-        "--model nomoto2", "--model nomoto2 --method ls"}) {
+  for (const char* args : {"--model nomoto1 --method nls", "--model nomoto1 --method ls",
+                           "--model nomoto1 --method nlssvm-bas", "--model nonlinear",
+                           "--model nonlinear --method ls", "--model nomoto2"}) {
     SCOPED_TRACE(args);
     const auto j = json_of(run_ftsim("identify " + lng_zigzag().string() + " " + args + " --json"));
     EXPECT_GT(j["K_per_s"].get<double>(), 0.0);  // starboard rudder -> starboard yaw rate
     EXPECT_LT(j["rmse_deg_s"].get<double>(), 0.10 * j["amplitude_deg_s"].get<double>());
   }
-  // Thesis Table 10.6 at 8 kn (20 % UKC, full scale): K = 0.0100 1/s, T = 33.8 s.
+  // The recalibrated ship's yaw response is close to a double pole (nls: T1 = T2 = 19.4 s): the
+  // linear least-squares second-order fit lands on complex roots, which is named, not returned.
+  const auto ls = run_ftsim("identify " + lng_zigzag().string() + " --model nomoto2 --method ls");
+  EXPECT_NE(ls.rc, 0) << ls.err;
+  EXPECT_NE(ls.err.find("no real positive T1, T2"), std::string::npos) << ls.err;
+  // Thesis Table 10.6 at 8 kn (20 % UKC, full scale, the thesis's simulator): K = 0.0100 1/s,
+  // T = 33.8 s. The calibrated ship follows the tank tests instead (Table 6.16, 20/5 at 8 kn:
+  // K = 0.0094 1/s, T = 28.2 s full scale, T' 17 % below Table 10.6's): within 15 % and 25 %.
   const auto j = json_of(run_ftsim("identify " + lng_zigzag().string() + " --json --scale 1"));
-  EXPECT_NEAR(j["K_per_s"].get<double>(), 0.0100, 0.0015);
-  EXPECT_NEAR(j["T_s"].get<double>(), 33.8, 6.0);
+  EXPECT_NEAR(j["K_per_s"].get<double>(), 0.0100, 0.15 * 0.0100);
+  EXPECT_NEAR(j["T_s"].get<double>(), 33.8, 0.25 * 33.8);
   EXPECT_TRUE(j["std_error"].contains("K_per_s"));
   EXPECT_DOUBLE_EQ(j["scale"]["K_per_s"].get<double>(), j["K_per_s"].get<double>());
 }
@@ -127,11 +133,25 @@ TEST(DesignCli, EvaluateRanksAMetricsFile) {
 
 // Gains across speed (Table 5.1, Fig. 5.7): with the closed loop as fast relative to the ship at
 // every speed (beta_c = c T), the IMC gains follow the adaptive law: Kp constant, Ki ~ n,
-// Kd ~ 1/n, because K T and K / n hardly change with speed.
+// Kd ~ 1/n, because K T and K / n hardly change with speed. Exactly so for a Froude-similar ship
+// (the base LNG carrier, within 3 %); the calibrated one has speed effects in shallow water
+// (issue 15), and its gains scatter about the law as much as the thesis's own IMC gains of
+// Table 5.1 do between two speeds (Kp up to 14 %, Ki / n up to 23 %, Kd n up to 34 %).
 TEST(DesignCli, TuneSweepShowsWhyTheAdaptivePidWorks) {
   TempDir d("sweep");
+  {
+    const auto j = json_of(run_ftsim(
+        "tune --sweep --ship config/ships/qflex_lng --speeds-kn 6,8 --ukc 20 --beta-ratio 0.43 "
+        "--out " +
+        d.str() + " --json"));
+    const auto& a = j["speeds"][0];
+    const auto& b = j["speeds"][1];
+    EXPECT_NEAR(b["Kp"].get<double>() / a["Kp"].get<double>(), 1.0, 0.14);
+    EXPECT_NEAR(b["Ki_over_n"].get<double>() / a["Ki_over_n"].get<double>(), 1.0, 0.23);
+    EXPECT_NEAR(b["Kd_times_n"].get<double>() / a["Kd_times_n"].get<double>(), 1.0, 0.34);
+  }
   const auto j =
-      json_of(run_ftsim("tune --sweep --ship config/ships/qflex_lng --speeds-kn 6,10 "
+      json_of(run_ftsim("tune --sweep --ship config/ships/qflex_lng_base --speeds-kn 6,10 "
                         "--ukc 20 --beta-ratio 0.43 --out " +
                         d.str() + " --json"));
   ASSERT_EQ(j["speeds"].size(), 2u);

@@ -43,12 +43,12 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::string& path
 }
 
 const CalibrationTarget* find_target(const CalibrationSpec& s, double ukc, TargetKind k,
-                                     double speed, int side) {
+                                     double speed, int side, double rudder = 20) {
   for (const auto& st : s.stages)
     if (st.ukc_pct == ukc)
       for (const auto& t : st.targets)
         if (t.kind == k && std::abs(t.speed_kn - speed) < 1e-9 &&
-            (k == TargetKind::SelfPropulsion || t.side == side))
+            (k == TargetKind::SelfPropulsion || (t.side == side && t.rudder_deg == rudder)))
           return &t;
   return nullptr;
 }
@@ -78,20 +78,41 @@ TEST(CalibrationSpec, TargetsAreTheRecordedValues) {
   }
   for (const auto& r : read_csv(rec + "lng_zigzag_nomoto.csv")) {
     const std::string m = r.at("manoeuvre");
-    if (m.find("20/5") == std::string::npos) continue;
     const int side = m[0] == '-' ? -1 : 1;
+    const double rudder = m.find("10/2.5") != std::string::npos ? 10 : 20;
     const double ukc = std::stod(r.at("ukc_pct")), v = std::stod(r.at("speed_kn_full"));
-    const auto* k = find_target(s, ukc, TargetKind::NomotoK, v, side);
-    const auto* t = find_target(s, ukc, TargetKind::NomotoT, v, side);
+    const auto* k = find_target(s, ukc, TargetKind::NomotoK, v, side, rudder);
+    const auto* t = find_target(s, ukc, TargetKind::NomotoT, v, side, rudder);
     ASSERT_TRUE(k && t) << m << " " << v << " kn " << ukc;
     EXPECT_DOUBLE_EQ(k->recorded, std::stod(r.at("K_model_per_s")));
     EXPECT_DOUBLE_EQ(t->recorded, std::stod(r.at("T_model_s")));
     n += 2;
   }
+  // The speed-trend targets: K'(8)/K'(4) = K8/K4 x 4/8 and T'(8)/T'(4) = T8/T4 x 8/4 of each 20/5
+  // zigzag, from the same recorded values (rounded to 4 decimals in the spec).
+  std::map<std::string, double> kt;
+  for (const auto& r : read_csv(rec + "lng_zigzag_nomoto.csv"))
+    for (const char* c : {"K_model_per_s", "T_model_s"})
+      kt[r.at("ukc_pct") + r.at("manoeuvre") + r.at("speed_kn_full") + c] = std::stod(r.at(c));
+  for (const auto& st : s.stages)
+    for (const auto& t : st.targets) {
+      if (t.kind != TargetKind::NomotoKRatio && t.kind != TargetKind::NomotoTRatio) continue;
+      const bool k = t.kind == TargetKind::NomotoKRatio;
+      char key[64];
+      std::snprintf(key, sizeof key, "%g%s%g/%g", st.ukc_pct, t.side > 0 ? "+" : "-", t.rudder_deg,
+                    t.heading_deg);
+      const char* c = k ? "K_model_per_s" : "T_model_s";
+      const double hi = kt.at(std::string(key) + "8" + c), lo = kt.at(std::string(key) + "4" + c);
+      EXPECT_EQ(t.speed_kn, 8);
+      EXPECT_EQ(t.ref_speed_kn, 4);
+      EXPECT_NEAR(t.recorded, k ? hi / lo * 0.5 : hi / lo * 2.0, 5e-5) << key;
+      ++n;
+    }
   int total = 0;
   for (const auto& st : s.stages) total += static_cast<int>(st.targets.size());
   EXPECT_EQ(total, n) << "the spec has targets that are not in the recorded files";
-  EXPECT_EQ(n, 18 + 8 + 48);
+  // Every case of Tables 6.8, 6.10 and 6.16 (+-20/5 and +-10/2.5 at 4, 6, 8 kn, four UKCs).
+  EXPECT_EQ(n, 18 + 8 + 96 + 16);
 }
 
 std::string write_spec(const std::string& body) {
@@ -178,6 +199,24 @@ TEST(CalibrationSpec, MalformedInputsAreNamed) {
   expect_input_error("  <coeff name=\"algorithm\" type=\"string\" value=\"LN_BOBYQ*\"/>\n" + stage +
                          "<row>overshoot1; 8; 20/5; 5.8; 1; absolute</row></table></stage>\n",
                      "unknown NLopt algorithm 'LN_BOBYQ*'");
+  const std::string row = "<row>overshoot1; 8; 20/5; 5.8; 1; absolute</row></table></stage>\n";
+  expect_input_error(
+      "  <speed_factor file=\"hull.xml\" table=\"N_gamma\" Fn_h=\"0.4\"/>\n" + stage + row,
+      "at least two Fn_h values");
+  expect_input_error(
+      "  <speed_factor file=\"hull.xml\" table=\"N_gamma\" Fn_h=\"0.4 0.1\"/>\n" + stage + row,
+      "increasing");
+  expect_input_error(
+      "  <speed_factor file=\"hul.xml\" table=\"N_gamma\" Fn_h=\"0.1 0.4\"/>\n" + stage + row,
+      "file 'hul.xml' is not in the base ship folder");
+  expect_input_error(
+      "  <speed_factor file=\"hull.xml\" tabel=\"N_gamma\" Fn_h=\"0.1 0.4\"/>\n" + stage + row,
+      "unknown attribute 'tabel'");
+  std::string bad_rows = stage;
+  bad_rows.replace(bad_rows.find("<col name=\"lower\"/>"), 0,
+                   "<col name=\"rows\" type=\"string\"/>");
+  bad_rows.replace(bad_rows.find("T/h=0.5; 0.5; 2"), 15, "T/h=0.5; tapr:12; 0.5; 2");
+  expect_input_error(bad_rows + row, "rows must be all, taper:<A> or at:<value>");
 }
 
 TEST(CalibrationFactors, ScaleOneDepthColumnOnly) {
@@ -223,3 +262,67 @@ TEST(CalibrationFactors, ScaleOneDepthColumnOnly) {
 }
 
 }  // namespace
+
+namespace {
+double cell(const ShipFiles& f, const std::string& table, double x, const std::string& col) {
+  for (const auto& t : f.at("hull.xml").tables)
+    if (t.name == table)
+      for (std::size_t r = 0; r < t.rows(); ++r)
+        if (std::abs(std::stod(t.cells[r][0]) - x) < 1e-9)
+          return std::stod(t.cells[r][*t.find_col(col)]);
+  return NAN;
+}
+}  // namespace
+
+// rows = taper:A scales row x by 1 + (f - 1) max(0, 1 - |x|/A): the small-angle slope only.
+TEST(CalibrationFactors, TaperScalesSmallAnglesOnly) {
+  const ShipFiles base = load_ship_files(kSrc + "/config/ships/qflex_lng_base");
+  ShipFiles files = base;
+  CalibrationParameter p;
+  p.name = "yaw_damping_small";
+  p.file = "hull.xml";
+  p.table = "N_gamma";
+  p.columns = {"T/h=0.8333"};
+  p.rows = {RowSelect::Kind::Taper, 12.0};
+  apply_factors(files, {p}, {2.0});
+  for (double g : {-10.0, -6.0, -2.0, 4.0, 8.0}) {
+    const double expect = 1.0 + (2.0 - 1.0) * (1.0 - std::abs(g) / 12.0);
+    EXPECT_NEAR(cell(files, "N_gamma", g, "T/h=0.8333") / cell(base, "N_gamma", g, "T/h=0.8333"),
+                expect, 1e-8)
+        << g;
+  }
+  for (double g : {-30.0, -12.0, 14.0, 90.0})
+    EXPECT_DOUBLE_EQ(cell(files, "N_gamma", g, "T/h=0.8333"),
+                     cell(base, "N_gamma", g, "T/h=0.8333"));
+  EXPECT_DOUBLE_EQ(cell(files, "N_gamma", 6, "T/h=0.9091"), cell(base, "N_gamma", 6, "T/h=0.9091"));
+}
+
+// <speed_factor>: an identity table <table>_speed_factor(Fn_h, T/h) is added to the base ship;
+// rows = at:V scales that row only, and the ship with it loads.
+TEST(CalibrationFactors, SpeedFactorTableIsAddedAndScaledAtOneFroudeNumber) {
+  ShipFiles files = load_ship_files(kSrc + "/config/ships/qflex_lng_base");
+  SpeedFactorTable sf;
+  sf.file = "hull.xml";
+  sf.table = "N_gamma";
+  sf.fn_h = {0.1, 0.4};
+  add_speed_factor_tables(files, {sf});
+  EXPECT_THROW(add_speed_factor_tables(files, {sf}), InputError);  // already there: named
+  CalibrationParameter p;
+  p.name = "yaw_damping_speed";
+  p.file = "hull.xml";
+  p.table = "N_gamma_speed_factor";
+  p.columns = {"T/h=0.8333"};
+  p.rows = {RowSelect::Kind::At, 0.4};
+  apply_factors(files, {p}, {0.8});
+  EXPECT_DOUBLE_EQ(cell(files, "N_gamma_speed_factor", 0.4, "T/h=0.8333"), 0.8);
+  EXPECT_DOUBLE_EQ(cell(files, "N_gamma_speed_factor", 0.1, "T/h=0.8333"), 1.0);
+  EXPECT_DOUBLE_EQ(cell(files, "N_gamma_speed_factor", 0.4, "T/h=0.9091"), 1.0);
+  p.rows = {RowSelect::Kind::At, 0.3};  // no such row: named
+  EXPECT_THROW(apply_factors(files, {p}, {0.8}), InputError);
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("ftsim_calspeed_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  write_ship_files(files, dir.string(), "test");
+  EXPECT_NO_THROW(load_ship(dir.string()));
+  fs::remove_all(dir);
+}
