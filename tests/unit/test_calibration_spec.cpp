@@ -217,6 +217,9 @@ TEST(CalibrationSpec, MalformedInputsAreNamed) {
                    "<col name=\"rows\" type=\"string\"/>");
   bad_rows.replace(bad_rows.find("T/h=0.5; 0.5; 2"), 15, "T/h=0.5; tapr:12; 0.5; 2");
   expect_input_error(bad_rows + row, "rows must be all, taper:<A> or at:<value>");
+  expect_input_error(
+      stage + "<row>nomoto_K_ratio; 8; 20/5; 1.1; 1; absolute</row></table></stage>\n",
+      "needs a column 'ref_speed'");
 }
 
 TEST(CalibrationFactors, ScaleOneDepthColumnOnly) {
