@@ -91,13 +91,33 @@ CommonSpec read_common(const io::XmlSection& f, const ShipModel* ship) {
   if (s.duration && !(*s.duration > 0))
     throw InputError(f.where(dur ? *dur : *vl), "duration must be positive");
 
-  // thesis 10.2.2.2: thruster rows "nr; toeren; ..." (toeren in omw/s).
+  // thesis 10.2.2.2: thruster rows "nr; toeren; ..." (toeren in omw/s, or the telegraph
+  // position of a controllable-pitch propeller).
   if (const auto* t = f.find_table("toeren")) {
+    bool any_cpp = false;
     for (std::size_t r = 0; r < t->rows(); ++r) {
       check_row_number(*t, r, {"nr", "nr_thruster", "nr_schroef", "nr_thr"});
-      s.rps.push_back(t->number(r, "toeren", "1/s", "rps"));
+      const PropellerSpec* p = ship && r < ship->propellers.size() ? &ship->propellers[r] : nullptr;
+      if (p && p->is_cpp()) {
+        t->check_shape();
+        SourceLocation w = t->where(r);
+        w.element += ", column 'toeren'";
+        const double cell = io::parse_real(t->cells.at(r).at(*t->find_col("toeren")), w);
+        s.pitch.push_back(ship->telegraph_pitch_ratio(cell, w));
+        s.telegraph.push_back(static_cast<int>(cell));
+        s.rps.push_back(p->shaft_rps);
+        any_cpp = true;
+      } else {
+        s.rps.push_back(t->number(r, "toeren", "1/s", "rps"));
+        s.pitch.push_back(p ? p->design_pitch_ratio : 0.0);
+        s.telegraph.push_back(0);
+      }
       for (const char* kind : {"type", "soort", "kind"})
         if (t->find_col(kind)) t->integer(r, kind);  // thruster type code: main propeller only
+    }
+    if (!any_cpp) {
+      s.pitch.clear();
+      s.telegraph.clear();
     }
     if (f.has("AANTAL_THRUSTERS") &&
         f.integer("AANTAL_THRUSTERS") != static_cast<long>(s.rps.size()))
@@ -170,6 +190,34 @@ void check_type(const io::XmlSection& f, const char* type) {
   if (manoeuvre_type(f) != type)
     throw InputError(f.where(f.require("type_auto")),
                      "expected type_auto " + std::string(type) + ", found " + manoeuvre_type(f));
+}
+
+/// ACCELERATION / STOP on a ship with controllable-pitch propellers: the pitch of the toeren
+/// rows' telegraph position (all main propellers alike); a rate field is an error.
+std::optional<double> target_pitch(const io::XmlSection& f, const CommonSpec& c,
+                                   const ShipModel* ship, const std::string& type) {
+  if (!ship || !ship->has_cpp()) return std::nullopt;
+  if (const auto* rps = one_of(f, {"rps", "rpm", "propeller_rate"}))
+    throw InputError(f.where(*rps),
+                     "the ship's main propellers are controllable-pitch at a constant shaft rate: "
+                     "a rate order cannot be followed; give the order as toeren rows with a "
+                     "telegraph position (valid: " +
+                         ship->telegraph_pitch_list() + ")");
+  std::optional<double> pd;
+  for (std::size_t k = 0; k < c.telegraph.size(); ++k) {
+    if (c.telegraph[k] == 0 || !ship->propellers[k].is_main()) continue;
+    if (pd && c.pitch[k] != *pd)
+      throw InputError(f.where(), "toeren rows give different telegraph positions; " + type +
+                                      " sets one for all main propellers");
+    pd = c.pitch[k];
+  }
+  if (!pd)
+    throw InputError(f.where(), type +
+                                    " on a ship with controllable-pitch propellers needs the "
+                                    "toeren rows with a telegraph position (thesis 10.2.2.2; "
+                                    "valid: " +
+                                    ship->telegraph_pitch_list() + ")");
+  return pd;
 }
 
 /// Target propeller rate: `rps` (or `rpm`) coeff, else the thesis toeren rows (all equal).
@@ -255,7 +303,9 @@ SpeedChangeSpec read_acceleration(const io::XmlSection& f, const ShipModel* ship
   check_fields(f, {"rps", "rpm", "propeller_rate", "steady_accel", "steady_window"});
   SpeedChangeSpec s;
   s.common = read_common(f, ship);
-  const auto n = target_rps(f, s.common);
+  s.target_pitch_ratio = target_pitch(f, s.common, ship, "ACCELERATION");
+  const auto n = s.target_pitch_ratio ? std::optional<double>(ship->propellers[0].shaft_rps)
+                                      : target_rps(f, s.common);
   if (!n)
     throw InputError(f.where(), "missing required field 'rps' (or toeren rows) for ACCELERATION");
   s.target_rps = *n;
@@ -263,7 +313,8 @@ SpeedChangeSpec read_acceleration(const io::XmlSection& f, const ShipModel* ship
   s.steady_window = f.real_or("steady_window", 60.0, "s", "s");
   if (!(s.steady_accel > 0) || !(s.steady_window > 0))
     throw InputError(f.where(), "steady_accel and steady_window must be positive");
-  if (ship) check_against_ship({}, std::nullopt, s.target_rps, *ship, f.where());
+  if (ship && !s.target_pitch_ratio)
+    check_against_ship({}, std::nullopt, s.target_rps, *ship, f.where());
   return s;
 }
 
@@ -273,10 +324,13 @@ SpeedChangeSpec read_stop(const io::XmlSection& f, const ShipModel* ship) {
   SpeedChangeSpec s;
   s.stop = true;
   s.common = read_common(f, ship);
-  s.target_rps = target_rps(f, s.common).value_or(0.0);
+  s.target_pitch_ratio = target_pitch(f, s.common, ship, "STOP");
+  s.target_rps =
+      s.target_pitch_ratio ? ship->propellers[0].shaft_rps : target_rps(f, s.common).value_or(0.0);
   s.end_speed = f.real_or("end_speed", 0.1, "m/s");
   if (!(s.end_speed > 0)) throw InputError(f.where(), "end_speed must be positive");
-  if (ship) check_against_ship({}, std::nullopt, s.target_rps, *ship, f.where());
+  if (ship && !s.target_pitch_ratio)
+    check_against_ship({}, std::nullopt, s.target_rps, *ship, f.where());
   return s;
 }
 
@@ -286,6 +340,23 @@ void check_against_ship(const CommonSpec& c, std::optional<double> rudder,
   if (!c.rps.empty() && !ship.propellers.empty() && c.rps.size() != ship.propellers.size())
     throw InputError(where, std::to_string(c.rps.size()) + " propeller orders but the ship has " +
                                 std::to_string(ship.propellers.size()) + " propellers");
+  if (ship.has_cpp()) {
+    if (!c.rps.empty() && c.telegraph.empty())
+      throw InputError(where,
+                       "the toeren rows were read as rates, but the ship's main "
+                       "propellers are controllable-pitch: their toeren cells are "
+                       "telegraph positions (read the file with the ship)");
+    if (rps)
+      throw InputError(where, "a propeller rate of " + std::to_string(*rps) +
+                                  " rps is ordered, but the ship's main propellers are "
+                                  "controllable-pitch at a constant shaft rate: give a telegraph "
+                                  "position (toeren rows; valid: " +
+                                  ship.telegraph_pitch_list() + ")");
+  } else if (!c.telegraph.empty()) {
+    throw InputError(where,
+                     "the toeren rows hold telegraph positions of controllable-pitch "
+                     "propellers, but this ship's propellers are fixed-pitch");
+  }
   if (!c.initial_rudder.empty() && c.initial_rudder.size() != ship.rudders.size())
     throw InputError(where, std::to_string(c.initial_rudder.size()) +
                                 " initial rudder angles but the ship has " +
@@ -357,8 +428,11 @@ class SpecWriter {
     if (!c.rps.empty()) {
       io::XmlTable t;
       t.cols = {{"nr", "-", "integer", "", 0}, {"toeren", "rps", "real", "", 0}};
+      // a controllable-pitch propeller's row: its telegraph position (thesis 10.2.2.2)
       for (std::size_t k = 0; k < c.rps.size(); ++k)
-        t.cells.push_back({std::to_string(k + 1), num(c.rps[k])});
+        t.cells.push_back({std::to_string(k + 1), k < c.telegraph.size() && c.telegraph[k] != 0
+                                                      ? std::to_string(c.telegraph[k])
+                                                      : num(c.rps[k])});
       root_.tables.push_back(std::move(t));
     }
     if (!c.initial_rudder.empty()) {
@@ -418,7 +492,7 @@ std::string RudderStepSpec::to_xml() const {
 std::string SpeedChangeSpec::to_xml() const {
   SpecWriter w(type());
   w.common(common);
-  w.real("rps", "rps", target_rps);
+  if (!target_pitch_ratio) w.real("rps", "rps", target_rps);  // else: the toeren rows
   if (stop) {
     w.real("end_speed", "m/s", end_speed);
   } else {

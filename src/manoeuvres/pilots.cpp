@@ -20,6 +20,7 @@ void ManoeuvrePilot::start(const Measurement& m, Commands& cmd) {
   psi0_ = psi_last_ = m.eta[kYaw];
   heading_change_ = 0;
   if (!common_.rps.empty()) cmd.rps = common_.rps;
+  if (!common_.pitch.empty()) cmd.pitch = common_.pitch;  // CPP telegraph positions
   if (!common_.initial_rudder.empty()) cmd.rudder = common_.initial_rudder;
   if (!common_.rudder_status.empty()) cmd.rudder_status = common_.rudder_status;
   rudder_order_ = cmd.rudder.empty() ? 0.0 : cmd.rudder.front();
@@ -118,11 +119,18 @@ void RudderStepPilot::order(const Measurement& m, double, bool first, Commands& 
 void SpeedChangePilot::order(const Measurement& m, double dt, bool first, Commands& cmd) {
   const double u = m.nu_r[kSurge];
   if (first) {
-    if (ship_)
+    if (spec_.target_pitch_ratio) {
+      // controllable pitch: the shaft rate stays; the main propellers' pitch is ordered
+      for (std::size_t i = 0; ship_ && i < cmd.pitch.size(); ++i)
+        if (ship_->propellers[i].is_main()) cmd.pitch[i] = *spec_.target_pitch_ratio;
+      event(m, "engine_order", fmt("propeller pitch to P/D %.4g", *spec_.target_pitch_ratio));
+    } else if (ship_) {
       ship_->set_main_rps(cmd.rps, spec_.target_rps);
-    else
+      event(m, "engine_order", fmt("propellers to %.3f rps", spec_.target_rps));
+    } else {
       for (auto& n : cmd.rps) n = spec_.target_rps;
-    event(m, "engine_order", fmt("propellers to %.3f rps", spec_.target_rps));
+      event(m, "engine_order", fmt("propellers to %.3f rps", spec_.target_rps));
+    }
     u_last_ = u;
     return;
   }
@@ -160,8 +168,23 @@ std::unique_ptr<Pilot> RudderStepSpec::make(const PilotContext& ctx) const {
 }
 std::unique_ptr<Pilot> SpeedChangeSpec::make(const PilotContext& ctx) const {
   check_ranges(*this, spec_location(*this));
-  if (ctx.model)
-    check_against_ship(common, std::nullopt, target_rps, *ctx.model, spec_location(*this));
+  if (ctx.model) {
+    const SourceLocation w = spec_location(*this);
+    if (ctx.model->has_cpp() != target_pitch_ratio.has_value())
+      throw InputError(w, ctx.model->has_cpp()
+                              ? type() +
+                                    " on a ship with controllable-pitch propellers needs a "
+                                    "pitch order (toeren rows with a telegraph position; "
+                                    "valid: " +
+                                    ctx.model->telegraph_pitch_list() +
+                                    "): a rate order cannot be followed at constant shaft rate"
+                              : type() +
+                                    " has a pitch order but the ship's propellers are "
+                                    "fixed-pitch");
+    check_against_ship(common, std::nullopt,
+                       target_pitch_ratio ? std::nullopt : std::optional<double>(target_rps),
+                       *ctx.model, w);
+  }
   return std::make_unique<SpeedChangePilot>(*this, stop, ctx.model);
 }
 

@@ -81,6 +81,14 @@ Vec6 MmgPropeller::forces(const ForceInput& in, ForceScratch& scratch) const {
 namespace {
 const ComponentRegistrar kReg("mmg_propeller", [](const io::XmlSection& s, const ShipModel& m) {
   const std::size_t k = detail::index_attribute(s, "propeller", m.propellers.size());
+  // The pitch of a CPP shifts the advance angle at which the design propeller is read
+  // (docs/tabular_model.md); K_T(J) = k0 + k1 J + k2 J^2 holds in the first quadrant only.
+  if (m.propellers[k].is_cpp())
+    throw InputError(s.where(), "propeller " + std::to_string(m.propellers[k].id) +
+                                    " has pitch_control cpp: controllable pitch needs a "
+                                    "tabular_propeller (four-quadrant C_T* over the advance "
+                                    "angle); the mmg_propeller K_T(J) polynomial is a "
+                                    "first-quadrant fit that a pitch change leaves");
   return std::unique_ptr<ForceComponent>(
       std::make_unique<MmgPropeller>(read_mmg_propeller(s), m, k));
 });

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "ftsim/core/path_checks.hpp"
+#include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/model/hydrostatics.hpp"
 
@@ -75,7 +76,62 @@ RudderSpec read_rudder(const io::XmlSection& s) {
   return r;
 }
 
-PropellerSpec read_propeller(const io::XmlSection& s) {
+/// pitch_control fixed | cpp and the fields of a controllable-pitch propeller: its constant
+/// shaft rate, the pitch ratio its open-water tables belong to, and the pitch actuator's rate.
+void read_pitch_control(const io::XmlSection& s, PropellerSpec& p, double scale) {
+  const std::string pc = text::lower(s.string_or("pitch_control", "fixed"));
+  if (pc != "fixed" && pc != "cpp") {
+    const std::string near = io::nearest_name(pc, {"fixed", "cpp"});
+    throw InputError(s.where(*s.find("pitch_control")),
+                     "pitch_control must be 'fixed' or 'cpp' (controllable pitch), found '" + pc +
+                         "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  }
+  p.pitch_control = pc == "cpp" ? PitchControl::Cpp : PitchControl::Fixed;
+  if (s.has("design_pitch_ratio")) {
+    p.design_pitch_ratio = s.real("design_pitch_ratio", "-");
+    if (!(p.design_pitch_ratio > 0 && p.design_pitch_ratio < 5))
+      throw InputError(s.where(*s.find("design_pitch_ratio")),
+                       "design_pitch_ratio (P/D at 0.7 R) must lie in (0, 5)");
+  }
+  if (!p.is_cpp()) {
+    // A CPP field on a fixed-pitch propeller means pitch_control was forgotten: the autopilot's
+    // toeren cells would then be read as rates.
+    for (const char* f : {"shaft_rps", "max_pitch_rate"})
+      if (s.has(f))
+        throw InputError(s.where(*s.find(f)),
+                         std::string(f) +
+                             " is a field of a controllable-pitch propeller: add <coeff "
+                             "name=\"pitch_control\" type=\"string\" value=\"cpp\"/> or drop it");
+    return;
+  }
+  const SourceLocation w = s.where(*s.find("pitch_control"));
+  if (!p.is_main())
+    throw InputError(w,
+                     "pitch_control cpp is for main propellers; a bow or stern thruster is "
+                     "set by its rate");
+  if (!s.has("design_pitch_ratio"))
+    throw InputError(s.where(),
+                     "pitch_control cpp: missing required field 'design_pitch_ratio' "
+                     "(P/D at 0.7 R that the propeller's open-water tables belong to)");
+  if (!s.has("shaft_rps"))
+    throw InputError(s.where(),
+                     "pitch_control cpp: missing required field 'shaft_rps' (the "
+                     "constant shaft rate, unit rps or rpm)");
+  p.shaft_rps = s.real("shaft_rps", "1/s", "rps");
+  if (!(p.shaft_rps > 0) || p.shaft_rps > p.max_rps)
+    throw InputError(s.where(*s.find("shaft_rps")),
+                     "shaft_rps must be > 0 and <= max_rps (" + std::to_string(p.max_rps) + ")");
+  // Froude scaling: a model-scale ship file's time runs sqrt(scale) faster.
+  p.max_pitch_rate = kDefaultMaxPitchRate * std::sqrt(scale);
+  if (s.has("max_pitch_rate")) {
+    p.max_pitch_rate = s.real("max_pitch_rate", "1/s", "1/s");
+    if (!(p.max_pitch_rate > 0))
+      throw InputError(s.where(*s.find("max_pitch_rate")),
+                       "max_pitch_rate (P/D per second) must be > 0");
+  }
+}
+
+PropellerSpec read_propeller(const io::XmlSection& s, double scale) {
   PropellerSpec p;
   const auto id = s.attribute("id");
   if (!id) throw InputError(s.where(), "propeller without id attribute");
@@ -100,6 +156,7 @@ PropellerSpec read_propeller(const io::XmlSection& s) {
                      "propeller kind must be 'main', 'bow' or 'stern', found '" + kind + "'");
   if (!(p.diameter > 0) || !(p.max_rps > 0))
     throw InputError(s.where(), "propeller diameter and max_rps must be positive");
+  read_pitch_control(s, p, scale);
   return p;
 }
 
@@ -107,6 +164,7 @@ PropellerSpec read_propeller(const io::XmlSection& s) {
 std::vector<TelegraphPosition> read_engine(const io::XmlSection& s, double scale) {
   std::vector<TelegraphPosition> out;
   const io::XmlTable& t = s.require_table("telegraph");
+  const bool cpp_table = t.find_col("pitch_ratio").has_value();
   std::vector<std::string> names;
   if (s.has("telegraph_names")) {
     // "1 full, 2 harbour full, ..." -> the words after each number
@@ -125,7 +183,15 @@ std::vector<TelegraphPosition> read_engine(const io::XmlSection& s, double scale
     TelegraphPosition p;
     p.position = static_cast<int>(t.integer(r, "position"));
     // rpm_full is the full-scale rate; a model-scale ship file runs at sqrt(scale) times it.
-    p.rps = t.number(r, "rpm_full", "1/s", "rpm") * std::sqrt(scale);
+    // A CPP ship's table may leave out the rates (its shaft rate is constant: check_cpp).
+    p.rps = cpp_table && !t.find_col("rpm_full")
+                ? std::numeric_limits<double>::quiet_NaN()
+                : t.number(r, "rpm_full", "1/s", "rpm") * std::sqrt(scale);
+    if (cpp_table) {
+      p.pitch_ratio = t.number(r, "pitch_ratio", "-");
+      if (!(std::abs(p.pitch_ratio) < 5))
+        throw InputError(t.where(r), "telegraph pitch_ratio must lie in (-5, 5)");
+    }
     if (t.find_col("rpm_model")) {
       const double model = t.number(r, "rpm_model", "1/s", "rpm");
       (void)model;  // documented in the file; the full-scale rate is authoritative
@@ -133,11 +199,66 @@ std::vector<TelegraphPosition> read_engine(const io::XmlSection& s, double scale
     p.fraction = t.find_col("fraction") ? t.number(r, "fraction", "-") : 0.0;
     if (p.position >= 1 && static_cast<std::size_t>(p.position) <= names.size())
       p.name = names[static_cast<std::size_t>(p.position - 1)];
-    if (!(p.rps > 0)) throw InputError(t.where(r), "telegraph rpm_full must be positive");
+    if (!(p.rps > 0) && !(cpp_table && std::isnan(p.rps)))
+      throw InputError(t.where(r), "telegraph rpm_full must be positive");
+    for (const auto& q : out)
+      if (q.position == p.position)
+        throw InputError(t.where(r),
+                         "telegraph position " + std::to_string(p.position) + " given twice");
     out.push_back(p);
   }
   if (out.empty()) throw InputError(t.where(), "telegraph table has no rows");
   return out;
+}
+
+/// A ship with controllable-pitch propellers: all main propellers CPP, the telegraph table gives
+/// each position's pitch ratio, its rates (if given) are the constant shaft rate.
+void check_cpp(ShipModel& m, const io::XmlSection& root) {
+  const bool cpp = m.has_cpp();
+  const io::XmlSection* engine = root.find_section("engine");
+  const bool table_has_pitch = !m.telegraph.empty() && std::isfinite(m.telegraph[0].pitch_ratio);
+  if (!cpp) {
+    if (table_has_pitch)
+      throw InputError(engine->where(),
+                       "the telegraph table has a pitch_ratio column but no "
+                       "propeller has pitch_control cpp");
+    return;
+  }
+  const PropellerSpec* first = nullptr;
+  for (const auto& p : m.propellers) {
+    if (!p.is_main()) continue;
+    if (!p.is_cpp())
+      throw InputError(root.where(), "propeller " + std::to_string(p.id) +
+                                         " is fixed-pitch but another main propeller is "
+                                         "controllable-pitch: ftsim's engine orders, speed "
+                                         "control and self-propulsion act on all main "
+                                         "propellers alike; make them all cpp or all fixed");
+    if (!first) first = &p;
+    if (p.shaft_rps != first->shaft_rps)
+      throw InputError(root.where(), "the controllable-pitch propellers " +
+                                         std::to_string(first->id) + " and " +
+                                         std::to_string(p.id) +
+                                         " have different shaft_rps: one engine telegraph "
+                                         "table serves them all, give them one shaft rate");
+  }
+  if (!table_has_pitch)
+    throw InputError(engine ? engine->where() : root.where(),
+                     "propeller " + std::to_string(first->id) +
+                         " has pitch_control cpp: the ship needs an <engine> telegraph table "
+                         "with a pitch_ratio column (P/D per telegraph position; thesis "
+                         "10.2.2.2: the autopilot's toeren cell is then a telegraph position)");
+  for (auto& t : m.telegraph) {
+    if (!std::isnan(t.rps) && std::abs(t.rps - first->shaft_rps) > 1e-6 * first->shaft_rps)
+      throw InputError(engine->where(),
+                       "telegraph position " + std::to_string(t.position) + " gives rpm_full " +
+                           std::to_string(t.rps * 60) +
+                           " rpm (at the ship's scale) but the "
+                           "controllable-pitch shaft rate is " +
+                           std::to_string(first->shaft_rps * 60) +
+                           " rpm: a rate varying with the position (combinator) is not "
+                           "modelled; leave rpm_full out or give the shaft rate");
+    t.rps = first->shaft_rps;
+  }
 }
 
 /// One place decides each heave/roll/pitch added mass and damping (docs/tabular_model.md): two
@@ -186,7 +307,7 @@ std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
       model->telegraph = read_engine(*e, model->particulars.scale);
     for (const auto* s : root.sections_named("rudder")) model->rudders.push_back(read_rudder(*s));
     for (const auto* s : root.sections_named("propeller"))
-      model->propellers.push_back(read_propeller(*s));
+      model->propellers.push_back(read_propeller(*s, model->particulars.scale));
     for (std::size_t i = 0; i < model->rudders.size(); ++i)
       if (model->rudders[i].id != static_cast<int>(i + 1))
         throw InputError(root.where(), "rudder ids must be 1, 2, ... in order");
@@ -219,6 +340,7 @@ std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
       }
     }
     if (model->components().empty()) throw InputError(root.where(), "ship has no force components");
+    check_cpp(*model, root);
     check_vertical_terms(*model, root);
     io::check_consumed(root);
     return std::shared_ptr<const ShipModel>(model);

@@ -1,8 +1,37 @@
 #include "ftsim/model/ship_model.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace ftsim {
+
+std::string ShipModel::telegraph_pitch_list() const {
+  std::string list;
+  for (const auto& t : telegraph) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%d (P/D %.4g)", t.position, t.pitch_ratio);
+    list += (list.empty() ? "" : ", ") + std::string(buf);
+  }
+  return list.empty() ? "none: the ship has no <engine> telegraph table" : list;
+}
+
+double ShipModel::telegraph_pitch_ratio(double cell, const SourceLocation& where) const {
+  const std::string why =
+      ": a controllable-pitch propeller's toeren cell is a telegraph position, not a rate "
+      "(thesis 10.2.2.2); the ship's positions are " +
+      telegraph_pitch_list();
+  if (!(std::abs(cell) < 1e9) || cell != std::round(cell))
+    throw InputError(where,
+                     "telegraph position " + std::to_string(cell) + " is not a whole number" + why);
+  const int pos = static_cast<int>(cell);
+  for (const auto& t : telegraph)
+    if (t.position == pos && std::isfinite(t.pitch_ratio)) return t.pitch_ratio;
+  throw InputError(where, "telegraph position " + std::to_string(pos) +
+                              " is not in the ship's "
+                              "telegraph table" +
+                              why);
+}
 
 const char* vertical_term_name(unsigned bit) {
   switch (bit) {

@@ -22,12 +22,23 @@ void TabularPropeller::bind(const ShipModel& m) {
   induced_ = has_induced();
   induced_mass_ = false;
   for (const auto& t : induced_added_mass) induced_mass_ = induced_mass_ || !t.empty();
+  phi_design_ = blade_pitch_angle(spec_.design_pitch_ratio);
 }
 
-double TabularPropeller::thrust(double u_p, double n, double th, double rho, double* eps) const {
+double blade_pitch_angle(double pitch_ratio) { return std::atan(pitch_ratio / (0.7 * units::pi)); }
+
+double cpp_equivalent_advance_angle(double eps, double design_pitch_ratio, double pitch_ratio) {
+  return units::wrap_pi(eps + blade_pitch_angle(design_pitch_ratio) -
+                        blade_pitch_angle(pitch_ratio));
+}
+
+double TabularPropeller::thrust(double u_p, double n, double th, double rho, double* eps,
+                                double pitch_ratio) const {
   const double D = spec_.diameter;
   const double vt = 0.7 * units::pi * n * D;  // blade section speed at 0.7 R
-  const double e = std::atan2(u_p, vt);       // eps* in (-pi, pi]
+  double e = std::atan2(u_p, vt);             // eps* in (-pi, pi]
+  if (spec_.is_cpp() && !std::isnan(pitch_ratio))
+    e = cpp_equivalent_advance_angle(e, spec_.design_pitch_ratio, pitch_ratio);
   if (eps) *eps = e;
   const double vr2 = u_p * u_p + vt * vt;
   return ct_star(e, th) * 0.5 * rho * vr2 * 0.25 * units::pi * D * D;
@@ -47,7 +58,18 @@ Vec6 TabularPropeller::forces(const ForceInput& in, ForceScratch& scratch) const
   const auto& env = *in.env;
   const double th = std::isfinite(env.depth) && env.depth > 0 ? draft_ / env.depth : 0.0;
   const double u = in.nu_r[kSurge], v = in.nu_r[kSway], r = in.nu_r[kYaw];
-  const double n = in.act->rps[static_cast<std::size_t>(index)];
+  const std::size_t i = static_cast<std::size_t>(index);
+  const double n = in.act->rps[i];
+  // A controllable-pitch propeller reads its design-pitch tables at the equivalent advance angle
+  // (docs/tabular_model.md, "Controllable pitch"): its blade angle at 0.7 R differs from the
+  // design one by phi_design - phi(P/D), and the section's angle of attack is kept.
+  double shift = 0.0;
+  if (spec_.is_cpp()) {
+    if (in.act->pitch.size() <= i)
+      throw SimulationError(name_ +
+                            " is controllable-pitch: the actuator state has no pitch ratio");
+    shift = phi_design_ - blade_pitch_angle(in.act->pitch[i]);
+  }
   const double beta_p = std::atan2(-(v + spec_.x * r), u);
   // (each table value as DepthTable::operator() gives it: at(bracket_x, bracket_y) is exact)
   const bool shared = wake_shares_th_ || td_shares_th_ || td_shares_eps_;
@@ -58,15 +80,20 @@ Vec6 TabularPropeller::forces(const ForceInput& in, ForceScratch& scratch) const
   double eps = 0.0;
   math::Bracket b_eps;
   double T = 0.0;
-  if (shared) {  // thrust() with the located brackets
+  {  // thrust(), with the located brackets when the tables share axes
     const double D = spec_.diameter;
     const double vt7 = 0.7 * units::pi * n * D;
     eps = std::atan2(u_p, vt7);
-    b_eps = ct_star.table().bracket_x(eps);
+    if (spec_.is_cpp()) eps = units::wrap_pi(eps + shift);
     const double vr2 = u_p * u_p + vt7 * vt7;
-    T = ct_star.table().at(b_eps, b_th) * 0.5 * env.rho * vr2 * 0.25 * units::pi * D * D;
-  } else {
-    T = thrust(u_p, n, th, env.rho, &eps);
+    double ct = 0.0;
+    if (shared) {
+      b_eps = ct_star.table().bracket_x(eps);
+      ct = ct_star.table().at(b_eps, b_th);
+    } else {
+      ct = ct_star(eps, th);
+    }
+    T = ct * 0.5 * env.rho * vr2 * 0.25 * units::pi * D * D;
   }
   // Thrust deduction, thesis (3.69): quadrant of eps* (1: [0, 90), 2: [90, 180], 3, 4 negative).
   const double vt = std::abs(0.7 * units::pi * n * spec_.diameter);
@@ -83,7 +110,6 @@ Vec6 TabularPropeller::forces(const ForceInput& in, ForceScratch& scratch) const
   else if (eps < 0)
     t += phi_star * xi4;
   const double X = (1.0 - t) * T;  // (3.68)
-  const std::size_t i = static_cast<std::size_t>(index);
   scratch.thrust[i] = T;
   scratch.advance_angle[i] = eps;
   scratch.inflow_speed[i] = u_p;
@@ -165,6 +191,12 @@ std::unique_ptr<TabularPropeller> read_tabular_propeller(const io::XmlSection& s
   } else {
     p->wake = read_depth_table(sec, "wake", {}, true);
   }
+  if (m.propellers[static_cast<std::size_t>(p->index)].is_cpp() &&
+      sec.find_table("induced_added_mass"))
+    throw InputError(sec.find_table("induced_added_mass")->where(),
+                     "induced_added_mass scales with |n/n_max| (3.72)-(3.76), which a "
+                     "controllable-pitch propeller at constant shaft rate does not vary: not "
+                     "modelled for pitch_control cpp");
   p->xi1 = sec.real_or("xi1", 0.0);
   p->xi3 = sec.real_or("xi3", 0.0);
   p->xi4 = sec.real_or("xi4", 0.0);

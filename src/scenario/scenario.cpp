@@ -214,7 +214,13 @@ nlohmann::json build_summary(const Scenario& s, const RunOutput& o) {
   j["speed_kn"] = units::to_kn(s.speed);
   j["rps"] = o.approach.rps;
   j["rpm"] = units::to_rpm(o.approach.rps);
-  j["rps_source"] = s.rps ? "given" : "self-propulsion";
+  j["rps_source"] = o.approach.pitch_ratio ? "shaft_rps (controllable pitch)"
+                    : s.rps                ? "given"
+                                           : "self-propulsion";
+  if (o.approach.pitch_ratio) {
+    j["pitch_ratio"] = *o.approach.pitch_ratio;
+    j["pitch_ratio_source"] = "self-propulsion";
+  }
   j["depth_m"] = finite_or_null(o.depth);
   j["h_over_t"] = finite_or_null(o.depth / p.draft);
   j["ukc_pct"] = finite_or_null(100.0 * (o.depth / p.draft - 1.0));

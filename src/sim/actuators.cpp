@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "ftsim/core/error.hpp"
 
 namespace ftsim {
 
@@ -50,22 +53,51 @@ double Engine::step(double dt, double order) {
   return rps_;
 }
 
+PitchActuator::PitchActuator(const PropellerSpec& spec, double initial_pitch_ratio)
+    : rate_(spec.max_pitch_rate), pitch_(initial_pitch_ratio) {}
+
+double PitchActuator::step(double dt, double order) {
+  pitch_ = rate_ > 0 ? slew(pitch_, order, rate_, dt) : order;
+  return pitch_;
+}
+
 ActuatorLayer::ActuatorLayer(const ShipModel& m, const Actuators& initial) {
   for (std::size_t i = 0; i < m.rudders.size(); ++i)
     gears_.emplace_back(m.rudders[i], initial.rudder.at(i));
   for (std::size_t i = 0; i < m.propellers.size(); ++i)
     engines_.emplace_back(m.propellers[i], initial.rps.at(i));
+  props_ = m.propellers;
+  has_pitch_ = !initial.pitch.empty();
+  for (std::size_t i = 0; i < m.propellers.size(); ++i) {
+    if (m.propellers[i].is_cpp() && !has_pitch_)
+      throw SimulationError("propeller " + std::to_string(m.propellers[i].id) +
+                            " is controllable-pitch: the initial actuator state has no pitch");
+    pitch_.emplace_back(m.propellers[i], has_pitch_ ? initial.pitch.at(i) : 0.0);
+  }
 }
 
 Actuators ActuatorLayer::step(double t0, double dt, const std::vector<double>& rudder_orders,
                               const std::vector<int>& rudder_status,
-                              const std::vector<double>& rps_orders) {
+                              const std::vector<double>& rps_orders,
+                              const std::vector<double>& pitch_orders) {
   Actuators a;
   for (std::size_t i = 0; i < gears_.size(); ++i)
     a.rudder.push_back(gears_[i].step(t0, dt, rudder_orders.at(i),
                                       i < rudder_status.size() ? rudder_status[i] : 2));
-  for (std::size_t i = 0; i < engines_.size(); ++i)
+  for (std::size_t i = 0; i < engines_.size(); ++i) {
+    const PropellerSpec& p = props_[i];
+    if (p.is_cpp() && rps_orders.at(i) != p.shaft_rps)
+      throw SimulationError("propeller " + std::to_string(p.id) +
+                            " is controllable-pitch at the constant shaft rate " +
+                            std::to_string(p.shaft_rps) + " rps, but the pilot ordered " +
+                            std::to_string(rps_orders.at(i)) + " rps");
     a.rps.push_back(engines_[i].step(dt, rps_orders.at(i)));
+  }
+  if (has_pitch_)
+    for (std::size_t i = 0; i < pitch_.size(); ++i)
+      a.pitch.push_back(props_[i].is_cpp() && i < pitch_orders.size()
+                            ? pitch_[i].step(dt, pitch_orders[i])
+                            : pitch_[i].pitch_ratio());
   return a;
 }
 

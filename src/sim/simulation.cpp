@@ -67,6 +67,8 @@ std::vector<Column> base_columns(const ShipModel& m) {
   for (const auto& r : m.rudders) c.push_back({"rudder" + std::to_string(r.id), "deg"});
   for (const auto& p : m.propellers) c.push_back({"n" + std::to_string(p.id), "rpm"});
   for (const auto& p : m.propellers) c.push_back({"thrust" + std::to_string(p.id), "N"});
+  for (const auto& p : m.propellers)
+    if (p.is_cpp()) c.push_back({"pitch_ratio" + std::to_string(p.id), "-"});
   return c;
 }
 
@@ -109,6 +111,14 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
                      " rudders / " + std::to_string(init.actuators.rps.size()) +
                      " propellers; the ship has " + std::to_string(nr) + " / " +
                      std::to_string(np));
+  if (!init.actuators.pitch.empty() && init.actuators.pitch.size() != np)
+    throw InputError("initial condition has " + std::to_string(init.actuators.pitch.size()) +
+                     " pitch ratios; the ship has " + std::to_string(np) + " propellers");
+  if (m.has_cpp() && init.actuators.pitch.empty())
+    throw InputError(
+        "the ship has controllable-pitch propellers: the initial condition needs "
+        "their pitch ratios (steady_approach gives them)");
+  const bool pitched = !init.actuators.pitch.empty();
   ShipDynamics dyn(m, env_);
   dyn.hold_bank_geometry(cfg_.bank_geometry_per_tick);
   auto integrator = make_integrator(cfg_.integrator, cfg_.integrator_options);
@@ -167,6 +177,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
   Commands cmd;
   cmd.rudder = act.rudder;
   cmd.rps = act.rps;
+  cmd.pitch = act.pitch;
   cmd.rudder_status.assign(nr, 2);
 
   ActuatorLayer actuators(m, init.actuators);
@@ -210,6 +221,8 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     for (double d : act.rudder) row.push_back(units::to_deg(d));
     for (double n : act.rps) row.push_back(units::to_rpm(n));
     for (double th : bd.scratch.thrust) row.push_back(th);
+    for (std::size_t i = 0; i < np; ++i)
+      if (m.propellers[i].is_cpp()) row.push_back(act.pitch[i]);
     if (cfg_.record_forces)
       for (const auto& f : bd.component_forces)
         for (int k = 0; k < 6; ++k) row.push_back(f[k]);
@@ -333,6 +346,9 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     for (std::size_t i = 0; i < nr; ++i)
       at.rudder[i] = a0.rudder[i] + s * (a1.rudder[i] - a0.rudder[i]);
     for (std::size_t i = 0; i < np; ++i) at.rps[i] = a0.rps[i] + s * (a1.rps[i] - a0.rps[i]);
+    if (pitched)
+      for (std::size_t i = 0; i < np; ++i)
+        at.pitch[i] = a0.pitch[i] + s * (a1.pitch[i] - a0.pitch[i]);
     dyn.derivative(t, xs, at, xdot);
   };
   while (!stop) {
@@ -356,11 +372,11 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
       if (!last_recorded) record(t0, bd);
       break;
     }
-    if (cmd.rudder.size() != nr || cmd.rps.size() != np)
+    if (cmd.rudder.size() != nr || cmd.rps.size() != np || (pitched && cmd.pitch.size() != np))
       throw SimulationError("pilot gave orders for a different number of rudders/propellers");
     // Actuator motion over this tick (sim/actuators.hpp: clamp, status, dead time, rates).
     a0 = act;
-    a1 = actuators.step(t0, dt, cmd.rudder, cmd.rudder_status, cmd.rps);
+    a1 = actuators.step(t0, dt, cmd.rudder, cmd.rudder_status, cmd.rps, cmd.pitch);
     at = a0;
     x_prev = x;
     integrator->advance_from(rhs, t0, t0 + dt, x, xd);

@@ -9,11 +9,22 @@
 namespace ftsim {
 
 namespace {
-Actuators actuators_at(const ShipModel& m, double rps) {
+/// The propulsion setting x: the rate of every main propeller (fixed pitch), or the pitch ratio
+/// of every main propeller at its shaft rate (a ship with controllable-pitch propellers).
+Actuators actuators_at(const ShipModel& m, double x) {
   Actuators a;
   a.rudder.assign(m.rudders.size(), 0.0);
   a.rps.assign(m.propellers.size(), 0.0);
-  m.set_main_rps(a.rps, rps);  // lateral thrusters idle
+  if (m.has_cpp()) {
+    a.pitch = m.design_pitch();
+    for (std::size_t i = 0; i < m.propellers.size(); ++i)
+      if (m.propellers[i].is_main()) {
+        a.rps[i] = m.propellers[i].shaft_rps;
+        a.pitch[i] = x;
+      }
+  } else {
+    m.set_main_rps(a.rps, x);  // lateral thrusters idle
+  }
   return a;
 }
 
@@ -52,9 +63,10 @@ double surge_acceleration(const ShipModel& m, const Environment& env, const Rigi
   return accelerations(m, env, s, rps)[kSurge];
 }
 
-double self_propulsion_rps(const ShipModel& m, const Environment& env, double u, double heading,
-                           double x0, double y0) {
-  if (m.propellers.empty()) throw InputError("ship has no propellers: no self-propulsion rate");
+namespace {
+/// The setting in [lo, hi] (rate or pitch ratio, see actuators_at) at which the ship holds u.
+double self_propulsion_setting(const ShipModel& m, const Environment& env, double u, double heading,
+                               double x0, double y0, double lo0, double hi0, const char* what) {
   RigidState s;
   s.eta[0] = x0;  // the local depth (and current) at the start position matter
   s.eta[1] = y0;
@@ -63,38 +75,79 @@ double self_propulsion_rps(const ShipModel& m, const Environment& env, double u,
   // u is the speed through the water (as in steady_approach): add the current's body components.
   const EnvironmentSample e = env.sample(0.0, s.eta, s.nu, m.particulars);
   s.nu.head<3>() += rotation_body_to_earth(0, 0, heading).transpose() * e.current;
-  double n_max = std::numeric_limits<double>::infinity();
-  for (const auto& p : m.propellers)
-    if (p.is_main()) n_max = std::min(n_max, p.max_rps);
-  if (!std::isfinite(n_max))
-    throw InputError("ship has no main propeller: no self-propulsion rate");
-  // Bisection + secant on the surge acceleration (monotone increasing in n for n >= 0).
-  double lo = 0.0, hi = n_max;
+  // Bisection on the surge acceleration (monotone increasing in the setting from lo0 up).
+  const double span = hi0 - lo0;
+  double lo = lo0, hi = hi0;
   for (int outer = 0; outer < 3; ++outer) {
     settle_vertical(m, env, s, 0.5 * (lo + hi));
     double flo = surge_acceleration(m, env, s, lo), fhi = surge_acceleration(m, env, s, hi);
     if (fhi < 0)
-      throw SimulationError("speed " + std::to_string(u) +
-                            " m/s cannot be reached: thrust at max_rps is too small");
-    if (flo > 0) return 0.0;
-    for (int it = 0; it < 100 && hi - lo > 1e-10 * n_max; ++it) {
+      throw SimulationError("speed " + std::to_string(u) + " m/s cannot be reached: thrust at " +
+                            what + " is too small");
+    if (flo > 0) return lo0;
+    for (int it = 0; it < 100 && hi - lo > 1e-10 * span; ++it) {
       const double mid = 0.5 * (lo + hi);
       const double fm = surge_acceleration(m, env, s, mid);
       (fm > 0 ? hi : lo) = mid;
       (fm > 0 ? fhi : flo) = fm;
     }
     const double n = 0.5 * (lo + hi);
-    lo = std::max(0.0, n - 0.05 * n_max);
-    hi = std::min(n_max, n + 0.05 * n_max);
+    lo = std::max(lo0, n - 0.05 * span);
+    hi = std::min(hi0, n + 0.05 * span);
     if (outer == 2) return n;
   }
   return 0.5 * (lo + hi);
+}
+}  // namespace
+
+double self_propulsion_rps(const ShipModel& m, const Environment& env, double u, double heading,
+                           double x0, double y0) {
+  if (m.propellers.empty()) throw InputError("ship has no propellers: no self-propulsion rate");
+  if (m.has_cpp())
+    throw InputError(
+        "the ship's main propellers are controllable-pitch at a constant shaft "
+        "rate: its self-propulsion is a pitch (self_propulsion_pitch), not a rate");
+  double n_max = std::numeric_limits<double>::infinity();
+  for (const auto& p : m.propellers)
+    if (p.is_main()) n_max = std::min(n_max, p.max_rps);
+  if (!std::isfinite(n_max))
+    throw InputError("ship has no main propeller: no self-propulsion rate");
+  return self_propulsion_setting(m, env, u, heading, x0, y0, 0.0, n_max, "max_rps");
+}
+
+double self_propulsion_pitch(const ShipModel& m, const Environment& env, double u, double heading,
+                             double x0, double y0) {
+  if (!m.has_cpp())
+    throw InputError("the ship has no controllable-pitch propellers: no self-propulsion pitch");
+  // Search from zero pitch (or the most astern telegraph pitch, if below) to the largest
+  // telegraph pitch: the pitch range the ship file declares.
+  double lo = 0.0, hi = -std::numeric_limits<double>::infinity();
+  for (const auto& t : m.telegraph) {
+    lo = std::min(lo, t.pitch_ratio);
+    hi = std::max(hi, t.pitch_ratio);
+  }
+  if (!(hi > lo))
+    throw InputError(
+        "the telegraph table's largest pitch_ratio must be > 0 for a "
+        "self-propulsion pitch");
+  return self_propulsion_setting(m, env, u, heading, x0, y0, lo, hi,
+                                 "the largest telegraph pitch_ratio");
 }
 
 SteadyApproach steady_approach(const ShipModel& m, const Environment& env, double u,
                                std::optional<double> rps, double heading, double x0, double y0) {
   SteadyApproach a;
-  const double n = rps ? *rps : self_propulsion_rps(m, env, u, heading, x0, y0);
+  const bool cpp = m.has_cpp();
+  if (cpp && rps)
+    throw InputError(
+        "a propeller rate is given, but the ship's main propellers are "
+        "controllable-pitch at their constant shaft rate (" +
+        std::to_string(m.propellers[0].shaft_rps) +
+        " rps): the approach is set by the self-propulsion pitch; drop the rate");
+  // n: the propulsion setting (rate, or a CPP ship's pitch ratio; actuators_at)
+  const double n = cpp   ? self_propulsion_pitch(m, env, u, heading, x0, y0)
+                   : rps ? *rps
+                         : self_propulsion_rps(m, env, u, heading, x0, y0);
   RigidState s;
   s.eta[0] = x0;
   s.eta[1] = y0;
@@ -106,11 +159,15 @@ SteadyApproach steady_approach(const ShipModel& m, const Environment& env, doubl
   s.nu.head<3>() += R.transpose() * e.current;
   s.nu[kHeave] = 0.0;
   settle_vertical(m, env, s, n);
+  a.init.actuators = actuators_at(m, n);
   a.rps = n;
+  if (cpp) {
+    a.rps = m.mean_main_rps(a.init.actuators.rps);
+    a.pitch_ratio = n;
+  }
   a.sinkage = s.eta[kHeave];
   a.trim_angle = s.eta[kPitch];
   a.init.state = s;
-  a.init.actuators = actuators_at(m, n);
   return a;
 }
 

@@ -251,3 +251,64 @@ TEST(BadInputs, LeavingAGridIsOutsideDomainNotGrounding) {
   EXPECT_EQ(j["end_reason"], "outside domain");
   for (const auto& e : j["events"]) EXPECT_NE(e["kind"], "grounding") << e.dump();
 }
+
+// Controllable-pitch propellers (thesis 10.2.2.2; docs/tabular_model.md): the toeren cell of a
+// CPP is a telegraph position of the ship, a CPP ship needs its telegraph pitches, and rate
+// orders it cannot follow are refused; nothing runs.
+TEST(BadInputs, ControllablePitchCasesAreNamed) {
+  Scratch d("cpp");
+  const std::string ship_xml =
+      edited("tests/data/kvlcc2_cpp/ship.xml", "file=\"../../../config/ships/kvlcc2/hull.xml\"",
+             "file=\"" + fs::absolute("config/ships/kvlcc2/hull.xml").string() + "\"");
+  d.write("cpp/ship.xml", ship_xml);
+  const std::string ship = (d.dir / "cpp").string();
+  const std::string course = R"(<autopilot>
+<coeff name="type_auto" type="string" value="COURSECONTROL"/>
+<coeff name="Heading" unit="deg" value="0"/>
+<coeff name="AANTAL_THRUSTERS" type="integer" value="1"/>
+<col name="toeren" type="real" unit="omw/s"/>
+<row>1; CELL ; 0</row>
+<coeff name="ControllerType" type="integer" value="0"/>
+<coeff name="COURSECONTROL_P" value="3"/><coeff name="COURSECONTROL_I" value="0"/>
+<coeff name="COURSECONTROL_D" value="30"/>
+</autopilot>)";
+  auto run = [&](const std::string& cell, const std::string& ship_dir, const std::string& extra) {
+    std::string ap = course;
+    ap.replace(ap.find("CELL"), 4, cell);
+    const auto a = d.write("ap.xml", ap);
+    const auto s = d.write("s.xml", scenario_xml(ship_dir, a.string(), extra, "10"));
+    return run_cli("run " + s.string() + " --out " + (d.dir / "o").string());
+  };
+  EXPECT_EQ(run("2", ship, "<coeff name=\"duration\" unit=\"s\" value=\"20\"/>").rc, 0);
+  fs::remove_all(d.dir / "o");
+  // A position the ship does not have, and a rate where a position belongs.
+  expect_error(run("7", ship, ""), 2,
+               "ap.xml:6: table row 1, column 'toeren': telegraph position 7 is not in the "
+               "ship's telegraph table");
+  expect_error(run("7", ship, ""), 2, "positions are 1 (P/D 0.721), 2 (P/D 0.55)");
+  expect_error(run("1.0373", ship, ""), 2, "telegraph position 1.037300 is not a whole number");
+  // An approach rate on a CPP ship.
+  expect_error(run("2", ship, "<coeff name=\"rps\" value=\"1.2\"/>"), 2,
+               "controllable-pitch at their constant shaft rate");
+  // A CPP ship without its telegraph pitches.
+  std::string no_engine = ship_xml;
+  no_engine.erase(no_engine.find("<engine>"),
+                  no_engine.find("</engine>") + 9 - no_engine.find("<engine>"));
+  d.write("noengine/ship.xml", no_engine);
+  expect_error(run("2", (d.dir / "noengine").string(), ""), 2,
+               "has pitch_control cpp: the ship needs an <engine> telegraph table with a "
+               "pitch_ratio column");
+  // pitch_control misspelt, and a CPP field on a fixed-pitch propeller.
+  d.write("typo/ship.xml",
+          edited("tests/data/kvlcc2_cpp/ship.xml", "value=\"cpp\"", "value=\"cpq\""));
+  expect_error(run("2", (d.dir / "typo").string(), ""), 2,
+               "pitch_control must be 'fixed' or 'cpp' (controllable pitch), found 'cpq' (did you "
+               "mean 'cpp'?)");
+  d.write("forgot/ship.xml",
+          edited("tests/data/kvlcc2_cpp/ship.xml",
+                 "<coeff name=\"pitch_control\" type=\"string\" value=\"cpp\"/>", ""));
+  expect_error(run("2", (d.dir / "forgot").string(), ""), 2,
+               "shaft_rps is a field of a controllable-pitch propeller: add <coeff "
+               "name=\"pitch_control\"");
+  EXPECT_FALSE(fs::exists(d.dir / "o"));
+}

@@ -25,6 +25,12 @@ struct CommonSpec {
   std::optional<double> duration;  // time limit (s): `duration`, or thesis `vaarlengte` x 0.1 s
   /// Propeller orders from the thesis `toeren` rows (1/s, one per propeller), if given.
   std::vector<double> rps;
+  /// On a ship with controllable-pitch propellers (read with the ship) a CPP row's toeren cell is
+  /// a telegraph position (thesis 10.2.2.2): per row the position (0 on a fixed-pitch row) and
+  /// the pitch ratio P/D it orders (a fixed-pitch row: its design value, not read); `rps` holds
+  /// the CPP's shaft rate there. Both empty when no row is a CPP's.
+  std::vector<int> telegraph;
+  std::vector<double> pitch;
   /// Initial rudder angles (internal convention, rad) and steering-gear status from the thesis
   /// rudder rows (nr_roer; roerstand; status), if given.
   std::vector<double> initial_rudder;
@@ -63,10 +69,15 @@ struct RudderStepSpec final : PilotSpec {
 
 /// ACCELERATION: from the approach, set the propellers to `target_rps` and run to steady speed.
 /// STOP: the same with target 0 (or astern, < 0), ending when the speed has dropped to end_speed.
+/// On a ship with controllable-pitch propellers both need the toeren rows (a telegraph position:
+/// the pitch ordered) and take no rate.
 struct SpeedChangeSpec final : PilotSpec {
   CommonSpec common;
-  bool stop = false;            // STOP (else ACCELERATION)
-  double target_rps = 0;        // 1/s (negative = astern)
+  bool stop = false;      // STOP (else ACCELERATION)
+  double target_rps = 0;  // 1/s (negative = astern)
+  /// A ship with controllable-pitch propellers: the pitch ratio ordered (from the toeren rows'
+  /// telegraph position, thesis 10.2.2.2); target_rps is then the shaft rate.
+  std::optional<double> target_pitch_ratio;
   double end_speed = 0.1;       // STOP: run ends when the speed through the water is below this
   double steady_accel = 1e-4;   // ACCELERATION: run ends when |du/dt| stays below this (m/s2)
   double steady_window = 60.0;  // ... for this long (s)

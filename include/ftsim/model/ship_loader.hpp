@@ -6,7 +6,10 @@
 //     <particulars> Lpp, B, T, (T_F, T_A), volume, rho, xG, KG | zG, kxx|Ixx, kyy|Iyy, kzz|Izz,
 //                   Aw, GM_T, GM_L, scale </particulars>
 //     <rudder id="1"> x, y, z, area, span, max_angle, max_rate </rudder>
-//     <propeller id="1"> x, y, z, diameter, max_rps, max_rps_rate, handedness </propeller>
+//     <propeller id="1"> x, y, z, diameter, max_rps, max_rps_rate, handedness, kind,
+//                        pitch_control (fixed | cpp), design_pitch_ratio, and for cpp:
+//                        shaft_rps, max_pitch_rate </propeller>
+//     <engine> telegraph table (position; rpm_full [; pitch_ratio for cpp]) </engine>
 //     <component type="mmg_hull" [file="hull.xml"]> ...its own fields... </component>
 //     ...
 //   </ship>
@@ -30,6 +33,12 @@ using ComponentFactory =
     std::function<std::unique_ptr<ForceComponent>(const io::XmlSection&, const ShipModel&)>;
 using ComponentRegistry = Registry<ComponentFactory>;
 using ComponentRegistrar = Registrar<ComponentFactory>;
+
+/// Default pitch actuator rate of a controllable-pitch propeller at full scale (P/D per second;
+/// x sqrt(scale) for a model-scale file): full ahead P/D ~ 1 to full astern ~ -0.7 in about
+/// 17 s, the order of a hydraulic CPP hub's stroke time. Not a thesis value
+/// (docs/tabular_model.md).
+inline constexpr double kDefaultMaxPitchRate = 0.1;
 
 /// Load a ship from a folder (containing ship.xml) or directly from an .xml file.
 std::shared_ptr<const ShipModel> load_ship(const std::string& path);

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ftsim/core/error.hpp"
 #include "ftsim/core/types.hpp"
 #include "ftsim/environment/sample.hpp"
 #include "ftsim/math/table.hpp"
@@ -51,6 +52,11 @@ struct RudderSpec {
 /// propellers only).
 enum class PropellerKind { Main, Bow, Stern };
 
+/// How a main propeller's thrust is set: by its rate (fixed pitch), or by its blade pitch at a
+/// constant shaft rate (controllable pitch, CPP; thesis 10.2.2.2: the autopilot's `toeren` cell
+/// is then a telegraph position). Ship file coeff `pitch_control` = fixed | cpp.
+enum class PitchControl { Fixed, Cpp };
+
 struct PropellerSpec {
   int id = 0;
   PropellerKind kind = PropellerKind::Main;
@@ -60,6 +66,13 @@ struct PropellerSpec {
   double max_rps = 0;          // n_max (1/s)
   double max_rps_rate = 0;     // engine acceleration limit (1/s^2)
   bool right_handed = true;    // seen from aft, turning clockwise going ahead
+  PitchControl pitch_control = PitchControl::Fixed;
+  bool is_cpp() const { return pitch_control == PitchControl::Cpp; }
+  /// P/D at 0.7 R of the blades the open-water tables were measured with (a CPP: required; a
+  /// fixed-pitch propeller: documentation only, 0 when not given).
+  double design_pitch_ratio = 0;
+  double shaft_rps = 0;       // CPP: the constant shaft rate (1/s)
+  double max_pitch_rate = 0;  // CPP: pitch actuator rate limit (P/D per second)
 };
 
 /// One engine telegraph position (ship file <engine><table name="telegraph">): the rate the
@@ -67,14 +80,20 @@ struct PropellerSpec {
 struct TelegraphPosition {
   int position = 0;     // 1 = full ahead, ... (file order)
   std::string name;     // e.g. "half", from telegraph_names when given
-  double rps = 0;       // 1/s at the scale of this ship file
+  double rps = 0;       // 1/s at the scale of this ship file (a CPP ship: the shaft rate)
   double fraction = 0;  // of full ahead
+  /// P/D of a controllable-pitch propeller at this position (column pitch_ratio; NaN without).
+  double pitch_ratio = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Instantaneous actuator values (the states, not the commands).
 struct Actuators {
   std::vector<double> rudder;  // rad, positive = starboard helm (turns the ship to starboard)
   std::vector<double> rps;     // propeller rate (1/s)
+  /// Blade pitch ratio P/D of each propeller: the actuator state of a controllable-pitch
+  /// propeller (its rate stays at shaft_rps). May be empty on a ship without one; a fixed-pitch
+  /// propeller's entry is not read.
+  std::vector<double> pitch = {};
 };
 
 /// Per-evaluation values that one component computes and a later one needs (propeller loading
@@ -181,6 +200,26 @@ class ShipModel {
   void set_main_rps(std::vector<double>& rps, double n) const {
     for (std::size_t i = 0; i < rps.size() && i < propellers.size(); ++i)
       if (propellers[i].is_main()) rps[i] = n;
+  }
+  /// Whether the main propellers are controllable-pitch (load_ship refuses a ship that mixes
+  /// controllable- and fixed-pitch main propellers).
+  bool has_cpp() const {
+    for (const auto& p : propellers)
+      if (p.is_main() && p.is_cpp()) return true;
+    return false;
+  }
+  /// Thesis 10.2.2.2: the `toeren` cell of a controllable-pitch propeller is a telegraph
+  /// position. Its pitch ratio; an InputError at `where` when `cell` is not a whole number or no
+  /// position of the ship's telegraph table (the message lists the valid ones).
+  double telegraph_pitch_ratio(double cell, const SourceLocation& where) const;
+  /// "1 (P/D 1.0), 2 (P/D 0.8), ..." for messages.
+  std::string telegraph_pitch_list() const;
+  /// Design pitch ratios of the propellers (the pitch state a run starts from before
+  /// self-propulsion or orders set it).
+  std::vector<double> design_pitch() const {
+    std::vector<double> p;
+    for (const auto& pr : propellers) p.push_back(pr.design_pitch_ratio);
+    return p;
   }
   /// Mean |rate| of the main propellers (0 without).
   double mean_main_rps(const std::vector<double>& rps) const {

@@ -18,7 +18,15 @@
 //   (N_vdot_n v_dot + N_rdot_n r_dot) + L T_P (N_PT(beta) + N_PT(gamma)) + K2 L T_P N_PTA cos
 // (tables Y_PT_beta, Y_PT_gamma, ... in (angle, eps, T/h); propeller_oscillation over eps;
 // induced_added_mass vs T/h; docs/tabular_model.md). The shipped ships have none of them.
+//
+// Controllable pitch (propeller pitch_control cpp): the tables are those of the design pitch
+// P/D_d; at pitch P/D every eps* table (C_T*, thrust deduction, induced forces) is read at the
+// equivalent angle eps* + phi(P/D_d) - phi(P/D), phi(x) = atan(x / (0.7 pi)) the blade pitch
+// angle at 0.7 R (same section angle of attack; an approximation, docs/tabular_model.md). The
+// C_T* normalisation u_P^2 + (0.7 pi n D)^2 does not depend on the pitch. The eps* written to
+// ForceScratch (the hull's loading argument) is the equivalent angle.
 #include <array>
+#include <limits>
 
 #include "ftsim/model/depth_table.hpp"
 #include "ftsim/model/ship_model.hpp"
@@ -53,8 +61,10 @@ class TabularPropeller : public ForceComponent {
   std::array<math::Table1D, 6> induced_added_mass;
   bool has_induced() const;
 
-  /// Thrust and advance angle for inflow u_P and rate n (exposed for tests and tools).
-  double thrust(double u_p, double n, double t_over_h, double rho, double* eps = nullptr) const;
+  /// Thrust and advance angle (the equivalent one for a CPP) for inflow u_P, rate n and, for a
+  /// controllable-pitch propeller, pitch ratio P/D (NaN: the design pitch). For tests and tools.
+  double thrust(double u_p, double n, double t_over_h, double rho, double* eps = nullptr,
+                double pitch_ratio = std::numeric_limits<double>::quiet_NaN()) const;
 
  private:
   std::string name_ = "propeller";
@@ -64,7 +74,14 @@ class TabularPropeller : public ForceComponent {
   // each argument is located once per evaluation.
   bool wake_shares_th_ = false, td_shares_th_ = false, td_shares_eps_ = false;
   bool induced_ = false, induced_mass_ = false;  // has_induced(), any induced added mass (bind)
+  double phi_design_ = 0;                        // blade_pitch_angle(design P/D) (bind)
 };
+
+/// Blade pitch angle at 0.7 R: phi = atan((P/D) / (0.7 pi)).
+double blade_pitch_angle(double pitch_ratio);
+/// The advance angle at which a design-pitch table is read for a controllable-pitch propeller at
+/// pitch ratio P/D and advance angle eps*: eps* + phi(P/D_design) - phi(P/D), in (-pi, pi].
+double cpp_equivalent_advance_angle(double eps, double design_pitch_ratio, double pitch_ratio);
 
 std::unique_ptr<TabularPropeller> read_tabular_propeller(const io::XmlSection& sec,
                                                          const ShipModel& m);

@@ -9,6 +9,9 @@
 // on the order given that long ago, holding the initial angle before); rate max_rate at status 2,
 // half of it at status 1, none at status 0 (defect: the rudder stays where it is).
 // Engine: order clamped to +-max_rps; rate max_rps_rate when given, else immediate.
+// Controllable-pitch propeller: the shaft turns at its constant shaft_rps (an order of another
+// rate is a SimulationError: no pilot may set it); the pitch ratio moves to its order at
+// max_pitch_rate (P/D per second).
 #include <deque>
 #include <utility>
 #include <vector>
@@ -48,19 +51,35 @@ class Engine {
   int limit_ = 0;
 };
 
+/// The blade pitch of a controllable-pitch propeller (P/D), rate-limited.
+class PitchActuator {
+ public:
+  PitchActuator(const PropellerSpec& spec, double initial_pitch_ratio);
+  double step(double dt, double order);
+  double pitch_ratio() const { return pitch_; }
+
+ private:
+  double rate_, pitch_;
+};
+
 /// The steering gears and engines of one ship for one run.
 class ActuatorLayer {
  public:
   ActuatorLayer(const ShipModel& m, const Actuators& initial);
   /// Actuator values at t0 + dt for the orders `cmd` given at t0 (rates applied linearly).
+  /// pitch_orders: P/D per propeller (read for the controllable-pitch ones; empty = hold).
   Actuators step(double t0, double dt, const std::vector<double>& rudder_orders,
-                 const std::vector<int>& rudder_status, const std::vector<double>& rps_orders);
+                 const std::vector<int>& rudder_status, const std::vector<double>& rps_orders,
+                 const std::vector<double>& pitch_orders = {});
   std::vector<int> rudder_limits() const;
   std::vector<int> engine_limits() const;
 
  private:
   std::vector<SteeringGear> gears_;
   std::vector<Engine> engines_;
+  std::vector<PropellerSpec> props_;
+  std::vector<PitchActuator> pitch_;  // one per propeller (moves only for a CPP)
+  bool has_pitch_ = false;            // initial state carried pitch ratios
 };
 
 }  // namespace ftsim

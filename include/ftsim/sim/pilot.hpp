@@ -27,12 +27,15 @@ struct Measurement {
   const ShipModel* model = nullptr;
 };
 
-/// Actuator orders. rudder in rad (positive = starboard helm), rps in 1/s.
+/// Actuator orders. rudder in rad (positive = starboard helm), rps in 1/s, pitch as P/D (read
+/// for controllable-pitch propellers, whose rps order must stay their shaft rate; the run
+/// pre-fills both from the actuator state, so a pilot that does not set them holds them).
 struct Commands {
   std::vector<double> rudder;
   std::vector<double> rps;
   /// Steering-gear status per rudder (thesis 10.2.2.3): 0 defect, 1 half rate, 2 normal.
   std::vector<int> rudder_status;
+  std::vector<double> pitch = {};
 };
 
 class Pilot {
@@ -65,6 +68,7 @@ class FixedPilot : public Pilot {
   void apply(Commands& cmd) const {
     if (!cmd_.rudder.empty()) cmd.rudder = cmd_.rudder;
     if (!cmd_.rps.empty()) cmd.rps = cmd_.rps;
+    if (!cmd_.pitch.empty()) cmd.pitch = cmd_.pitch;
   }
   Commands cmd_;
 };

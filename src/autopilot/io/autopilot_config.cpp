@@ -123,12 +123,17 @@ void read_thrusters(const io::XmlSection& f, AutopilotConfig& cfg) {
                                 "toeren; type)");
       s.nr = static_cast<int>(io::parse_integer(c[0], w));
       w.element += ", column 'toeren'";
-      s.rps = io::to_si(io::parse_real(c[1], w), t->cols[0].unit, "1/s", "1/s", w);
+      s.cell = io::parse_real(c[1], w);
+      s.where = w;
+      s.rps = io::to_si(s.cell, t->cols[0].unit, "1/s", "1/s", w);
       s.kind = static_cast<int>(io::parse_integer(c[2], t->where(r)));
     } else {
       s.nr =
           nr_col ? static_cast<int>(t->integer(r, t->cols[*nr_col].name)) : static_cast<int>(r + 1);
       s.rps = t->number(r, "toeren", "1/s", "1/s");
+      s.where = t->where(r);
+      s.where.element += ", column 'toeren'";
+      s.cell = io::parse_real(t->cells[r][*t->find_col("toeren")], s.where);
       s.kind = kind_col ? static_cast<int>(t->integer(r, *kind_col)) : 0;
     }
     // Type codes (10.2.2.2 lists port, starboard, bow and stern thrusters; the LNG example
@@ -174,6 +179,7 @@ void read_speed(const io::XmlSection& f, AutopilotConfig& cfg) {
   // ftsim extension: the steering gear's limit flag stops the heading integrators (default on).
   cfg.limit_feedback = code_field(f, "LimitFeedback", 1, {0, 1}, false) == 1;
   sp.enabled = on == 1;
+  if (const auto* c = f.find("SpeedControl")) sp.where = f.where(*c);
   if (const io::XmlTable* t = table_with(f, "auto_positie")) {
     if (!t->find_col("auto_snelheid"))
       throw InputError(t->where(), "table with 'auto_positie' has no column 'auto_snelheid'");
@@ -443,12 +449,32 @@ void check_against_ship(const AutopilotConfig& cfg, const ShipModel& ship) {
     }
   }
   for (const auto& t : cfg.thrusters) {
+    if (ship.propellers[static_cast<std::size_t>(t.nr - 1)].is_cpp()) continue;  // a position
     const double max = ship.propellers[static_cast<std::size_t>(t.nr - 1)].max_rps;
     if (max > 0 && std::abs(t.rps) > max)
       throw InputError(cfg.thrusters_where,
                        "thruster " + std::to_string(t.nr) + " rate " + std::to_string(t.rps) +
                            " rps exceeds the ship's max " + std::to_string(max));
   }
+}
+
+ThrusterOrders thruster_orders(const AutopilotConfig& cfg, const ShipModel& ship) {
+  ThrusterOrders o;
+  if (cfg.thrusters.empty()) return o;
+  o.rps.assign(ship.propellers.size(), 0.0);
+  if (ship.has_cpp()) o.pitch = ship.design_pitch();
+  for (const auto& t : cfg.thrusters) {
+    const std::size_t i = static_cast<std::size_t>(t.nr - 1);
+    const PropellerSpec& p = ship.propellers.at(i);
+    if (p.is_cpp()) {
+      // thesis 10.2.2.2: "telegraafpositie bij CPP-propellers"
+      o.pitch[i] = ship.telegraph_pitch_ratio(t.cell, t.where);
+      o.rps[i] = p.shaft_rps;
+    } else {
+      o.rps[i] = t.rps;
+    }
+  }
+  return o;
 }
 
 }  // namespace ftsim::autopilot

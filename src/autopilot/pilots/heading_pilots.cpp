@@ -33,14 +33,31 @@ HeadingPilot::HeadingPilot(AutopilotConfig cfg, const PilotContext& ctx)
   ControllerContext cc{&cfg_, rudder_limit(*model_), model_->particulars.scale};
   ctrl_ = make_heading_controller(cc);
   filter_ = make_filter(cfg_.strategy, cfg_.tuning_parameter);
+  if (model_->has_cpp()) {
+    // The PI speed controller of thesis 10.2.4 orders a rate (u = Zelfpropulsie x n): a
+    // controllable-pitch propeller at its constant shaft rate cannot follow it.
+    if (cfg_.speed.enabled)
+      throw InputError(cfg_.speed.where,
+                       "SpeedControl 1 orders a propeller rate (thesis 10.2.4), but the ship's "
+                       "main propellers are controllable-pitch at a constant shaft rate: speed "
+                       "control by pitch is not modelled; give SpeedControl 0 and the pitch as "
+                       "toeren telegraph positions");
+    if (cfg_.controller == ControllerCode::AdaptivePid)
+      cfg_.warnings.push_back(
+          "ControllerType 10 adapts its gains to the propeller rate (thesis 5.4); the "
+          "controllable-pitch propellers turn at their constant shaft rate, so the gains stay "
+          "at their values for that rate");
+  }
   if (cfg_.speed.enabled) {
     double nmax = 0;
     for (const auto& p : model_->propellers) nmax = std::max(nmax, p.max_rps);
     speed_.emplace(cfg_.speed, nmax);
   }
   if (!cfg_.thrusters.empty()) {
-    fixed_rps_.assign(model_->propellers.size(), 0.0);
-    for (const auto& t : cfg_.thrusters) fixed_rps_[static_cast<std::size_t>(t.nr - 1)] = t.rps;
+    // a fixed-pitch row's rate, or a CPP's telegraph position (thesis 10.2.2.2)
+    const ThrusterOrders o = thruster_orders(cfg_, *model_);
+    fixed_rps_ = o.rps;
+    fixed_pitch_ = o.pitch;
   } else {
     fixed_rps_.assign(model_->propellers.size(), ctx.approach_rps);
   }
@@ -59,6 +76,7 @@ void HeadingPilot::start(const Measurement& m, Commands& cmd) {
   // Approach rate: keep the actual rates unless the file gives toeren rows.
   cmd.rps = cfg_.thrusters.empty() && !m.act.rps.empty() ? m.act.rps : fixed_rps_;
   if (cfg_.thrusters.empty()) fixed_rps_ = cmd.rps;
+  if (!fixed_pitch_.empty()) cmd.pitch = fixed_pitch_;
   if (speed_) {
     speed_->start(model_->mean_main_rps(cmd.rps));
   }
@@ -76,6 +94,7 @@ void HeadingPilot::set_orders(const Measurement& m, double rudder, double dt, Co
     model_->set_main_rps(cmd.rps, n);
   } else {
     cmd.rps = fixed_rps_;
+    if (!fixed_pitch_.empty()) cmd.pitch = fixed_pitch_;
   }
 }
 

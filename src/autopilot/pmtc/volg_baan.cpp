@@ -47,6 +47,12 @@ VolgBaanPilot::VolgBaanPilot(AutopilotConfig cfg, const PilotContext& ctx, Track
       los_(track_.points, LosSettings{ctx.model->particulars.lpp, cfg_.c_look_ahead,
                                       cfg_.waypoint_select, cfg_.vaarlengte.value_or(0.0)}) {
   check_against_ship(cfg_, *model_);
+  if (model_->has_cpp())
+    throw InputError(cfg_.type_where,
+                     "VOLG_BAAN predicts and chooses propeller rates (thesis 7.2.1), but the "
+                     "ship's main propellers are controllable-pitch at a constant shaft rate: "
+                     "the prescience controller is not modelled for controllable pitch (use "
+                     "TRACKCONTROL with the pitch as toeren telegraph positions)");
   const double lim = rudder_limit(*model_);
   const auto& p = cfg_.pmtc;
   // Rudder candidates: multiples of d_delta inside the limits, plus hard port / hard starboard.

@@ -21,8 +21,10 @@ namespace ftsim::autopilot {
 /// One `toeren` row (thesis 10.2.2.2).
 struct ThrusterSetting {
   int nr = 0;
-  double rps = 0;  // 1/s (or telegraph position for CPP propellers; ftsim treats it as rps)
-  int kind = 0;    // type code: 0 main, 1 port, 2 starboard, 3 bow, 4 stern (thesis 10.2.2.2)
+  double rps = 0;   // 1/s: the toeren cell converted by its column unit (a fixed-pitch propeller)
+  double cell = 0;  // the toeren cell as written: a CPP's telegraph position (thruster_orders)
+  int kind = 0;     // type code: 0 main, 1 port, 2 starboard, 3 bow, 4 stern (thesis 10.2.2.2)
+  SourceLocation where;  // the row's toeren cell
 };
 
 /// One rudder row (thesis 10.2.2.3).
@@ -86,6 +88,7 @@ struct SpeedSettings {
   double limiter_high = 1.1;      // Nlimiter (x n_expected)
   double limiter_low = 0.9;       // Nlimiterlow (x n_expected)
   std::vector<SpeedPoint> table;  // auto_positie / auto_snelheid
+  SourceLocation where;           // the SpeedControl field
 };
 
 /// Prescience model based track controller (VOLG_BAAN, thesis 7.2.1). Field names are ftsim's
@@ -156,5 +159,15 @@ AutopilotConfig read_autopilot_config(const io::XmlSection& file, const std::str
 /// Check the settings against the ship: rows must name existing rudders/propellers, counts must
 /// match. InputError naming the field otherwise.
 void check_against_ship(const AutopilotConfig& cfg, const ShipModel& ship);
+
+/// The orders of the toeren rows on this ship (after check_against_ship), one per propeller:
+/// a fixed-pitch propeller's rate; a controllable-pitch propeller's shaft rate and the pitch
+/// ratio of the telegraph position its cell gives (thesis 10.2.2.2; an InputError at the cell
+/// listing the valid positions). Empty vectors without rows; `pitch` is empty on a ship without
+/// controllable-pitch propellers.
+struct ThrusterOrders {
+  std::vector<double> rps, pitch;
+};
+ThrusterOrders thruster_orders(const AutopilotConfig& cfg, const ShipModel& ship);
 
 }  // namespace ftsim::autopilot

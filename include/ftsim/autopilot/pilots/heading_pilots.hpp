@@ -56,6 +56,7 @@ class HeadingPilot : public Pilot {
   Filter filter_;
   std::optional<SpeedController> speed_;
   std::vector<double> fixed_rps_;
+  std::vector<double> fixed_pitch_;  // CPP pitch ratios of the toeren telegraph positions
   GuidanceState g_;
   double desired_speed_ = std::nan("");
   double last_error_ = 0;
