@@ -1,7 +1,9 @@
 #include "ftsim/scenario/scenario.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -34,7 +36,114 @@ using text::resolve;
 constexpr double kMaxAngleDeg = 1e6;      // larger "angles" are unit or typing errors
 constexpr double kMaxCoordinate = 1.0e7;  // m: no waterway is 10,000 km from its origin
 
+/// Read a Table 10.1 input list; its FHR-format entries that ftsim does not read are errors.
+autopilot::InputList read_checked_list(const std::string& lp) {
+  autopilot::InputList list = autopilot::read_input_list(lp);
+  const std::pair<const char*, const std::optional<autopilot::InputList::Entry>*> unread[] = {
+      {"LDC", &list.ldc}, {"BEW", &list.bew}, {"RMP", &list.rmp},
+      {"CNT", &list.cnt}, {"BOD", &list.bod}, {"SNE", &list.sne},
+      {"INI", &list.ini}, {"KAN", &list.kan}, {"OEV", &list.oev}};
+  for (const auto& [tag, e] : unread)
+    if (*e)
+      throw InputError({lp, (*e)->line, std::string("tag ") + tag},
+                       std::string("input-list entry ") + tag +
+                           " is an FHR-format file that ftsim run does not read: give that "
+                           "input in the scenario (ship, <environment>) and drop the line");
+  return list;
+}
+
+/// The EQP entry as the run's ship: it must be an ftsim ship (folder with ship.xml or a <ship>
+/// file).
+std::string list_ship(const autopilot::InputList& list) {
+  const std::string ship = list.eqp->path;
+  const bool folder = paths::is_file(fs::path(ship) / "ship.xml");
+  if (!folder && !(paths::is_file(ship) && io::load_xml(ship).tag == "ship"))
+    throw InputError({list.file, list.eqp->line, "tag EQP"},
+                     "EQP '" + ship +
+                         "' is not an ftsim ship (a folder with ship.xml or a <ship> file); "
+                         "give the scenario's 'ship' instead");
+  return ship;
+}
+
+/// The list's untagged autopilot line as the run's autopilot file.
+void load_list_autopilot(Scenario& s, const autopilot::InputList& list) {
+  s.autopilot_file = list.autopilot->path;
+  if (!paths::is_file(s.autopilot_file))
+    throw InputError({list.file, list.autopilot->line, "autopilot path"},
+                     "autopilot file '" + s.autopilot_file + "' does not exist");
+  s.autopilot = io::load_xml(s.autopilot_file);
+  io::expect_root(s.autopilot, {"autopilot"});
+}
+
+/// The track of a TRACKCONTROL / VOLG_BAAN run: the ALG entry (an absolute path), unless the
+/// autopilot file names one itself (both: an error).
+void add_list_track(Scenario& s, const autopilot::InputList& list) {
+  if (!list.alg) return;
+  if (const auto* t = s.autopilot.find("track"))
+    throw InputError(s.autopilot.where(*t),
+                     "the track is given both here and as ALG in the input list " + list.file);
+  io::XmlCoeff c;
+  c.name = "track";
+  c.type = "string";
+  c.value = fs::absolute(list.alg->path).lexically_normal().string();
+  c.line = list.alg->line;
+  s.autopilot.coeffs.push_back(c);
+}
+
 }  // namespace
+
+bool is_input_list(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  char c = 0;
+  int n = 0;
+  // (a UTF-8 byte-order mark before the '<' of an XML file)
+  while (in.get(c)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (n < 3 && (u == 0xEF || u == 0xBB || u == 0xBF)) {
+      ++n;
+      continue;
+    }
+    if (!std::isspace(u)) return c != '<';
+  }
+  return false;  // empty: the scenario reader names it
+}
+
+Scenario scenario_from_input_list(const std::string& path, const InputListRun& run) {
+  if (!paths::is_file(path)) throw InputError({path, 0, ""}, "input list not found");
+  Scenario s;
+  s.file = path;
+  s.base_dir = fs::path(path).parent_path().string();
+  if (s.base_dir.empty()) s.base_dir = ".";
+  s.name = fs::path(path).stem().string();
+  const autopilot::InputList list = read_checked_list(path);
+  if (!list.eqp)
+    throw InputError({path, 0, "EQP"},
+                     "the input list names no ship: add an EQP line (EQP,<ftsim ship folder or "
+                     "ship.xml>; thesis Table 10.1)");
+  s.ship = list_ship(list);
+  if (!list.autopilot)
+    throw InputError({path, 0, "autopilot path"},
+                     "the input list has no autopilot line: add the autopilot file's path as an "
+                     "untagged line (thesis Table 10.1)");
+  load_list_autopilot(s, list);
+  add_list_track(s, list);
+  const auto& ta = s.autopilot.require("type_auto");
+  const std::string type = text::upper(ta.value);
+  if ((type == "TRACKCONTROL" || type == "VOLG_BAAN") && !list.alg && !s.autopilot.find("track"))
+    throw InputError({path, list.autopilot->line, "autopilot path"},
+                     type +
+                         " needs a track: add an ALG line (ALG,<track file>) to the input "
+                         "list, or a 'track' field to the autopilot file " +
+                         s.autopilot_file);
+  s.environment = run.environment;
+  if (s.environment.where.file.empty()) s.environment.where = {path, 0, ""};
+  s.speed = run.speed;
+  if (!std::isfinite(s.speed) || !(s.speed >= 0))
+    throw InputError({path, 0, ""}, "the approach speed must be a finite number >= 0");
+  s.duration = run.duration;
+  return s;
+}
 
 Scenario load_scenario(const std::string& path) {
   if (!paths::is_file(path)) throw InputError({path, 0, ""}, "scenario file not found");
@@ -72,17 +181,7 @@ Scenario read_scenario(const io::XmlSection& x, const std::string& path,
       const std::string lp = resolve(s.base_dir, list_field->value);
       if (!paths::is_file(lp))
         throw InputError(x.where(*list_field), "input list '" + lp + "' does not exist");
-      list = autopilot::read_input_list(lp);
-      const std::pair<const char*, const std::optional<autopilot::InputList::Entry>*> unread[] = {
-          {"LDC", &list->ldc}, {"BEW", &list->bew}, {"RMP", &list->rmp},
-          {"CNT", &list->cnt}, {"BOD", &list->bod}, {"SNE", &list->sne},
-          {"INI", &list->ini}, {"KAN", &list->kan}, {"OEV", &list->oev}};
-      for (const auto& [tag, e] : unread)
-        if (*e)
-          throw InputError({lp, (*e)->line, std::string("tag ") + tag},
-                           std::string("input-list entry ") + tag +
-                               " is an FHR-format file that ftsim run does not read: give that "
-                               "input in the scenario (ship, <environment>) and drop the line");
+      list = read_checked_list(lp);
     }
     if (const auto* ship = x.has("ship") ? &x.require("ship") : nullptr) {
       if (list && list->eqp)
@@ -92,13 +191,7 @@ Scenario read_scenario(const io::XmlSection& x, const std::string& path,
       if (!paths::exists(s.ship))
         throw InputError(x.where(*ship), "ship folder/file '" + s.ship + "' does not exist");
     } else if (list && list->eqp) {
-      s.ship = list->eqp->path;
-      const bool folder = paths::is_file(fs::path(s.ship) / "ship.xml");
-      if (!folder && !(paths::is_file(s.ship) && io::load_xml(s.ship).tag == "ship"))
-        throw InputError({list->file, list->eqp->line, "tag EQP"},
-                         "EQP '" + s.ship +
-                             "' is not an ftsim ship (a folder with ship.xml or a <ship> file); "
-                             "give the scenario's 'ship' instead");
+      s.ship = list_ship(*list);
     } else {
       x.require("ship");  // "missing required field 'ship'"
     }
@@ -112,17 +205,14 @@ Scenario read_scenario(const io::XmlSection& x, const std::string& path,
       throw InputError(ap ? x.where(*ap) : ap_sec->where(),
                        "the autopilot is given both here and in the input list (line " +
                            std::to_string(list->autopilot->line) + ")");
-    if (ap || (list && list->autopilot)) {
-      s.autopilot_file = ap ? resolve(s.base_dir, ap->value) : list->autopilot->path;
-      if (!paths::is_file(s.autopilot_file)) {
-        if (ap)
-          throw InputError(x.where(*ap),
-                           "autopilot file '" + s.autopilot_file + "' does not exist");
-        throw InputError({list->file, list->autopilot->line, "autopilot path"},
-                         "autopilot file '" + s.autopilot_file + "' does not exist");
-      }
+    if (ap) {
+      s.autopilot_file = resolve(s.base_dir, ap->value);
+      if (!paths::is_file(s.autopilot_file))
+        throw InputError(x.where(*ap), "autopilot file '" + s.autopilot_file + "' does not exist");
       s.autopilot = io::load_xml(s.autopilot_file);
       io::expect_root(s.autopilot, {"autopilot"});
+    } else if (list && list->autopilot) {
+      load_list_autopilot(s, *list);
     } else if (ap_sec) {
       s.autopilot = *ap_sec;
       s.autopilot_file = path;
@@ -131,19 +221,7 @@ Scenario read_scenario(const io::XmlSection& x, const std::string& path,
       throw InputError(x.where(),
                        "missing required field 'autopilot' (file) or <autopilot> section");
     }
-    if (list && list->alg) {
-      // The track of a TRACKCONTROL / VOLG_BAAN run: the ALG entry (an absolute path), unless the
-      // autopilot file names one itself.
-      if (const auto* t = s.autopilot.find("track"))
-        throw InputError(s.autopilot.where(*t),
-                         "the track is given both here and as ALG in the input list " + list->file);
-      io::XmlCoeff c;
-      c.name = "track";
-      c.type = "string";
-      c.value = fs::absolute(list->alg->path).lexically_normal().string();
-      c.line = list->alg->line;
-      s.autopilot.coeffs.push_back(c);
-    }
+    if (list) add_list_track(s, *list);
     s.autopilot.require("type_auto");
 
     if (const auto* env = x.find_section("environment")) {

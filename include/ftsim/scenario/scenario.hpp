@@ -54,6 +54,26 @@ struct Scenario {
 /// validated (unknown fields, NaN, negative speeds, missing files: InputError).
 Scenario load_scenario(const std::string& path);
 
+/// Whether `path` is a thesis Table 10.1 input list rather than a scenario XML file: its first
+/// non-blank character (after a UTF-8 byte-order mark) is not '<'. False if it cannot be read.
+bool is_input_list(const std::string& path);
+
+/// What a Table 10.1 input list does not give (`ftsim run LIST`).
+struct InputListRun {
+  double speed = 0;             // approach speed through the water (m/s), required
+  EnvironmentSpec environment;  // default: deep still water, as a scenario without one
+  std::optional<double> duration;
+};
+
+/// The scenario of `ftsim run LIST`: EQP the ship (an ftsim ship), the untagged line the
+/// autopilot file, ALG the track, with the rules of a scenario's input_list field (the FHR-format
+/// entries LDC, BEW, RMP, CNT, BOD, SNE, INI, KAN, OEV are errors naming their line). A missing
+/// EQP or autopilot line, or a TRACKCONTROL / VOLG_BAAN autopilot without an ALG line or a track
+/// field, is an InputError naming the list and the entry to add. Everything else has the
+/// defaults of a scenario file without those fields: x0 = y0 = 0, heading 0, self-propulsion
+/// rate, default dt / control / output periods, rk4, duration 3600 s (unless `run` sets one).
+Scenario scenario_from_input_list(const std::string& path, const InputListRun& run);
+
 /// A uniform-depth environment: depth in m, or ukc in % of the draft (depth = T (1 + ukc/100)),
 /// or neither (deep water). `what` names the source in messages (e.g. "--ukc").
 EnvironmentSpec uniform_environment(std::optional<double> depth, std::optional<double> ukc_pct,
