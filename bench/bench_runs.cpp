@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <map>
+#include <optional>
 
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
@@ -25,10 +26,12 @@ std::shared_ptr<const ShipModel> ship(const std::string& name) {
   return s;
 }
 
-// A scenario run as `ftsim run` does it (rows streamed, KPIs from their channels), no files.
-void scenario_run(benchmark::State& st, const std::string& file, bool per_tick) {
+// A scenario run as `ftsim run` does it (rows streamed, KPIs from their channels), no files; with
+// the scenario's bank sampling (extrapolated by default) or the one given.
+void scenario_run(benchmark::State& st, const std::string& file,
+                  std::optional<BankSampling> banks) {
   Scenario s = load_scenario(src("config/scenarios/" + file));
-  s.bank_geometry_per_tick = per_tick;
+  if (banks) s.bank_sampling = *banks;
   const auto m = load_ship(s.ship);
   double sailed = 0;
   RunOutput out;
@@ -87,12 +90,17 @@ void rhs_breakdown(benchmark::State& st, const std::string& name, bool canal) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(scenario_run, panama_transit, std::string("panama_canal.xml"), false)
+// Panama: the default (bank geometry extrapolated over the stages), the exact per-stage
+// reference and the geometry held per tick (docs/environment.md).
+BENCHMARK_CAPTURE(scenario_run, panama_transit, std::string("panama_canal.xml"), std::nullopt)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(scenario_run, panama_transit_banks_per_stage, std::string("panama_canal.xml"),
+                  BankSampling::stage)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(scenario_run, panama_transit_banks_per_tick, std::string("panama_canal.xml"),
-                  true)
+                  BankSampling::tick)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(scenario_run, default_zigzag, std::string("default.xml"), false)
+BENCHMARK_CAPTURE(scenario_run, default_zigzag, std::string("default.xml"), std::nullopt)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(batch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 // Every shipped model (config/ships): tabular and MMG, full scale and the L7 models.

@@ -77,7 +77,12 @@ void ConfinedEnvironment::sample_into(double t, const Vec6& eta, const Vec6& nu,
   CanalSection::Station st[3];
   double d[3], wls[3];
   bool inside = true, station_inside[3];
-  for (int k = 0; k < 3; ++k) {
+  // Without the station depths (given by the caller with held banks) only the water level at
+  // midship: the stations serve nothing else then.
+  const int stations = needs.station_depths || !needs.held_banks ? 3 : 0;
+  if (stations == 0)
+    wls[0] = level_field ? level_field->at(epoch + t, x, y).level + level_offset : level(t);
+  for (int k = 0; k < stations; ++k) {
     if (level_field) {
       const LevelQuery lq = level_field->at(epoch + t, px[k], py[k]);
       inside = inside && lq.inside;
@@ -98,10 +103,12 @@ void ConfinedEnvironment::sample_into(double t, const Vec6& eta, const Vec6& nu,
   }
   const double wl = wls[0];
   s.water_level = wl;
-  s.depth = d[0];
-  s.depth_bow = d[1];
-  s.depth_stern = d[2];
-  s.outside_domain = !inside;
+  if (stations > 0) {
+    s.depth = d[0];
+    s.depth_bow = d[1];
+    s.depth_stern = d[2];
+    s.outside_domain = !inside;
+  }
 
   if (current) {
     const CurrentQuery q = current->at(t, x, y);
@@ -112,7 +119,8 @@ void ConfinedEnvironment::sample_into(double t, const Vec6& eta, const Vec6& nu,
   }
 
   if (needs.held_banks) {
-    s.bank = *needs.held_banks;
+    // (the caller's own sample.bank: its profile is already in place, see SampleNeeds)
+    if (needs.held_banks != &s.bank) s.bank = *needs.held_banks;
     return;
   }
   if (!depth->has_banks() || !(ship.beam > 0)) return;

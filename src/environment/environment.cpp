@@ -10,7 +10,7 @@ void UniformEnvironment::sample_into(double, const Vec6&, const Vec6&, const Par
   s.current = current;
   s.wind_speed = wind_speed;
   s.wind_from = wind_from;
-  if (needs.held_banks) s.bank = *needs.held_banks;
+  if (needs.held_banks && needs.held_banks != &s.bank) s.bank = *needs.held_banks;
 }
 
 }  // namespace ftsim

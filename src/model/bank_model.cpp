@@ -28,7 +28,13 @@ double bank_inverse_distance(const BankSample& b, int side, double depth_ship, d
   double dry_from = 0.0;
   bool dry = false;
   double hi = 0.0;
-  for (std::size_t k = 0; k < prof.size(); ++k) {
+  // The strips next to the ship as deep as under it add nothing (and no run of dry strips has
+  // begun): skip them in a tight loop.
+  std::size_t k = 0;
+  while (k < prof.size() && prof[k] >= depth_ship &&
+         b.profile_start + static_cast<double>(k) * b.profile_step < y_infl)
+    ++k;
+  for (; k < prof.size(); ++k) {
     const double lo = b.profile_start + static_cast<double>(k) * b.profile_step;
     if (lo >= y_infl) break;
     hi = std::min(lo + b.profile_step, y_infl);
@@ -76,7 +82,10 @@ double channel_blockage(const EnvironmentSample& env, double beam, double draft)
   if (!b.present || b.profile_step <= 0 || !std::isfinite(env.depth)) return 0.0;
   // Wetted area of the section: the ship's own width plus both lateral profiles.
   double area = beam * std::max(0.0, env.depth);
-  for (std::size_t k = 0; k < b.depth_port.size(); ++k)
+  // The dry points beyond the last wet one add exact zeros: stop there (the sum is unchanged).
+  std::size_t wet = b.depth_port.size();
+  while (wet > 0 && b.depth_port[wet - 1] == 0.0 && b.depth_starboard[wet - 1] == 0.0) --wet;
+  for (std::size_t k = 0; k < wet; ++k)
     area += b.profile_step * (b.depth_port[k] + b.depth_starboard[k]);
   if (!(area > 0)) return 0.0;
   // The profile reaches bank_range_beams * B to each side: wider water counts as open.

@@ -176,6 +176,18 @@ Scenario read_scenario(const io::XmlSection& x, const std::string& path,
                          "stop_on_bank_contact must be 0 or 1");
       s.stop_on_bank_contact = v == 1;
     }
+    if (x.has("bank_sampling")) {
+      const std::string v = lower(x.string("bank_sampling"));
+      if (v == "stage")
+        s.bank_sampling = BankSampling::stage;
+      else if (v == "tick")
+        s.bank_sampling = BankSampling::tick;
+      else if (v == "extrapolate")
+        s.bank_sampling = BankSampling::extrapolate;
+      else
+        throw InputError(x.where(x.require("bank_sampling")),
+                         "bank_sampling must be stage, tick or extrapolate, got '" + v + "'");
+    }
     if (x.has("start_time"))
       s.start_time = parse_utc(x.string("start_time"), x.where(x.require("start_time")));
     s.integrator = lower(x.string_or("integrator", "rk4"));
@@ -316,7 +328,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
   if (!(cfg.t_max > 0) || !std::isfinite(cfg.t_max)) throw InputError("duration must be positive");
   cfg.integrator = s.integrator;
   cfg.stop_on_bank_contact = s.stop_on_bank_contact;
-  cfg.bank_geometry_per_tick = s.bank_geometry_per_tick;
+  cfg.bank_sampling = s.bank_sampling;
 
   o.approach = steady_approach(m, *env, s.speed, s.rps, heading, s.x0, s.y0);
   o.depth =

@@ -1,5 +1,6 @@
 #include "ftsim/sim/dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ftsim/core/error.hpp"
@@ -40,6 +41,51 @@ Vec6 convolve_kernel(const math::Table1D& kernel,
   return sum;
 }
 
+void ShipDynamics::keep_banks(double t, const EnvironmentSample& e) const {
+  const BankSample& b = e.bank;
+  if (!b.present && bank_mode_ == BankSampling::extrapolate) {  // nothing to extrapolate from
+    banks_kept_ = 0;
+    return;
+  }
+  if (banks_kept_ > 0 && t < bank_t_[latest_]) return;  // out of order (a diagnosis): not kept
+  if (banks_kept_ > 0 && t > bank_t_[latest_]) {
+    latest_ ^= 1;
+    banks_kept_ = 2;
+  } else if (banks_kept_ == 0) {
+    banks_kept_ = 1;
+  }
+  bank_hist_[latest_] = b;  // (a repeated time replaces)
+  bank_t_[latest_] = t;
+  depth_hist_[latest_] = {e.depth, e.depth_bow, e.depth_stern};
+  inside_hist_[latest_] = !e.outside_domain;
+}
+
+const BankSample* ShipDynamics::stage_banks(double t, BankSample& out, double& s) const {
+  if (banks_kept_ == 0) return nullptr;
+  const BankSample& b1 = bank_hist_[latest_];
+  if (bank_mode_ == BankSampling::tick) return &b1;
+  // Extrapolate: only within one interval after the last kept time and with a profile at both
+  // ends; otherwise sample exactly. The profile's depths are piecewise linear in the lateral
+  // offset, so the line through the last two tick ends is exact while no point crosses a vertex
+  // of the section (error O(dt^2) otherwise; the held value of BankSampling::tick lags dt / 2).
+  const double t1 = bank_t_[latest_], t0 = bank_t_[latest_ ^ 1];
+  if (banks_kept_ < 2 || !(t > t1)) return nullptr;
+  const BankSample& b0 = bank_hist_[latest_ ^ 1];
+  const double span = t1 - t0;
+  if (!(span > 0) || t - t1 > span * (1 + 1e-9)) return nullptr;
+  if (!b0.present || !b1.present || b0.profile_step != b1.profile_step ||
+      b0.profile_start != b1.profile_start || !(b1.profile_step > 0) || !inside_hist_[latest_] ||
+      !inside_hist_[latest_ ^ 1])
+    return nullptr;
+  s = (t - t1) / span;
+  for (std::size_t k = 0; k < b1.depth_port.size(); ++k) {
+    out.depth_port[k] = std::max(0.0, b1.depth_port[k] + s * (b1.depth_port[k] - b0.depth_port[k]));
+    out.depth_starboard[k] =
+        std::max(0.0, b1.depth_starboard[k] + s * (b1.depth_starboard[k] - b0.depth_starboard[k]));
+  }
+  return &out;
+}
+
 void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& act,
                               StateVector& xdot, DynamicsBreakdown* bd) const {
   const Vec6 eta = x.head<6>();
@@ -65,13 +111,21 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
   SampleNeeds needs;
   needs.bank_lines = bd != nullptr;
   needs.bank_profile = model_.reads_bank_profile();
-  if (hold_banks_ && !bd && have_banks_) needs.held_banks = &banks_;
   EnvironmentSample& env = sample_;
+  double s_ext = 0.0;  // extrapolation factor (stage_banks)
+  if (!bd && bank_mode_ != BankSampling::stage) needs.held_banks = stage_banks(t, env.bank, s_ext);
+  const bool extrapolated = needs.held_banks == &env.bank;
+  // The bed under the stations is extrapolated with the profile (the same canal geometry).
+  needs.station_depths = !extrapolated;
   env_.sample_into(t, eta, nu, model_.particulars, needs, env);
-  if (hold_banks_ && bd) {
-    banks_ = env.bank;
-    have_banks_ = true;
+  if (extrapolated) {  // the profile is in place; the scalars of the last tick end (the lines
+    static_cast<BankGeometry&>(env.bank) = bank_hist_[latest_];  // are not read by the forces)
+    const auto &d1 = depth_hist_[latest_], &d0 = depth_hist_[latest_ ^ 1];
+    env.depth = d1[0] + s_ext * (d1[0] - d0[0]);
+    env.depth_bow = d1[1] + s_ext * (d1[1] - d0[1]);
+    env.depth_stern = d1[2] + s_ext * (d1[2] - d0[2]);
   }
+  if (bd && bank_mode_ != BankSampling::stage) keep_banks(t, env);
 
   // Velocity relative to the water; current given in the earth frame (flowing towards).
   Vec6 nu_c = Vec6::Zero();
@@ -154,7 +208,7 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
   xdot.tail<6>() = nu_dot;
 
   if (bd) {
-    bd->env = env;
+    bd->env.assign(env);
     bd->nu_r = nu_r;
     bd->total = tau;
     bd->nu_dot = nu_dot;

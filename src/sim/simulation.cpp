@@ -110,7 +110,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
                      " propellers; the ship has " + std::to_string(nr) + " / " +
                      std::to_string(np));
   ShipDynamics dyn(m, env_);
-  dyn.hold_bank_geometry(cfg_.bank_geometry_per_tick);
+  dyn.set_bank_sampling(cfg_.bank_sampling);
   auto integrator = make_integrator(cfg_.integrator, cfg_.integrator_options);
   const double dt = cfg_.dt;
   const double draft = m.particulars.draft;
@@ -182,7 +182,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     me.nu_r = bd.nu_r;
     me.act = act;
     me.rudder_limit = actuators.rudder_limits();
-    me.env = bd.env;
+    me.env.assign(bd.env);
     me.model = &m;
   };
 

@@ -78,3 +78,28 @@ TEST(ThesisScenarios, PanamaResultsUnchangedByTheFastTimeWork) {
   EXPECT_NEAR(stage.result.sailed_time, 6456.75, 0.01 * 6456.75);
   EXPECT_EQ(stage.result.end_reason, "end of track");
 }
+
+// Issue 9 item 4: how often the bank geometry is sampled. The shipped default extrapolates it
+// over the RK4 stages from the last two tick ends (BankSampling::extrapolate, docs/environment.md);
+// the exact reference samples it at every stage. On the Panama transit the KPIs and the events
+// of the two stay within 1 % (measured: equal to 6 digits).
+TEST(ThesisScenarios, PanamaBankGeometryExtrapolatedMatchesThePerStageReference) {
+  Scenario s = load_scenario(std::string(FTSIM_SOURCE_DIR) + "/config/scenarios/panama_canal.xml");
+  EXPECT_EQ(s.bank_sampling, BankSampling::extrapolate);  // the shipped default
+  s.bank_sampling = BankSampling::stage;
+  const RunOutput ref = run_scenario(s, nullptr, RunRecording{nullptr, false});
+  s.bank_sampling = BankSampling::extrapolate;
+  const RunOutput ext = run_scenario(s, nullptr, RunRecording{nullptr, false});
+  for (const char* k : {"MTE_m", "mTEI_m"}) {
+    const double r = ref.kpis[k].get<double>(), e = ext.kpis[k].get<double>();
+    EXPECT_NEAR(e, r, 0.01 * std::abs(r)) << k;
+  }
+  ASSERT_EQ(ext.result.events.size(), ref.result.events.size());
+  for (std::size_t i = 0; i < ref.result.events.size(); ++i) {
+    EXPECT_EQ(ext.result.events[i].kind, ref.result.events[i].kind) << "event " << i;
+    EXPECT_NEAR(ext.result.events[i].t, ref.result.events[i].t, 0.01 * ref.result.sailed_time)
+        << "event " << i;
+  }
+  EXPECT_NEAR(ext.result.sailed_time, ref.result.sailed_time, 0.01 * ref.result.sailed_time);
+  EXPECT_EQ(ext.result.end_reason, ref.result.end_reason);
+}

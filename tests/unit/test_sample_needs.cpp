@@ -96,6 +96,50 @@ TEST(SampleNeeds, DerivativeWithoutBankLinesEqualsTheFullOne) {
   EXPECT_GT(compared, 100);
 }
 
+// BankSampling::extrapolate (docs/environment.md): a stage within one tick after the last two
+// tick ends takes the canal geometry on their line, close to the exact one for a ship moving
+// steadily across the canal; without that history (the first tick, or further on) it samples
+// exactly, to the bit.
+TEST(SampleNeeds, ExtrapolatedStageGeometryIsCloseToTheExactOneAndExactWithoutHistory) {
+  const auto ship = load_ship(src("config/ships/qflex_lng"));
+  const Scenario sc = load_scenario(src("config/scenarios/panama_canal.xml"));
+  const auto env = make_environment(sc.environment, ship->particulars);
+  Actuators act;
+  act.rudder.assign(ship->rudders.size(), units::deg(10));
+  act.rps.assign(ship->propellers.size(), 1.0);
+  const double a = units::deg(232.05), dt = 0.1;
+  auto state = [&](double t) {  // along WP1-WP2, drifting across at 0.5 m/s
+    const double s = 900.0 + 4.0 * t, off = 40.0 + 0.5 * t;
+    RigidState st;
+    st.eta << 20507 + s * std::cos(a) - off * std::sin(a),
+        6354 + s * std::sin(a) + off * std::cos(a), 0.3, 0.0, 0.0, a;
+    st.nu << 4.0, 0.5, 0, 0, 0, 0;
+    return pack(st);
+  };
+  ShipDynamics exact(*ship, *env), ext(*ship, *env);
+  ext.set_bank_sampling(BankSampling::extrapolate);
+  StateVector xd_exact, xd_ext;
+  DynamicsBreakdown bd;
+  // No history yet: sampled exactly.
+  exact.derivative(0.5 * dt, state(0.5 * dt), act, xd_exact);
+  ext.derivative(0.5 * dt, state(0.5 * dt), act, xd_ext);
+  for (int k = 0; k < 12; ++k) EXPECT_EQ(xd_ext[k], xd_exact[k]) << k;
+  ext.derivative(0.0, state(0.0), act, xd_ext, &bd);  // two tick ends
+  ASSERT_TRUE(bd.env.bank.present);
+  ext.derivative(dt, state(dt), act, xd_ext, &bd);
+  for (double f : {0.5, 1.0}) {
+    const double t = dt + f * dt;
+    exact.derivative(t, state(t), act, xd_exact);
+    ext.derivative(t, state(t), act, xd_ext);
+    for (int k = 6; k < 12; ++k)
+      EXPECT_NEAR(xd_ext[k], xd_exact[k], 1e-4 * std::abs(xd_exact[k]) + 1e-12) << f << " " << k;
+  }
+  // More than one tick after the last tick end: exact again.
+  exact.derivative(3.5 * dt, state(3.5 * dt), act, xd_exact);
+  ext.derivative(3.5 * dt, state(3.5 * dt), act, xd_ext);
+  for (int k = 0; k < 12; ++k) EXPECT_EQ(xd_ext[k], xd_exact[k]) << k;
+}
+
 TEST(SampleNeeds, TrackDistanceEqualsTheHypotOfTheNearestSegment) {
   // The definition: the hypot of every segment's offset, the first smallest (sign: side of it).
   auto reference = [](const std::vector<autopilot::Waypoint>& pts, double x, double y) {

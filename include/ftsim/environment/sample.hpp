@@ -67,6 +67,15 @@ struct EnvironmentSample : EnvironmentValues {
     static_cast<EnvironmentValues&>(*this) = EnvironmentValues{};
     static_cast<BankGeometry&>(bank) = BankGeometry{};
   }
+  /// A copy of `o` without its stale profile values: the profile only when o has one.
+  void assign(const EnvironmentSample& o) {
+    static_cast<EnvironmentValues&>(*this) = o;
+    static_cast<BankGeometry&>(bank) = o.bank;
+    if (o.bank.profile_step > 0) {
+      bank.depth_port = o.bank.depth_port;
+      bank.depth_starboard = o.bank.depth_starboard;
+    }
+  }
 };
 
 /// What an evaluation needs of the banks (docs/environment.md, "What is sampled"). The force
@@ -79,8 +88,13 @@ struct SampleNeeds {
   /// The lateral depth profile (bank-force and channel-blockage models; ShipModel says whether
   /// any of its components reads it).
   bool bank_profile = true;
-  /// Bank geometry given instead of sampled (held over the stages of a tick): copied as it is.
+  /// Bank geometry given instead of sampled (held or extrapolated over the stages of a tick):
+  /// copied as it is, or, when it is the output sample's own bank, left in place (its profile;
+  /// the scalars are reset like the rest of the sample, the caller sets them after the call).
   const BankSample* held_banks = nullptr;
+  /// The depths under the bow, midship and stern stations (false: not sampled, left at infinity
+  /// and inside the domain; the caller sets them, e.g. extrapolated with the held banks).
+  bool station_depths = true;
 };
 
 }  // namespace ftsim

@@ -7,6 +7,7 @@
 // unsteady currents). For a uniform steady current this is exactly Galilean: the track relative
 // to the water is the same as without current.
 #include <Eigen/LU>
+#include <array>
 #include <deque>
 #include <limits>
 #include <utility>
@@ -39,6 +40,15 @@ struct DynamicsBreakdown {
   ForceScratch scratch;
 };
 
+/// How the RK4 stages (evaluations without a breakdown) get the bank geometry (bank lines, toes,
+/// slopes, lateral profile); the evaluations with a breakdown (one per tick, at its end) always
+/// sample it (docs/environment.md, "Bank geometry per stage, per tick or extrapolated").
+enum class BankSampling {
+  stage,        // sampled at every stage (the exact reference)
+  tick,         // the last tick end's geometry held over the stages
+  extrapolate,  // linear in time through the last two tick ends' geometry
+};
+
 /// One per run or thread: derivative() keeps per-object scratch (force scratch, factorised mass
 /// matrix, held bank geometry), so one object must not be used by two threads at once.
 class ShipDynamics {
@@ -52,15 +62,21 @@ class ShipDynamics {
   const ShipModel& model() const { return model_; }
   const Environment& environment() const { return env_; }
 
-  /// Bank geometry once per tick: an evaluation with a breakdown (the run's start-of-tick one)
-  /// samples the banks and every evaluation without one reuses them (docs/environment.md).
-  void hold_bank_geometry(bool on) { hold_banks_ = on; }
+  /// Bank geometry of the evaluations without a breakdown (BankSampling); the evaluations with
+  /// one sample it and keep it, in time order, for the next stages.
+  void set_bank_sampling(BankSampling mode) { bank_mode_ = mode; }
 
   // What is sampled (docs/environment.md): the bank lines (contact events, output) only for an
   // evaluation with a breakdown, the lateral profile only if a component of the model reads it;
   // the forces do not depend on anything else of the banks, so they are the same either way.
 
  private:
+  // Keep the bank sample of an evaluation with a breakdown at time t; the geometry for a stage
+  // at time t (held, or its profile extrapolated into `out`), or null to sample it.
+  // The extrapolation factor s: value = v1 + s (v1 - v0).
+  void keep_banks(double t, const EnvironmentSample& e) const;
+  const BankSample* stage_banks(double t, BankSample& out, double& s) const;
+
   const ShipModel& model_;
   const Environment& env_;
   Mat6 m_rb_;
@@ -71,9 +87,15 @@ class ShipDynamics {
   mutable EnvironmentSample sample_;  // the sample of the current evaluation (reused, not rebuilt)
   // M_RB + M_A factorised for the last added-mass matrix seen (it changes only with T/h or
   // depth, so the 6x6 LU is reused until M_A differs), and the held bank geometry.
-  bool hold_banks_ = false;
-  mutable bool have_banks_ = false;
-  mutable BankSample banks_;
+  BankSampling bank_mode_ = BankSampling::stage;
+  // The bank samples of the last two evaluations with a breakdown ([latest_] the later) and their
+  // times.
+  mutable int banks_kept_ = 0;
+  mutable int latest_ = 0;
+  mutable double bank_t_[2] = {0.0, 0.0};
+  mutable BankSample bank_hist_[2];
+  mutable std::array<double, 3> depth_hist_[2] = {};  // depth, depth_bow, depth_stern
+  mutable bool inside_hist_[2] = {true, true};
   mutable Mat6 m_a_last_ = Mat6::Constant(std::numeric_limits<double>::quiet_NaN());
   mutable Eigen::PartialPivLU<Mat6> lu_;
   // Output terms per component, and the components with acceleration forces (retardation):

@@ -27,10 +27,10 @@ struct SimConfig {
   bool stop_on_bank_contact = true;
   bool stop_outside_domain = true;
   bool record_forces = true;  // named force terms in the output
-  /// Bank geometry (bank lines, toes, lateral profile) sampled once per tick at its start and
-  /// held over the integration stages (true), or at every stage (false, the default: holding it
-  /// moved the Panama MTE by 2 %, docs/environment.md).
-  bool bank_geometry_per_tick = false;
+  /// Bank geometry (bank lines, toes, lateral profile) of the integration stages: sampled at
+  /// every stage, held from the tick's start, or extrapolated from the last two tick ends
+  /// (docs/environment.md, measured effect on the Panama KPIs).
+  BankSampling bank_sampling = BankSampling::stage;
   /// Guards (docs/bad_inputs.md): a run longer than max_ticks steps or max_rows output rows is
   /// refused before it starts; an explicit step (rk4) above the stability bound is refused.
   long max_ticks = 50'000'000;
