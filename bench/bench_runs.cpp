@@ -27,7 +27,7 @@ std::shared_ptr<const ShipModel> ship(const std::string& name) {
 }
 
 // A scenario run as `ftsim run` does it (rows streamed, KPIs from their channels), no files; with
-// the scenario's bank sampling (extrapolated by default) or the one given.
+// the scenario file's bank sampling (Panama: extrapolated) or the one given.
 void scenario_run(benchmark::State& st, const std::string& file,
                   std::optional<BankSampling> banks) {
   Scenario s = load_scenario(src("config/scenarios/" + file));
@@ -90,8 +90,8 @@ void rhs_breakdown(benchmark::State& st, const std::string& name, bool canal) {
 
 }  // namespace
 
-// Panama: the default (bank geometry extrapolated over the stages), the exact per-stage
-// reference and the geometry held per tick (docs/environment.md).
+// Panama: as shipped (bank geometry extrapolated over the stages), the exact per-stage reference
+// and the geometry held per tick (docs/environment.md).
 BENCHMARK_CAPTURE(scenario_run, panama_transit, std::string("panama_canal.xml"), std::nullopt)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(scenario_run, panama_transit_banks_per_stage, std::string("panama_canal.xml"),

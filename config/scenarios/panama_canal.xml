@@ -12,6 +12,7 @@
   <coeff name="heading" unit="deg" type="real" value="232.05" comment="along WP1-WP2"/>
   <coeff name="output_period" unit="s" type="real" value="5"/>
   <coeff name="duration" unit="s" type="real" value="8000"/>
+  <coeff name="bank_sampling" type="string" value="extrapolate" comment="canal geometry of the RK4 stages from the last two tick ends: KPIs within 0.001 % of per stage (docs/environment.md)"/>
   <environment>
     <bathymetry type="canal" file="../../bathymetry/panama_canal_section.xml"/>
   </environment>

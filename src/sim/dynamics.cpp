@@ -78,11 +78,15 @@ const BankSample* ShipDynamics::stage_banks(double t, BankSample& out, double& s
       !inside_hist_[latest_ ^ 1])
     return nullptr;
   s = (t - t1) / span;
-  for (std::size_t k = 0; k < b1.depth_port.size(); ++k) {
-    out.depth_port[k] = std::max(0.0, b1.depth_port[k] + s * (b1.depth_port[k] - b0.depth_port[k]));
-    out.depth_starboard[k] =
-        std::max(0.0, b1.depth_starboard[k] + s * (b1.depth_starboard[k] - b0.depth_starboard[k]));
-  }
+  // Points dry at both ends stay dry (0): only up to the last one wet at either end.
+  auto line = [s](const auto& v1, const auto& v0, auto& o) {
+    std::size_t wet = v1.size();
+    while (wet > 0 && v1[wet - 1] == 0.0 && v0[wet - 1] == 0.0) --wet;
+    for (std::size_t k = 0; k < wet; ++k) o[k] = std::max(0.0, v1[k] + s * (v1[k] - v0[k]));
+    std::fill(o.begin() + static_cast<std::ptrdiff_t>(wet), o.end(), 0.0);
+  };
+  line(b1.depth_port, b0.depth_port, out.depth_port);
+  line(b1.depth_starboard, b0.depth_starboard, out.depth_starboard);
   return &out;
 }
 

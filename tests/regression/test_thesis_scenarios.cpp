@@ -79,13 +79,13 @@ TEST(ThesisScenarios, PanamaResultsUnchangedByTheFastTimeWork) {
   EXPECT_EQ(stage.result.end_reason, "end of track");
 }
 
-// Issue 9 item 4: how often the bank geometry is sampled. The shipped default extrapolates it
-// over the RK4 stages from the last two tick ends (BankSampling::extrapolate, docs/environment.md);
-// the exact reference samples it at every stage. On the Panama transit the KPIs and the events
-// of the two stay within 1 % (measured: equal to 6 digits).
+// Issue 9 item 4: how often the bank geometry is sampled. The shipped Panama scenario
+// extrapolates it over the RK4 stages from the last two tick ends (bank_sampling extrapolate,
+// docs/environment.md); the exact reference (the default) samples it at every stage. On the Panama
+// transit the KPIs and the events of the two stay within 1 % (measured: equal to 6 digits).
 TEST(ThesisScenarios, PanamaBankGeometryExtrapolatedMatchesThePerStageReference) {
   Scenario s = load_scenario(std::string(FTSIM_SOURCE_DIR) + "/config/scenarios/panama_canal.xml");
-  EXPECT_EQ(s.bank_sampling, BankSampling::extrapolate);  // the shipped default
+  EXPECT_EQ(s.bank_sampling, BankSampling::extrapolate);  // as the shipped file sets it
   s.bank_sampling = BankSampling::stage;
   const RunOutput ref = run_scenario(s, nullptr, RunRecording{nullptr, false});
   s.bank_sampling = BankSampling::extrapolate;

@@ -47,9 +47,8 @@ struct Scenario {
   /// event either way; grounding always ends it).
   bool stop_on_bank_contact = true;
   int pilot_jobs = 1;  // threads the pilot may use (command line --jobs; not in XML)
-  // SimConfig::bank_sampling; `bank_sampling` in the file (docs/scenario.md). Extrapolated by
-  // default: within 0.01 % of the per-stage KPIs on the Panama transit (docs/environment.md).
-  BankSampling bank_sampling = BankSampling::extrapolate;
+  // SimConfig::bank_sampling; `bank_sampling` in the file (docs/scenario.md, docs/environment.md).
+  BankSampling bank_sampling = BankSampling::stage;
 };
 
 /// Read a scenario file; relative paths resolve against the scenario's folder. Every field is

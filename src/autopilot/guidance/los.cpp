@@ -22,19 +22,47 @@ double distance_to_track(const std::vector<Waypoint>& pts, double x, double y) {
     ex = x - (ax + s * dx);
     ey = y - (ay + s * dy);
   };
+  // One pass: the segments within the cut of the smallest square so far are kept (few: the
+  // nearest one and those meeting it at a vertex); at the end those within the final cut are
+  // the ones the definition takes the hypot of, in order. Too many candidates: a second pass.
+  constexpr std::size_t kKeep = 8;
+  std::size_t cand[kKeep];
+  double cand_ex[kKeep], cand_ey[kKeep], cand_e2[kKeep];
+  std::size_t kept = 0;
+  bool overflow = false;
   double least2 = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < pts.size(); ++i) {
     double ex, ey;
     offset(i, ex, ey);
-    least2 = std::min(least2, ex * ex + ey * ey);
+    const double e2 = ex * ex + ey * ey;
+    if (e2 < least2) {
+      least2 = e2;
+      std::size_t w = 0;  // drop the candidates beyond the new cut
+      for (std::size_t j = 0; j < kept; ++j) {
+        if (cand_e2[j] > least2 * (1.0 + 1e-9)) continue;
+        cand[w] = cand[j];
+        cand_ex[w] = cand_ex[j];
+        cand_ey[w] = cand_ey[j];
+        cand_e2[w] = cand_e2[j];
+        ++w;
+      }
+      kept = w;
+    }
+    if (e2 > least2 * (1.0 + 1e-9)) continue;
+    if (kept == kKeep) {
+      overflow = true;
+      continue;
+    }
+    cand[kept] = i;
+    cand_ex[kept] = ex;
+    cand_ey[kept] = ey;
+    cand_e2[kept] = e2;
+    ++kept;
   }
   const double cut = least2 * (1.0 + 1e-9);
   double best = std::numeric_limits<double>::infinity();
   double signed_best = 0;
-  for (std::size_t i = 1; i < pts.size(); ++i) {
-    double ex, ey;
-    offset(i, ex, ey);
-    if (ex * ex + ey * ey > cut) continue;
+  auto consider = [&](std::size_t i, double ex, double ey) {
     const double d = std::hypot(ex, ey);
     if (d < best) {
       best = d;
@@ -44,6 +72,17 @@ double distance_to_track(const std::vector<Waypoint>& pts, double x, double y) {
       const double side = dx * (y - ay) - dy * (x - ax);
       signed_best = side < 0 ? -d : d;
     }
+  };
+  if (!overflow) {
+    for (std::size_t j = 0; j < kept; ++j)
+      if (!(cand_e2[j] > cut)) consider(cand[j], cand_ex[j], cand_ey[j]);
+    return signed_best;
+  }
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    double ex, ey;
+    offset(i, ex, ey);
+    if (ex * ex + ey * ey > cut) continue;
+    consider(i, ex, ey);
   }
   return signed_best;
 }
