@@ -196,6 +196,13 @@ void ConfinedEnvironment::sample_into(double t, const Vec6& eta, const Vec6& nu,
     to_port[k] = k < dry_port && k < computed ? std::max(0.0, port[k] + wl) : 0.0;
     to_stbd[k] = k < dry_stbd && k < computed ? std::max(0.0, stbd[k] + wl) : 0.0;
   }
+  auto wet = [](const std::array<double, n>& v) {  // the last wet point + 1
+    std::size_t w = v.size();
+    while (w > 0 && v[w - 1] == 0.0) --w;
+    return w;
+  };
+  b.profile_wet_port = wet(b.depth_port);
+  b.profile_wet_starboard = wet(b.depth_starboard);
 }
 
 }  // namespace ftsim

@@ -23,6 +23,11 @@ double ukc_parameter_yaw(double depth, double draft) {
 double bank_inverse_distance(const BankSample& b, int side, double depth_ship, double y_infl) {
   if (!b.present || b.profile_step <= 0 || !(depth_ship > 0)) return 0.0;
   const auto& prof = side > 0 ? b.depth_starboard : b.depth_port;
+  const std::size_t n = prof.size();
+  const std::size_t wet = std::min(n, side > 0 ? b.profile_wet_starboard : b.profile_wet_port);
+  auto lo_of = [&](std::size_t k) {
+    return b.profile_start + static_cast<double>(k) * b.profile_step;
+  };
   double sum = 0.0;
   // A run of dry strips (beta = 1) telescopes: sum of (1/lo - 1/hi) = 1/lo_first - 1/hi_last.
   double dry_from = 0.0;
@@ -31,11 +36,9 @@ double bank_inverse_distance(const BankSample& b, int side, double depth_ship, d
   // The strips next to the ship as deep as under it add nothing (and no run of dry strips has
   // begun): skip them in a tight loop.
   std::size_t k = 0;
-  while (k < prof.size() && prof[k] >= depth_ship &&
-         b.profile_start + static_cast<double>(k) * b.profile_step < y_infl)
-    ++k;
-  for (; k < prof.size(); ++k) {
-    const double lo = b.profile_start + static_cast<double>(k) * b.profile_step;
+  while (k < wet && prof[k] >= depth_ship && lo_of(k) < y_infl) ++k;
+  for (; k < wet; ++k) {
+    const double lo = lo_of(k);
     if (lo >= y_infl) break;
     hi = std::min(lo + b.profile_step, y_infl);
     if (prof[k] <= 0.0) {  // dry land blocks fully
@@ -46,6 +49,18 @@ double bank_inverse_distance(const BankSample& b, int side, double depth_ship, d
     if (prof[k] >= depth_ship) continue;  // as deep as at the ship: no blockage (beta = 0)
     const double beta = std::clamp(1.0 - prof[k] / depth_ship, 0.0, 1.0);  // (B2) blockage
     sum += beta * (1.0 / lo - 1.0 / hi);  // exact integral of 1/eta^2 over the strip
+  }
+  if (k == wet && wet < n && lo_of(wet) < y_infl) {
+    // Beyond the wet part every strip is dry: one run up to the last strip below y_infl, as the
+    // loop above would have gone on.
+    std::size_t m = wet;
+    const double g = std::floor((y_infl - b.profile_start) / b.profile_step);
+    if (g > static_cast<double>(wet))
+      m = static_cast<std::size_t>(std::min(static_cast<double>(n - 1), g));
+    while (m + 1 < n && lo_of(m + 1) < y_infl) ++m;
+    while (m > wet && !(lo_of(m) < y_infl)) --m;
+    if (!dry) dry_from = lo_of(wet), dry = true;
+    hi = std::min(lo_of(m) + b.profile_step, y_infl);
   }
   if (dry) sum += 1.0 / dry_from - 1.0 / hi;
   return sum;
@@ -83,8 +98,8 @@ double channel_blockage(const EnvironmentSample& env, double beam, double draft)
   // Wetted area of the section: the ship's own width plus both lateral profiles.
   double area = beam * std::max(0.0, env.depth);
   // The dry points beyond the last wet one add exact zeros: stop there (the sum is unchanged).
-  std::size_t wet = b.depth_port.size();
-  while (wet > 0 && b.depth_port[wet - 1] == 0.0 && b.depth_starboard[wet - 1] == 0.0) --wet;
+  const std::size_t wet =
+      std::min(b.depth_port.size(), std::max(b.profile_wet_port, b.profile_wet_starboard));
   for (std::size_t k = 0; k < wet; ++k)
     area += b.profile_step * (b.depth_port[k] + b.depth_starboard[k]);
   if (!(area > 0)) return 0.0;

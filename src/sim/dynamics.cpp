@@ -41,6 +41,16 @@ Vec6 convolve_kernel(const math::Table1D& kernel,
   return sum;
 }
 
+namespace {
+// The extent of the extrapolated profile: dry beyond the wet part of both ends.
+std::size_t wet_port(const BankSample& b1, const BankSample& b0) {
+  return std::max(b1.profile_wet_port, b0.profile_wet_port);
+}
+std::size_t wet_starboard(const BankSample& b1, const BankSample& b0) {
+  return std::max(b1.profile_wet_starboard, b0.profile_wet_starboard);
+}
+}  // namespace
+
 void ShipDynamics::keep_banks(double t, const EnvironmentSample& e) const {
   const BankSample& b = e.bank;
   if (!b.present && bank_mode_ == BankSampling::extrapolate) {  // nothing to extrapolate from
@@ -79,14 +89,13 @@ const BankSample* ShipDynamics::stage_banks(double t, BankSample& out, double& s
     return nullptr;
   s = (t - t1) / span;
   // Points dry at both ends stay dry (0): only up to the last one wet at either end.
-  auto line = [s](const auto& v1, const auto& v0, auto& o) {
-    std::size_t wet = v1.size();
-    while (wet > 0 && v1[wet - 1] == 0.0 && v0[wet - 1] == 0.0) --wet;
+  auto line = [s](const auto& v1, const auto& v0, std::size_t wet, auto& o) {
+    wet = std::min(wet, v1.size());
     for (std::size_t k = 0; k < wet; ++k) o[k] = std::max(0.0, v1[k] + s * (v1[k] - v0[k]));
     std::fill(o.begin() + static_cast<std::ptrdiff_t>(wet), o.end(), 0.0);
   };
-  line(b1.depth_port, b0.depth_port, out.depth_port);
-  line(b1.depth_starboard, b0.depth_starboard, out.depth_starboard);
+  line(b1.depth_port, b0.depth_port, wet_port(b1, b0), out.depth_port);
+  line(b1.depth_starboard, b0.depth_starboard, wet_starboard(b1, b0), out.depth_starboard);
   return &out;
 }
 
@@ -124,6 +133,9 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
   env_.sample_into(t, eta, nu, model_.particulars, needs, env);
   if (extrapolated) {  // the profile is in place; the scalars of the last tick end (the lines
     static_cast<BankGeometry&>(env.bank) = bank_hist_[latest_];  // are not read by the forces)
+    const BankSample &b1 = bank_hist_[latest_], &b0 = bank_hist_[latest_ ^ 1];
+    env.bank.profile_wet_port = wet_port(b1, b0);
+    env.bank.profile_wet_starboard = wet_starboard(b1, b0);
     const auto &d1 = depth_hist_[latest_], &d0 = depth_hist_[latest_ ^ 1];
     env.depth = d1[0] + s_ext * (d1[0] - d0[0]);
     env.depth_bow = d1[1] + s_ext * (d1[1] - d0[1]);

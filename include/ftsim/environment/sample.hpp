@@ -3,6 +3,7 @@
 // Environment (depth field, banks, current, wind) at the ship's position. Force components read
 // only this struct, so they do not depend on how the environment is represented.
 #include <array>
+#include <cstddef>
 #include <limits>
 
 #include "ftsim/core/types.hpp"
@@ -11,6 +12,7 @@ namespace ftsim {
 
 /// The scalar part of a BankSample (everything but the lateral profile's values).
 struct BankGeometry {
+  static constexpr int kProfilePoints = 96;
   bool present = false;
   // Lateral distances (m) from the ship's centreline to the KEEL-LEVEL bank line on each side
   // (the line where the bed rises to the ship's draft, i.e. where the hull side would touch),
@@ -32,10 +34,12 @@ struct BankGeometry {
   // each side (BankSample::depth_port / depth_starboard). profile_step = 0 means no profile.
   double profile_start = 0.0;
   double profile_step = 0.0;
+  // From these indices on the profile is dry (exactly 0) on each side: a bound for the loops over
+  // it (kProfilePoints where the producer does not say).
+  std::size_t profile_wet_port = kProfilePoints, profile_wet_starboard = kProfilePoints;
 };
 
 struct BankSample : BankGeometry {
-  static constexpr int kProfilePoints = 96;
   std::array<double, kProfilePoints> depth_port{};
   std::array<double, kProfilePoints> depth_starboard{};
 };
