@@ -1,5 +1,6 @@
 #include "ftsim/sim/dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ftsim/core/error.hpp"
@@ -40,6 +41,64 @@ Vec6 convolve_kernel(const math::Table1D& kernel,
   return sum;
 }
 
+namespace {
+// The extent of the extrapolated profile: dry beyond the wet part of both ends.
+std::size_t wet_port(const BankSample& b1, const BankSample& b0) {
+  return std::max(b1.profile_wet_port, b0.profile_wet_port);
+}
+std::size_t wet_starboard(const BankSample& b1, const BankSample& b0) {
+  return std::max(b1.profile_wet_starboard, b0.profile_wet_starboard);
+}
+}  // namespace
+
+void ShipDynamics::keep_banks(double t, const EnvironmentSample& e) const {
+  const BankSample& b = e.bank;
+  if (!b.present && bank_mode_ == BankSampling::extrapolate) {  // nothing to extrapolate from
+    banks_kept_ = 0;
+    return;
+  }
+  if (banks_kept_ > 0 && t < bank_t_[latest_]) return;  // out of order (a diagnosis): not kept
+  if (banks_kept_ > 0 && t > bank_t_[latest_]) {
+    latest_ ^= 1;
+    banks_kept_ = 2;
+  } else if (banks_kept_ == 0) {
+    banks_kept_ = 1;
+  }
+  bank_hist_[latest_] = b;  // (a repeated time replaces)
+  bank_t_[latest_] = t;
+  depth_hist_[latest_] = {e.depth, e.depth_bow, e.depth_stern};
+  inside_hist_[latest_] = !e.outside_domain;
+}
+
+const BankSample* ShipDynamics::stage_banks(double t, BankSample& out, double& s) const {
+  if (banks_kept_ == 0) return nullptr;
+  const BankSample& b1 = bank_hist_[latest_];
+  if (bank_mode_ == BankSampling::tick) return &b1;
+  // Extrapolate: only within one interval after the last kept time and with a profile at both
+  // ends; otherwise sample exactly. The profile's depths are piecewise linear in the lateral
+  // offset, so the line through the last two tick ends is exact while no point crosses a vertex
+  // of the section (error O(dt^2) otherwise; the held value of BankSampling::tick lags dt / 2).
+  const double t1 = bank_t_[latest_], t0 = bank_t_[latest_ ^ 1];
+  if (banks_kept_ < 2 || !(t > t1)) return nullptr;
+  const BankSample& b0 = bank_hist_[latest_ ^ 1];
+  const double span = t1 - t0;
+  if (!(span > 0) || t - t1 > span * (1 + 1e-9)) return nullptr;
+  if (!b0.present || !b1.present || b0.profile_step != b1.profile_step ||
+      b0.profile_start != b1.profile_start || !(b1.profile_step > 0) || !inside_hist_[latest_] ||
+      !inside_hist_[latest_ ^ 1])
+    return nullptr;
+  s = (t - t1) / span;
+  // Points dry at both ends stay dry (0): only up to the last one wet at either end.
+  auto line = [s](const auto& v1, const auto& v0, std::size_t wet, auto& o) {
+    wet = std::min(wet, v1.size());
+    for (std::size_t k = 0; k < wet; ++k) o[k] = std::max(0.0, v1[k] + s * (v1[k] - v0[k]));
+    std::fill(o.begin() + static_cast<std::ptrdiff_t>(wet), o.end(), 0.0);
+  };
+  line(b1.depth_port, b0.depth_port, wet_port(b1, b0), out.depth_port);
+  line(b1.depth_starboard, b0.depth_starboard, wet_starboard(b1, b0), out.depth_starboard);
+  return &out;
+}
+
 void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& act,
                               StateVector& xdot, DynamicsBreakdown* bd) const {
   const Vec6 eta = x.head<6>();
@@ -65,13 +124,24 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
   SampleNeeds needs;
   needs.bank_lines = bd != nullptr;
   needs.bank_profile = model_.reads_bank_profile();
-  if (hold_banks_ && !bd && have_banks_) needs.held_banks = &banks_;
   EnvironmentSample& env = sample_;
+  double s_ext = 0.0;  // extrapolation factor (stage_banks)
+  if (!bd && bank_mode_ != BankSampling::stage) needs.held_banks = stage_banks(t, env.bank, s_ext);
+  const bool extrapolated = needs.held_banks == &env.bank;
+  // The bed under the stations is extrapolated with the profile (the same canal geometry).
+  needs.station_depths = !extrapolated;
   env_.sample_into(t, eta, nu, model_.particulars, needs, env);
-  if (hold_banks_ && bd) {
-    banks_ = env.bank;
-    have_banks_ = true;
+  if (extrapolated) {  // the profile is in place; the scalars of the last tick end (the lines
+    static_cast<BankGeometry&>(env.bank) = bank_hist_[latest_];  // are not read by the forces)
+    const BankSample &b1 = bank_hist_[latest_], &b0 = bank_hist_[latest_ ^ 1];
+    env.bank.profile_wet_port = wet_port(b1, b0);
+    env.bank.profile_wet_starboard = wet_starboard(b1, b0);
+    const auto &d1 = depth_hist_[latest_], &d0 = depth_hist_[latest_ ^ 1];
+    env.depth = d1[0] + s_ext * (d1[0] - d0[0]);
+    env.depth_bow = d1[1] + s_ext * (d1[1] - d0[1]);
+    env.depth_stern = d1[2] + s_ext * (d1[2] - d0[2]);
   }
+  if (bd && bank_mode_ != BankSampling::stage) keep_banks(t, env);
 
   // Velocity relative to the water; current given in the earth frame (flowing towards).
   Vec6 nu_c = Vec6::Zero();
@@ -154,7 +224,7 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
   xdot.tail<6>() = nu_dot;
 
   if (bd) {
-    bd->env = env;
+    bd->env.assign(env);
     bd->nu_r = nu_r;
     bd->total = tau;
     bd->nu_dot = nu_dot;

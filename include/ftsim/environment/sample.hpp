@@ -3,6 +3,7 @@
 // Environment (depth field, banks, current, wind) at the ship's position. Force components read
 // only this struct, so they do not depend on how the environment is represented.
 #include <array>
+#include <cstddef>
 #include <limits>
 
 #include "ftsim/core/types.hpp"
@@ -11,6 +12,7 @@ namespace ftsim {
 
 /// The scalar part of a BankSample (everything but the lateral profile's values).
 struct BankGeometry {
+  static constexpr int kProfilePoints = 96;
   bool present = false;
   // Lateral distances (m) from the ship's centreline to the KEEL-LEVEL bank line on each side
   // (the line where the bed rises to the ship's draft, i.e. where the hull side would touch),
@@ -32,10 +34,12 @@ struct BankGeometry {
   // each side (BankSample::depth_port / depth_starboard). profile_step = 0 means no profile.
   double profile_start = 0.0;
   double profile_step = 0.0;
+  // From these indices on the profile is dry (exactly 0) on each side: a bound for the loops over
+  // it (kProfilePoints where the producer does not say).
+  std::size_t profile_wet_port = kProfilePoints, profile_wet_starboard = kProfilePoints;
 };
 
 struct BankSample : BankGeometry {
-  static constexpr int kProfilePoints = 96;
   std::array<double, kProfilePoints> depth_port{};
   std::array<double, kProfilePoints> depth_starboard{};
 };
@@ -67,6 +71,15 @@ struct EnvironmentSample : EnvironmentValues {
     static_cast<EnvironmentValues&>(*this) = EnvironmentValues{};
     static_cast<BankGeometry&>(bank) = BankGeometry{};
   }
+  /// A copy of `o` without its stale profile values: the profile only when o has one.
+  void assign(const EnvironmentSample& o) {
+    static_cast<EnvironmentValues&>(*this) = o;
+    static_cast<BankGeometry&>(bank) = o.bank;
+    if (o.bank.profile_step > 0) {
+      bank.depth_port = o.bank.depth_port;
+      bank.depth_starboard = o.bank.depth_starboard;
+    }
+  }
 };
 
 /// What an evaluation needs of the banks (docs/environment.md, "What is sampled"). The force
@@ -79,8 +92,13 @@ struct SampleNeeds {
   /// The lateral depth profile (bank-force and channel-blockage models; ShipModel says whether
   /// any of its components reads it).
   bool bank_profile = true;
-  /// Bank geometry given instead of sampled (held over the stages of a tick): copied as it is.
+  /// Bank geometry given instead of sampled (held or extrapolated over the stages of a tick):
+  /// copied as it is, or, when it is the output sample's own bank, left in place (its profile;
+  /// the scalars are reset like the rest of the sample, the caller sets them after the call).
   const BankSample* held_banks = nullptr;
+  /// The depths under the bow, midship and stern stations (false: not sampled, left at infinity
+  /// and inside the domain; the caller sets them, e.g. extrapolated with the held banks).
+  bool station_depths = true;
 };
 
 }  // namespace ftsim
