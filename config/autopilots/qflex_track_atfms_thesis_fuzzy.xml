@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- TRACKCONTROL along the ATFMS curved path of thesis 7.4.3 with the THESIS'S OWN GAINS (7.4.2), fuzzy controller (ControllerType 30): Ke 0.33 1/deg, Kc 0.75 1/(deg/s), Ku 11.66 deg,
+<!-- TRACKCONTROL along the ATFMS curved path of thesis 7.4.3 with the THESIS'S OWN GAINS (7.4.2), fuzzy controller (ControllerType 30): Ke 0.33 1/deg, Kc 0.75 s/deg (model scale), Ku 11.66 deg,
      full-scale Q-Flex LNG carrier (config/ships/qflex_lng) at 8 kn, 20 % UKC.
      Thesis 7.4.2 gives the gains of its simulations without their unit convention. They are
      FULL-SCALE values with n the full-scale propeller rate: with n = 0.958 rps (8 kn, 20 % UKC,
@@ -31,6 +31,6 @@
   <coeff name="Strategy" unit="-" type="integer" value="0"/>
   <coeff name="FuzzyMembership" unit="-" type="integer" value="1" comment="1 triangular"/>
   <coeff name="MaxMainError" unit="deg" type="real" value="9.0909" comment="K_e = 3 / MaxMainError = 0.33 1/deg (10.10)"/>
-  <coeff name="MaxDerivedError" unit="deg/s" type="real" value="4.0" comment="K_c = 3 / MaxDerivedError = 0.75 1/(deg/s); K_u = 35 deg / 3 = 11.67 deg"/>
+  <coeff name="MaxDerivedError" unit="deg/s" type="real" value="0.4619" comment="K_c = 0.75 s/deg is a model-scale value (a 4 deg/s yaw rate is the 1/75 model's, 0.46 deg/s the ship's): full scale K_c = 0.75 sqrt(75) = 6.50 s/deg, MaxDerivedError = 3 / K_c; K_u = 35 deg / 3 = 11.67 deg"/>
   <coeff name="SpeedControl" unit="-" type="integer" value="0" comment="constant propeller rate, as in the tank tests"/>
 </autopilot>

@@ -86,15 +86,15 @@ TEST(ThesisScenarios, PanamaResultsUnchangedByTheFastTimeWork) {
 // the LNG carrier follows the folding line at 8 kn, 20 % UKC with a maximum trajectory error of
 // 0.16 m model scale (the thesis) and the heading deviation within +-6 deg. ftsim runs the
 // Froude-scaled full-scale equivalent (x 75). The LOS settings 7.4.2 leaves open are chosen in the
-// autopilot files (docs/autopilot.md). Measured: adaptive PID and IMC within 20 % of 0.16 m;
-// the fuzzy controller 35 % above it (the note and the doc say so), checked here at 40 %.
+// autopilot files (docs/autopilot.md; the fuzzy K_c is a model-scale value). Measured: 0.169,
+// 0.169 and 0.188 m.
 TEST(ThesisScenarios, FoldingLineWithTheThesisGains) {
   const struct {
     const char* scenario;
     double rel_tolerance;
   } cases[] = {{"tank_folding_line_thesis_adaptive_pid.xml", 0.20},
                {"tank_folding_line_thesis_imc.xml", 0.20},
-               {"tank_folding_line_thesis_fuzzy.xml", 0.40}};
+               {"tank_folding_line_thesis_fuzzy.xml", 0.20}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.scenario);
     const RunOutput out = run(c.scenario);
