@@ -52,7 +52,7 @@ const ftsim::cli::Registrar reg("run", [](CLI::App& app) {
     if (!ftsim::paths::is_file(args->scenario))
       throw ftsim::InputError(
           {args->scenario, 0, ""},
-          "scenario file not found (a scenario XML file or a Table 10.1 input list)");
+          "scenario file not found");  // the library's words (ftsim.run in Python says the same)
     if (ftsim::is_input_list(args->scenario)) {
       if (spd->count() == 0)
         throw ftsim::InputError({args->scenario, 0, ""},
