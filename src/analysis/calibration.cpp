@@ -50,6 +50,26 @@ std::string fmt_g(double v) {
   return buf;
 }
 
+/// The `rows` cell as written in a spec (all, taper:A, at:V).
+std::string rows_text(const RowSelect& r) {
+  switch (r.kind) {
+    case RowSelect::Kind::Taper:
+      return "taper:" + fmt_g(r.value);
+    case RowSelect::Kind::At:
+      return "at:" + fmt_g(r.value);
+    case RowSelect::Kind::All:
+      break;
+  }
+  return "all";
+}
+
+/// The `columns` cell as written in a spec (space-separated).
+std::string columns_text(const CalibrationParameter& p) {
+  std::string cols;
+  for (const auto& c : p.columns) cols += (cols.empty() ? "" : " ") + c;
+  return cols;
+}
+
 std::string trim(const std::string& s) {
   const auto a = s.find_first_not_of(" \t\r\n");
   if (a == std::string::npos) return "";
@@ -809,12 +829,8 @@ CalibrationResult calibrate(const CalibrationSpec& spec, const CalibrateOptions&
       std::snprintf(buf, sizeof buf, " %s=%.*f", p.name.c_str(), kFactorDecimals,
                     res.stages[i].factors[k]);
       hdr << buf;
-      std::string cols;
-      for (const auto& c : p.columns) cols += (cols.empty() ? "" : " ") + c;
-      const std::string rows = p.rows.kind == RowSelect::Kind::All ? "all"
-                               : p.rows.kind == RowSelect::Kind::Taper
-                                   ? "taper:" + fmt_g(p.rows.value)
-                                   : "at:" + fmt_g(p.rows.value);
+      const std::string cols = columns_text(p);
+      const std::string rows = rows_text(p.rows);
       std::snprintf(buf, sizeof buf, "%.*f", kFactorDecimals, res.stages[i].factors[k]);
       csv << "\"" << spec.stages[i].name << "\"," << spec.stages[i].ukc_pct << "," << p.name << ","
           << p.file << "," << p.table << "," << cols << "," << rows << "," << buf << ","
@@ -912,12 +928,8 @@ std::string report_markdown(const CalibrationSpec& spec, const CalibrationResult
   for (std::size_t i = 0; i < spec.stages.size(); ++i)
     for (std::size_t k = 0; k < spec.stages[i].parameters.size(); ++k) {
       const auto& p = spec.stages[i].parameters[k];
-      std::string cols;
-      for (const auto& c : p.columns) cols += (cols.empty() ? "" : " ") + c;
-      const std::string rows = p.rows.kind == RowSelect::Kind::All ? "all"
-                               : p.rows.kind == RowSelect::Kind::Taper
-                                   ? "taper:" + fmt_g(p.rows.value)
-                                   : "at:" + fmt_g(p.rows.value);
+      const std::string cols = columns_text(p);
+      const std::string rows = rows_text(p.rows);
       o << "| " << spec.stages[i].name << " | " << p.name << " | " << p.file << ":" << p.table
         << " | " << cols << " | " << rows << " | " << fmt("%.4f", res.stages[i].factors[k])
         << " | [" << p.lower << ", " << p.upper << "] |\n";
