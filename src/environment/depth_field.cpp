@@ -402,11 +402,29 @@ void CanalSection::build_index() {
   gcell_ = std::max(25.0, std::sqrt(wx * wy / 16384.0));
   gnx_ = static_cast<std::size_t>(std::ceil(wx / gcell_));
   gny_ = static_cast<std::size_t>(std::ceil(wy / gcell_));
-  auto seg_dist = [&](std::size_t k, double px, double py) {  // exact point-segment distance
+  // Squared distances (the bound has slack for rounding, so the candidate lists are supersets
+  // of the nearest segments as with the distances themselves) and each segment's bounding box
+  // computed once: the index is built in a few milliseconds for ~16,000 cells.
+  struct Seg {
+    double x0, y0, dx, dy, inv_len2, bx0, bx1, by0, by1;
+  };
+  std::vector<Seg> segs(nseg);
+  for (std::size_t k = 0; k < nseg; ++k) {
     const double dx = s_.x[k + 1] - s_.x[k], dy = s_.y[k + 1] - s_.y[k];
-    const double t =
-        std::clamp(((px - s_.x[k]) * dx + (py - s_.y[k]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-    return std::hypot(px - (s_.x[k] + t * dx), py - (s_.y[k] + t * dy));
+    segs[k] = {s_.x[k],
+               s_.y[k],
+               dx,
+               dy,
+               1.0 / (dx * dx + dy * dy),
+               std::min(s_.x[k], s_.x[k + 1]),
+               std::max(s_.x[k], s_.x[k + 1]),
+               std::min(s_.y[k], s_.y[k + 1]),
+               std::max(s_.y[k], s_.y[k + 1])};
+  }
+  auto seg_dist2 = [&](const Seg& g, double px, double py) {  // point-segment distance squared
+    const double t = std::clamp(((px - g.x0) * g.dx + (py - g.y0) * g.dy) * g.inv_len2, 0.0, 1.0);
+    const double ex = px - (g.x0 + t * g.dx), ey = py - (g.y0 + t * g.dy);
+    return ex * ex + ey * ey;
   };
   gstart_.assign(1, 0);
   gseg_.clear();
@@ -416,17 +434,18 @@ void CanalSection::build_index() {
       const double cx0 = gx0_ + static_cast<double>(i) * gcell_;
       const double cy0 = gy0_ + static_cast<double>(j) * gcell_;
       // Every point of the cell is within `bound` of some segment...
-      double bound = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < nseg; ++k)
-        bound = std::min(bound, seg_dist(k, cx0 + 0.5 * gcell_, cy0 + 0.5 * gcell_) + half_diag);
+      double d2 = std::numeric_limits<double>::infinity();
+      for (const Seg& g : segs)
+        d2 = std::min(d2, seg_dist2(g, cx0 + 0.5 * gcell_, cy0 + 0.5 * gcell_));
+      double bound = std::sqrt(d2) + half_diag;
       bound = bound * (1 + 1e-9) + 1e-6;  // (rounding)
+      const double bound2 = bound * bound;
       // ...so only segments whose bounding box comes that close to the cell can be nearest.
       for (std::size_t k = 0; k < nseg; ++k) {
-        const double bx0 = std::min(s_.x[k], s_.x[k + 1]), bx1 = std::max(s_.x[k], s_.x[k + 1]);
-        const double by0 = std::min(s_.y[k], s_.y[k + 1]), by1 = std::max(s_.y[k], s_.y[k + 1]);
-        const double ddx = std::max({0.0, bx0 - (cx0 + gcell_), cx0 - bx1});
-        const double ddy = std::max({0.0, by0 - (cy0 + gcell_), cy0 - by1});
-        if (std::hypot(ddx, ddy) <= bound) gseg_.push_back(static_cast<std::uint32_t>(k));
+        const Seg& g = segs[k];
+        const double ddx = std::max({0.0, g.bx0 - (cx0 + gcell_), cx0 - g.bx1});
+        const double ddy = std::max({0.0, g.by0 - (cy0 + gcell_), cy0 - g.by1});
+        if (ddx * ddx + ddy * ddy <= bound2) gseg_.push_back(static_cast<std::uint32_t>(k));
       }
       gstart_.push_back(static_cast<std::uint32_t>(gseg_.size()));
     }

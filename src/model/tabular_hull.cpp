@@ -68,6 +68,17 @@ void TabularHull::bind(const ShipModel& m) {
           math::same_axis(t.table().y_axis(), tables[th_ref_dof_][th_ref_angle_].table().y_axis());
     }
   }
+  sf_ref_dof_ = sf_ref_angle_ = -1;
+  for (int d = 0; d < 6; ++d)
+    for (int k = 0; k < 3; ++k) {
+      const DepthTable& sf = speed_factor[d][k];
+      sf_shares_[d][k] = false;
+      if (sf.empty() || !sf.second().empty() || sf.table().empty()) continue;
+      if (sf_ref_dof_ < 0) sf_ref_dof_ = d, sf_ref_angle_ = k;
+      const math::Table2D& ref = speed_factor[sf_ref_dof_][sf_ref_angle_].table();
+      sf_shares_[d][k] = math::same_axis(sf.table().x_axis(), ref.x_axis()) &&
+                         math::same_axis(sf.table().y_axis(), ref.y_axis());
+    }
   am_ref_ = -1;
   for (std::size_t i = 0; i < added_mass.size(); ++i) {
     if (added_mass[i].empty()) continue;
@@ -161,10 +172,15 @@ Vec6 TabularHull::forces(const ForceInput& in, ForceScratch& scratch) const {
   const double eps = uses_eps_ ? mean_advance_angle(scratch, main_props_) : 0.0;
   // Locate each angle and T/h once for all tables (bind()); a table with other breakpoints
   // locates for itself.
-  math::Bracket b_arg[3], b_th;
+  math::Bracket b_arg[3], b_th, b_sf_fn, b_sf_th;
   for (int k = 0; k < 3; ++k)
     if (angle_ref_[k] >= 0) b_arg[k] = tables[angle_ref_[k]][k].table().bracket_x(arg[k]);
   if (th_ref_dof_ >= 0) b_th = tables[th_ref_dof_][th_ref_angle_].table().bracket_y(th);
+  if (sf_ref_dof_ >= 0) {
+    const math::Table2D& ref = speed_factor[sf_ref_dof_][sf_ref_angle_].table();
+    b_sf_fn = ref.bracket_x(fnh);
+    b_sf_th = ref.bracket_y(th);
+  }
   auto value = [&](int dof, int k) {
     const DepthTable& t = tables[dof][k];
     if (t.empty()) return 0.0;
@@ -177,7 +193,8 @@ Vec6 TabularHull::forces(const ForceInput& in, ForceScratch& scratch) const {
                  shares_th_[dof][k] ? b_th : tab.bracket_y(th));
     }
     const DepthTable& sf = speed_factor[dof][k];
-    return sf.empty() ? c : c * sf(fnh, th);
+    if (sf.empty()) return c;
+    return c * (sf_shares_[dof][k] ? sf.table().at(b_sf_fn, b_sf_th) : sf(fnh, th));
   };
   const double q_lt = 0.5 * rho * L * T;
   // Heave and pitch: the beta term scales with the displacement and the Tuck parameter (squat),

@@ -70,7 +70,7 @@ Vec6 TabularPropeller::forces(const ForceInput& in, ForceScratch& scratch) const
                             " is controllable-pitch: the actuator state has no pitch ratio");
     shift = phi_design_ - blade_pitch_angle(in.act->pitch[i]);
   }
-  const double beta_p = std::atan2(-(v + spec_.x * r), u);
+  const double beta_p = scratch.atan2(-(v + spec_.x * r), u);
   // (each table value as DepthTable::operator() gives it: at(bracket_x, bracket_y) is exact)
   const bool shared = wake_shares_th_ || td_shares_th_ || td_shares_eps_;
   const math::Bracket b_th = shared ? ct_star.table().bracket_y(th) : math::Bracket{};
@@ -97,7 +97,7 @@ Vec6 TabularPropeller::forces(const ForceInput& in, ForceScratch& scratch) const
   }
   // Thrust deduction, thesis (3.69): quadrant of eps* (1: [0, 90), 2: [90, 180], 3, 4 negative).
   const double vt = std::abs(0.7 * units::pi * n * spec_.diameter);
-  const double phi_star = std::atan2(std::abs(v), vt);  // (3.70)
+  const double phi_star = scratch.atan2(std::abs(v), vt);  // (3.70)
   const math::Table2D& td = thrust_deduction.table();
   double t = td_shares_th_ || td_shares_eps_ ? td.at(td_shares_eps_ ? b_eps : td.bracket_x(eps),
                                                      td_shares_th_ ? b_th : td.bracket_y(th))

@@ -14,6 +14,15 @@ void TabularRudder::bind(const ShipModel& m) {
   lpp_ = m.particulars.lpp;
   draft_ = m.particulars.draft;
   diameter_ = propeller >= 0 ? m.propellers.at(static_cast<std::size_t>(propeller)).diameter : 0.0;
+  // Locate alpha and T/h once for the tables on the same axes (at(bracket) is exact).
+  const math::Table2D& n = c_n.table();
+  const bool one_arg = !n.empty() && c_n.second().empty();
+  cd_shares_ = one_arg && !c_d.empty() && c_d.second().empty() &&
+               math::same_axis(c_d.table().x_axis(), n.x_axis()) &&
+               math::same_axis(c_d.table().y_axis(), n.y_axis());
+  ah_shares_th_ = one_arg && !a_h.empty() && math::same_axis(a_h.axis(), n.y_axis());
+  xh_shares_th_ = one_arg && !x_h.empty() && math::same_axis(x_h.axis(), n.y_axis());
+  shares_ = one_arg;
 }
 
 double TabularRudder::max_t_over_h() const {
@@ -49,9 +58,18 @@ Vec6 TabularRudder::forces(const ForceInput& in, ForceScratch& scratch) const {
   const double alpha = delta - std::atan2(v_r, std::abs(u_r));
   const double ur2 = u_r * u_r + v_r * v_r;
   const double q = 0.5 * rho * spec_.area * ur2;
-  const double fn = q * c_n(alpha, th);
-  const double ah = a_h.empty() ? 0.0 : a_h(th);
-  const double xh = (x_h.empty() ? 0.0 : x_h(th)) * lpp_;
+  math::Bracket b_alpha, b_th;
+  double cn = 0.0;
+  if (shares_) {
+    b_alpha = c_n.table().bracket_x(alpha);
+    b_th = c_n.table().bracket_y(th);
+    cn = c_n.table().at(b_alpha, b_th);
+  } else {
+    cn = c_n(alpha, th);
+  }
+  const double fn = q * cn;
+  const double ah = a_h.empty() ? 0.0 : ah_shares_th_ ? a_h.at(b_th) : a_h(th);
+  const double xh = (x_h.empty() ? 0.0 : xh_shares_th_ ? x_h.at(b_th) : x_h(th)) * lpp_;
   // The rudder's own force (F_X, F_Y) on the hull, thesis (3.77)-(3.82).
   auto on_hull = [&](double fx, double fy) {
     Vec6 f = Vec6::Zero();
@@ -69,7 +87,7 @@ Vec6 TabularRudder::forces(const ForceInput& in, ForceScratch& scratch) const {
   if (!c_d.empty()) {
     // Drag along the inflow: the rudder moves through the water at (u_R, v_R).
     const double ur = std::sqrt(ur2);
-    const double d = q * c_d(alpha, th);
+    const double d = q * (cd_shares_ ? c_d.table().at(b_alpha, b_th) : c_d(alpha, th));
     const Vec6 drag = ur > 0 ? on_hull(-d * u_r / ur, -d * v_r / ur) : Vec6::Zero();
     f += drag;
     if (scratch.terms) {

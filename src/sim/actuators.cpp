@@ -81,6 +81,17 @@ Actuators ActuatorLayer::step(double t0, double dt, const std::vector<double>& r
                               const std::vector<double>& rps_orders,
                               const std::vector<double>& pitch_orders) {
   Actuators a;
+  step(t0, dt, rudder_orders, rudder_status, rps_orders, pitch_orders, a);
+  return a;
+}
+
+void ActuatorLayer::step(double t0, double dt, const std::vector<double>& rudder_orders,
+                         const std::vector<int>& rudder_status,
+                         const std::vector<double>& rps_orders,
+                         const std::vector<double>& pitch_orders, Actuators& a) {
+  a.rudder.clear();
+  a.rps.clear();
+  a.pitch.clear();
   for (std::size_t i = 0; i < gears_.size(); ++i)
     a.rudder.push_back(gears_[i].step(t0, dt, rudder_orders.at(i),
                                       i < rudder_status.size() ? rudder_status[i] : 2));
@@ -98,7 +109,11 @@ Actuators ActuatorLayer::step(double t0, double dt, const std::vector<double>& r
       a.pitch.push_back(props_[i].is_cpp() && i < pitch_orders.size()
                             ? pitch_[i].step(dt, pitch_orders[i])
                             : pitch_[i].pitch_ratio());
-  return a;
+}
+
+void ActuatorLayer::rudder_limits(std::vector<int>& l) const {
+  l.clear();
+  for (const auto& g : gears_) l.push_back(g.limit());
 }
 
 std::vector<int> ActuatorLayer::rudder_limits() const {

@@ -192,7 +192,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     me.nu = x.tail<6>();
     me.nu_r = bd.nu_r;
     me.act = act;
-    me.rudder_limit = actuators.rudder_limits();
+    actuators.rudder_limits(me.rudder_limit);
     me.env.assign(bd.env);
     me.model = &m;
   };
@@ -376,7 +376,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
       throw SimulationError("pilot gave orders for a different number of rudders/propellers");
     // Actuator motion over this tick (sim/actuators.hpp: clamp, status, dead time, rates).
     a0 = act;
-    a1 = actuators.step(t0, dt, cmd.rudder, cmd.rudder_status, cmd.rps, cmd.pitch);
+    actuators.step(t0, dt, cmd.rudder, cmd.rudder_status, cmd.rps, cmd.pitch, a1);
     at = a0;
     x_prev = x;
     integrator->advance_from(rhs, t0, t0 + dt, x, xd);

@@ -8,8 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "ftsim/autopilot/guidance/los.hpp"
@@ -170,4 +173,33 @@ TEST(SampleNeeds, TrackDistanceEqualsTheHypotOfTheNearestSegment) {
     EXPECT_EQ(autopilot::distance_to_track(pts, pts[k].x, pts[k].y + 10.0),
               reference(pts, pts[k].x, pts[k].y + 10.0));
   EXPECT_GT(n, 10000);
+  // A folded track (random waypoints in a 2 km square: crossing segments, overlapping bounding
+  // boxes, the nearest segment's box not the nearest box) and points inside and far outside it.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> in_box(0.0, 2000.0), around(-6000.0, 8000.0);
+  std::vector<autopilot::Waypoint> folded(60);
+  for (auto& w : folded) w.x = in_box(rng), w.y = in_box(rng);
+  for (int k = 0; k < 20000; ++k) {
+    const double x = k % 2 ? in_box(rng) : around(rng), y = k % 2 ? in_box(rng) : around(rng);
+    ASSERT_EQ(autopilot::distance_to_track(folded, x, y), reference(folded, x, y)) << x << " " << y;
+  }
+}
+
+TEST(ForceScratch, RememberedAtan2IsStdAtan2BitForBit) {
+  // Twin propellers share their inflow angles through the memo; +0 and -0 (atan2(+-0, -1) =
+  // +-pi) and NaN must not be confused with each other.
+  ForceScratch s;
+  s.resize(2);
+  const double args[][2] = {{0.0, -1.0},         {-0.0, -1.0}, {0.3, 2.0},
+                            {0.3, 2.0},          {-0.0, -1.0}, {1e-300, -0.0},
+                            {std::nan(""), 1.0}, {0.3, 2.0},   {2.0, 0.3}};
+  for (int round = 0; round < 3; ++round)
+    for (const auto& a : args) {
+      const double want = std::atan2(a[0], a[1]), got = s.atan2(a[0], a[1]);
+      if (std::isnan(want))
+        EXPECT_TRUE(std::isnan(got));
+      else
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(got), std::bit_cast<std::uint64_t>(want))
+            << a[0] << " " << a[1];
+    }
 }

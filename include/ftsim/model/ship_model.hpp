@@ -2,7 +2,9 @@
 // The ship model: constant after load, shared read-only by every run and thread (model constant,
 // state separate). It is the particulars, the actuator layout, and a list of force components
 // (hull, propellers, rudders, hydrostatics, squat, banks, wind, ...), each with one job.
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -109,7 +111,29 @@ struct ForceScratch {
     thrust.assign(n_prop, 0.0);
     advance_angle.assign(n_prop, 0.0);
     inflow_speed.assign(n_prop, 0.0);
+    angles_seen_ = 0;
   }
+  /// std::atan2(y, x), bit for bit, remembering the last few arguments of this evaluation: twin
+  /// propellers at the same x and rate have the same inflow angles (beta_P, phi*), taken once.
+  double atan2(double y, double x) {
+    const auto by = std::bit_cast<std::uint64_t>(y), bx = std::bit_cast<std::uint64_t>(x);
+    const int n = angles_seen_ < kAngleMemo ? angles_seen_ : kAngleMemo;
+    for (int k = 0; k < n; ++k)
+      if (angle_memo_[k].y == by && angle_memo_[k].x == bx) return angle_memo_[k].value;
+    const double v = std::atan2(y, x);
+    angle_memo_[angles_seen_ % kAngleMemo] = {by, bx, v};
+    ++angles_seen_;
+    return v;
+  }
+
+ private:
+  static constexpr int kAngleMemo = 4;
+  struct AngleMemo {
+    std::uint64_t y = 0, x = 0;  // the arguments' bits (+0 and -0 differ in atan2)
+    double value = 0;
+  };
+  AngleMemo angle_memo_[kAngleMemo];
+  int angles_seen_ = 0;
 };
 
 /// Everything a force component may read.

@@ -95,6 +95,9 @@ class TabularHull : public ForceComponent {
   std::array<int, 3> angle_ref_{-1, -1, -1};
   int th_ref_dof_ = -1, th_ref_angle_ = -1;
   std::array<std::array<bool, 3>, 6> shares_angle_{}, shares_th_{};
+  // Speed factors located with the first one's Fn_h and T/h brackets (the same axes).
+  int sf_ref_dof_ = -1, sf_ref_angle_ = -1;
+  std::array<std::array<bool, 3>, 6> sf_shares_{};
   // The added-mass tables: T/h located once on the first one's axis, reused where equal.
   int am_ref_ = -1;
   std::array<bool, 16> am_shares_{};

@@ -71,7 +71,12 @@ class ActuatorLayer {
   Actuators step(double t0, double dt, const std::vector<double>& rudder_orders,
                  const std::vector<int>& rudder_status, const std::vector<double>& rps_orders,
                  const std::vector<double>& pitch_orders = {});
+  /// The same into `out` (its vectors' storage reused: no allocation per tick).
+  void step(double t0, double dt, const std::vector<double>& rudder_orders,
+            const std::vector<int>& rudder_status, const std::vector<double>& rps_orders,
+            const std::vector<double>& pitch_orders, Actuators& out);
   std::vector<int> rudder_limits() const;
+  void rudder_limits(std::vector<int>& out) const;
   std::vector<int> engine_limits() const;
 
  private:

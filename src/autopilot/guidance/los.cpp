@@ -31,7 +31,32 @@ double distance_to_track(const std::vector<Waypoint>& pts, double x, double y) {
   std::size_t kept = 0;
   bool overflow = false;
   double least2 = std::numeric_limits<double>::infinity();
+  // A segment is never nearer than its bounding box: the squared box distances (cheap, no
+  // division) bound the offsets from below, and the offset of the segment with the nearest box
+  // bounds the smallest one from above. Segments whose box is beyond that bound (with a margin
+  // far above rounding) cannot be among the final candidates and are skipped: the candidates,
+  // their order and the value are those of the full scan.
+  constexpr std::size_t kBoxes = 256;
+  double box2[kBoxes];
+  const bool boxed = pts.size() > 2 && pts.size() <= kBoxes;
+  double upper2 = std::numeric_limits<double>::infinity();
+  if (boxed) {
+    std::size_t nearest_box = 1;
+    for (std::size_t i = 1; i < pts.size(); ++i) {
+      const double bx0 = std::min(pts[i - 1].x, pts[i].x), bx1 = std::max(pts[i - 1].x, pts[i].x);
+      const double by0 = std::min(pts[i - 1].y, pts[i].y), by1 = std::max(pts[i - 1].y, pts[i].y);
+      const double ddx = std::max({0.0, bx0 - x, x - bx1});
+      const double ddy = std::max({0.0, by0 - y, y - by1});
+      box2[i] = ddx * ddx + ddy * ddy;
+      if (box2[i] < box2[nearest_box]) nearest_box = i;
+    }
+    double ex, ey;
+    offset(nearest_box, ex, ey);
+    const double tol = 1e-9 * (1.0 + std::abs(x) + std::abs(y));
+    upper2 = (ex * ex + ey * ey) * (1.0 + 1e-6) + tol * tol;
+  }
   for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (boxed && box2[i] > upper2) continue;  // (NaN boxes are not skipped)
     double ex, ey;
     offset(i, ex, ey);
     const double e2 = ex * ex + ey * ey;
