@@ -47,6 +47,7 @@ find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)  # imgcodecs: tests only
 find_package(PNG REQUIRED)
+find_package(fmt REQUIRED)  # Dragonbox shortest digits for the CSV (record/number_format)
 # SUNDIALS (Debian 12 ships 6.4 without CMake config files): find by hand.
 find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
 find_library(SUNDIALS_CVODE_LIB sundials_cvode REQUIRED)
@@ -69,6 +70,7 @@ target_compile_definitions(ftsim_lib INTERFACE FTSIM_SOURCE_DIR="${PROJECT_SOURC
 target_link_libraries(ftsim_lib PUBLIC Eigen3::Eigen pugixml::pugixml nlohmann_json::nlohmann_json
   NLopt::nlopt Ceres::ceres ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB} opencv_core
   opencv_imgproc PNG::PNG netCDF::netcdf PROJ::proj ${CMAKE_DL_LIBS})
+target_link_libraries(ftsim_lib PRIVATE fmt::fmt)
 # NetCDF and PROJ (and their ~50 libraries: HDF5, curl, TLS, sqlite, ICU, ...) are opened on first
 # use (core/shared_library.hpp) by the only two files that call them, so a command that reads
 # no NetCDF mesh and transforms no coordinates never loads them (issue 9). The programs link

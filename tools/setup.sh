@@ -9,7 +9,7 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"
 pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libsundials-dev libnlopt-cxx-dev libnlopt-dev
       libceres-dev libpugixml-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
-      nlohmann-json3-dev libopencv-dev libpng-dev libnetcdf-dev netcdf-bin libproj-dev libboost-dev
+      nlohmann-json3-dev libopencv-dev libpng-dev libfmt-dev libnetcdf-dev netcdf-bin libproj-dev libboost-dev
       clang libclang-rt-14-dev clang-format ccache python3-scikit-fmm python3-venv python3-dev)
 missing=()
 for p in "${pkgs[@]}"; do

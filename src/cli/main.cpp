@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "ftsim/core/blas_threads.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/output_error.hpp"
 
@@ -18,6 +19,7 @@ int& exit_code() {
 }  // namespace ftsim::cli
 
 int main(int argc, char** argv) {
+  ftsim::stop_idle_blas_threads();  // (core/blas_threads.hpp: ~0.1 s of spinning otherwise)
   CLI::App app{"ftsim - fast-time ship manoeuvring simulator"};
   app.require_subcommand(1);
   auto& reg = ftsim::cli::command_registry();

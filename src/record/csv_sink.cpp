@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "ftsim/core/output_error.hpp"
+#include "ftsim/record/number_format.hpp"
 
 namespace ftsim {
 
@@ -19,9 +20,8 @@ constexpr std::size_t kCell = 25;          // 24 characters of a double and a co
 
 void append_number(std::string& out, double v) {
   if (std::isnan(v)) return;
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
-  out.append(buf, r.ptr);
+  char buf[kShortestRoom];
+  out.append(buf, write_shortest(buf, v));  // shortest round-trip form
 }
 
 CsvSink::CsvSink(std::string path) : path_(std::move(path)), part_(path_ + ".part") {}
@@ -60,16 +60,15 @@ void CsvSink::row(std::span<const double> values) {
   // At most kCell characters per cell (the longest shortest form of a double,
   // "-1.2345678901234567e-308", and its comma) and the newline: flush first if the row might not
   // fit.
-  const std::size_t worst = kCell * values.size() + 1;
+  const std::size_t worst = kCell * values.size() + 1 + kShortestRoom;  // (room for the last cell)
   if (used_ + worst > buf_.size()) {
     flush();
     if (worst > buf_.size()) buf_.resize(worst);
   }
   char* p = buf_.data() + used_;
-  char* const end = buf_.data() + buf_.size();
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i) *p++ = ',';
-    if (!std::isnan(values[i])) p = std::to_chars(p, end, values[i]).ptr;  // shortest round-trip
+    if (!std::isnan(values[i])) p = write_shortest(p, values[i]);  // shortest round-trip
   }
   *p++ = '\n';
   used_ = static_cast<std::size_t>(p - buf_.data());
