@@ -33,11 +33,26 @@ AxisIndex AxisIndex::of(const Axis& a) {
   const auto& b = a.breakpoints;
   if (b.size() < 3) return ix;
   const double h = (b.back() - b.front()) / static_cast<double>(b.size() - 1);
-  for (std::size_t i = 1; i < b.size(); ++i)
-    if (std::abs((b[i] - b[i - 1]) - h) > 1e-9 * h) return ix;
-  ix.uniform = true;
+  bool uniform = true;
+  for (std::size_t i = 1; i < b.size() && uniform; ++i)
+    uniform = !(std::abs((b[i] - b[i - 1]) - h) > 1e-9 * h);
   ix.b0 = b.front();
-  ix.inv_step = 1.0 / h;
+  if (uniform) {
+    ix.uniform = true;
+    ix.inv_step = 1.0 / h;
+    return ix;
+  }
+  // Four buckets per segment on average: the bucket's start segment, then a step or two.
+  const std::size_t m = std::min<std::size_t>(4 * (b.size() - 1), 4096);
+  const double w = (b.back() - b.front()) / static_cast<double>(m);
+  ix.inv_step = 1.0 / w;
+  ix.bucket.resize(m);
+  std::size_t i = 0;
+  for (std::size_t j = 0; j < m; ++j) {
+    const double start = b.front() + static_cast<double>(j) * w;
+    while (i + 2 < b.size() && b[i + 1] <= start) ++i;
+    ix.bucket[j] = static_cast<std::uint32_t>(i);
+  }
   return ix;
 }
 
@@ -77,6 +92,12 @@ Bracket locate(const Axis& a, const AxisIndex& ix, double x) {
     // breakpoint <= x (the segment n-2 at the upper end).
     const double g = (x - ix.b0) * ix.inv_step;
     i = std::min(static_cast<std::size_t>(g > 0 ? g : 0), n - 2);
+    while (i > 0 && b[i] > x) --i;
+    while (i + 2 < n && b[i + 1] <= x) ++i;
+  } else if (!ix.bucket.empty() && x >= b.front() && x <= b.back()) {
+    // The segment at the start of x's bucket, then settled as above.
+    const double g = (x - ix.b0) * ix.inv_step;
+    i = ix.bucket[std::min(static_cast<std::size_t>(g > 0 ? g : 0), ix.bucket.size() - 1)];
     while (i > 0 && b[i] > x) --i;
     while (i + 2 < n && b[i + 1] <= x) ++i;
   } else {

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "ftsim/math/table.hpp"
 
@@ -74,4 +76,39 @@ TEST(Table2D, BilinearAndRagged) {
   EXPECT_THROW(Table2D({{0, 1}, EdgePolicy::Clamp, 0, "x"}, {{0, 1}, EdgePolicy::Clamp, 0, "y"},
                        {{0, 1}, {2}}),
                InputError);
+}
+
+TEST(AxisIndex, LocatesExactlyAsTheBinarySearchOnAnyAxis) {
+  // Uniform, non-uniform (the bucket table), clustered and periodic axes: the precomputed index
+  // gives the binary search's bracket bit for bit, at and between the breakpoints and beyond.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    Axis a;
+    const int n = 3 + trial % 40;
+    double x = -1.0 - 10.0 * u(rng);
+    for (int k = 0; k < n; ++k) {
+      // every fourth axis uniform, others with gaps over four decades (dense near a point)
+      x += trial % 4 == 0 ? 0.25 : std::pow(10.0, -3.0 + 4.0 * u(rng));
+      a.breakpoints.push_back(x);
+    }
+    if (trial % 3 == 0) {
+      a.edge = EdgePolicy::Periodic;
+      a.period = (a.breakpoints.back() - a.breakpoints.front()) * (1.0 + u(rng));
+    } else {
+      a.edge = trial % 3 == 1 ? EdgePolicy::Clamp : EdgePolicy::Extrapolate;
+    }
+    const AxisIndex ix = AxisIndex::of(a);
+    EXPECT_EQ(ix.uniform, trial % 4 == 0) << trial;
+    const double lo = a.breakpoints.front(), hi = a.breakpoints.back(), span = hi - lo;
+    std::vector<double> xs(a.breakpoints);
+    for (double b : a.breakpoints)
+      xs.push_back(std::nextafter(b, -1e300)), xs.push_back(std::nextafter(b, 1e300));
+    for (int k = 0; k < 500; ++k) xs.push_back(lo - 0.2 * span + 1.4 * span * u(rng));
+    for (double v : xs) {
+      const Bracket fast = locate(a, ix, v), ref = locate(a, v);
+      ASSERT_EQ(fast.i, ref.i) << trial << " " << v;
+      ASSERT_EQ(fast.frac, ref.frac) << trial << " " << v;
+    }
+  }
 }

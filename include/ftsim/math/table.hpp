@@ -2,6 +2,7 @@
 // 1-D and 2-D lookup tables with linear interpolation, validated at construction
 // (strictly increasing breakpoints, finite values, matching sizes) and an explicit edge policy.
 // Periodic axes cover the four quadrants of the hydrodynamic angles (period 2 pi).
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,11 +36,13 @@ struct Bracket {
 Bracket locate(const Axis& axis, double x);
 
 /// What a table precomputes about an axis to locate arguments fast: on a uniform axis the
-/// segment comes from one multiplication (checked against the neighbouring breakpoints, so the
-/// bracket is exactly the one of the binary search).
+/// segment comes from one multiplication, on any other from a table of uniform buckets (the
+/// segment at each bucket's start); either way it is then checked against the neighbouring
+/// breakpoints, so the bracket is exactly the one of the binary search.
 struct AxisIndex {
   bool uniform = false;
-  double b0 = 0, inv_step = 0;
+  double b0 = 0, inv_step = 0;        // uniform: the breakpoint spacing; else the bucket width
+  std::vector<std::uint32_t> bucket;  // non-uniform: segment at the start of each bucket
   static AxisIndex of(const Axis& axis);
 };
 /// locate() with the precomputed index; the same bracket, bit for bit.
