@@ -3,12 +3,24 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "ftsim/core/text.hpp"
 
 namespace ftsim {
+
+namespace {
+// The largest grid a reader builds (8 bytes a node: 800 MB); a header or point set asking for
+// more is an input error, not an allocation failure or an overflowing size.
+constexpr double kMaxGridNodes = 1e8;
+std::string count_text(double v) {  // "1.2e+130", "4500"
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+}  // namespace
 
 namespace {
 constexpr double kLand = -1.0e4;  // bed depth used for "no water here" in profiles
@@ -219,6 +231,10 @@ std::unique_ptr<DepthGrid> parse_esri_ascii(const std::string& text, const std::
   if (!(cell > 0))
     throw InputError({name, 0, "cellsize"},
                      "cellsize must be positive, found " + std::to_string(cell));
+  if (nrows * ncols > kMaxGridNodes)
+    throw InputError(hdr, "a grid of " + count_text(nrows) + " x " + count_text(ncols) +
+                              " nodes is beyond what ftsim reads (at most " +
+                              count_text(kMaxGridNodes) + " nodes)");
   const auto nr = static_cast<std::size_t>(nrows), nc = static_cast<std::size_t>(ncols);
   if (data_lines.size() != nr)
     throw InputError({name, data_lines.empty() ? lineno : data_lines.back().first, "rows"},
@@ -261,8 +277,17 @@ std::unique_ptr<DepthGrid> grid_points(const std::vector<double>& x, const std::
   if (!(radius > 0)) throw InputError(where, "search radius must be positive");
   const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
   const auto [ymin, ymax] = std::minmax_element(y.begin(), y.end());
-  const auto nr = static_cast<std::size_t>(std::floor((*xmax - *xmin) / cell)) + 1;
-  const auto nc = static_cast<std::size_t>(std::floor((*ymax - *ymin) / cell)) + 1;
+  const double rows = std::floor((*xmax - *xmin) / cell) + 1,
+               cols = std::floor((*ymax - *ymin) / cell) + 1;
+  if (!(rows * cols <= kMaxGridNodes))  // (also a non-finite span)
+    throw InputError(where, "the depth points span " + count_text(rows) + " x " + count_text(cols) +
+                                " cells of " + count_text(cell) +
+                                " m: beyond what ftsim grids (at most " +
+                                count_text(kMaxGridNodes) + " nodes; a larger cell size?)");
+  if (!(radius / cell <= 1e4))
+    throw InputError(where, "search radius " + count_text(radius) +
+                                " m is more than 10,000 cells of " + count_text(cell) + " m");
+  const auto nr = static_cast<std::size_t>(rows), nc = static_cast<std::size_t>(cols);
   if (nr < 2 || nc < 2) throw InputError(where, "depth points span less than two cells");
   // Bucket the points by node cell so each node looks only at nearby buckets.
   const auto reach = static_cast<long>(std::ceil(radius / cell));

@@ -101,6 +101,15 @@ TEST(EnvGrid, MalformedGridsAreRejectedWithNamedErrors) {
   EXPECT_NE(error_of("ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2\n3 x\n")
                 .find("bad.asc"),
             std::string::npos);
+  // A header asking for more nodes than a grid can hold (found by fuzz_grid: the count
+  // overflowed the size conversion): named, before any allocation.
+  EXPECT_NE(error_of("ncols 45\nnrows 1" + std::string(130, '1') +
+                     "\nxllcorner 0\nyllcorner 0\ncellsize 15\n1 2\n3 4\n")
+                .find("beyond what ftsim reads"),
+            std::string::npos);
+  EXPECT_NE(error_of("ncols 20000\nnrows 20000\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2\n")
+                .find("at most 1e+08 nodes"),
+            std::string::npos);
 }
 
 TEST(EnvGrid, ScatteredPointsOnALatticeReproduceThePlane) {
@@ -116,6 +125,14 @@ TEST(EnvGrid, ScatteredPointsOnALatticeReproduceThePlane) {
   // Between points: IDW of a plane on a symmetric stencil is the plane value.
   EXPECT_NEAR(g->bed(350, 125).depth, 10.0 + 3.5 - 2.5, 0.3);
   EXPECT_THROW(grid_points({0, 1}, {0, 1}, {1, 1}, 1, 1, {}), InputError);
+  // Points spread over more cells than a grid can hold, or a search radius of a million cells.
+  try {
+    grid_points({0, 1e9, 0}, {0, 0, 1e9}, {1, 1, 1}, 1.0, 10.0, {});
+    ADD_FAILURE() << "no error for a 1e9 x 1e9 grid";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("beyond what ftsim grids"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(grid_points(x, y, d, 50.0, 1e12, {}), InputError);
 }
 
 TEST(EnvCanal, TrapezoidDepthsPerSide) {
