@@ -192,17 +192,20 @@ void ConfinedEnvironment::sample_into(double t, const Vec6& eta, const Vec6& nu,
   }
   auto& to_port = against ? b.depth_starboard : b.depth_port;
   auto& to_stbd = against ? b.depth_port : b.depth_starboard;
-  for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
-    to_port[k] = k < dry_port && k < computed ? std::max(0.0, port[k] + wl) : 0.0;
-    to_stbd[k] = k < dry_stbd && k < computed ? std::max(0.0, stbd[k] + wl) : 0.0;
-  }
-  auto wet = [](const std::array<double, n>& v) {  // the last wet point + 1
-    std::size_t w = v.size();
-    while (w > 0 && v[w - 1] == 0.0) --w;
+  // Wet up to the first dry point (or the points evaluated), 0 beyond.
+  const std::size_t lim_port = std::min(dry_port, computed),
+                    lim_stbd = std::min(dry_stbd, computed);
+  for (std::size_t k = 0; k < lim_port; ++k) to_port[k] = std::max(0.0, port[k] + wl);
+  std::fill(to_port.begin() + static_cast<std::ptrdiff_t>(lim_port), to_port.end(), 0.0);
+  for (std::size_t k = 0; k < lim_stbd; ++k) to_stbd[k] = std::max(0.0, stbd[k] + wl);
+  std::fill(to_stbd.begin() + static_cast<std::ptrdiff_t>(lim_stbd), to_stbd.end(), 0.0);
+  auto wet = [](const std::array<double, n>& v, std::size_t w) {  // the last wet point + 1
+    while (w > 0 && v[w - 1] == 0.0) --w;  // (from the limit: everything beyond it is 0)
     return w;
   };
-  b.profile_wet_port = wet(b.depth_port);
-  b.profile_wet_starboard = wet(b.depth_starboard);
+  const std::size_t wet_to_port = wet(to_port, lim_port), wet_to_stbd = wet(to_stbd, lim_stbd);
+  b.profile_wet_port = against ? wet_to_stbd : wet_to_port;       // (to_port is the starboard side
+  b.profile_wet_starboard = against ? wet_to_port : wet_to_stbd;  // when heading against)
 }
 
 }  // namespace ftsim

@@ -182,7 +182,11 @@ void ShipDynamics::derivative(double t, const StateVector& x, const Actuators& a
     if (bd) bd->component_forces.push_back(f);
   }
 
-  if (m_a != m_a_last_) {  // factorise only when the added mass changed (depth, T/h)
+  // Factorise only when the added mass changed (depth, T/h): compared element by element with
+  // an early exit (the same test as m_a != m_a_last_, a NaN differs from everything).
+  bool m_a_changed = false;
+  for (int k = 0; k < 36 && !m_a_changed; ++k) m_a_changed = m_a.data()[k] != m_a_last_.data()[k];
+  if (m_a_changed) {
     lu_.compute(m_rb_ + m_a);
     m_a_last_ = m_a;
   }
