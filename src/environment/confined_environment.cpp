@@ -139,8 +139,9 @@ void ConfinedEnvironment::sample_into(double t, const Vec6& eta, const Vec6& nu,
     // A station beyond the field's edge sees no bank there (the edge of the data is not a
     // bank): the run reports outside_domain instead.
     if (!station_inside[k]) continue;
+    // (toes and slopes are the midship station's: the bow and stern give only their lines)
     const LateralBanks lb =
-        canal ? canal->banks_at(st[k].lateral, bed_threshold, range)
+        canal ? canal->banks_at(st[k].lateral, bed_threshold, range, k == 0)
               : depth->banks(px[k], py[k], lat_heading, bed_threshold, step, range);
     line_port = std::min(line_port, lb.line_port);
     line_stbd = std::min(line_stbd, lb.line_starboard);

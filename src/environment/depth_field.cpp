@@ -623,12 +623,16 @@ double CanalSection::first_below(double e0, int dir, double level, double range)
   return oc <= range ? std::max(oc, prev_o) : inf;
 }
 
-LateralBanks CanalSection::banks_at(double e, double bed_threshold, double range) const {
+LateralBanks CanalSection::banks_at(double e, double bed_threshold, double range, bool toes) const {
   LateralBanks b;
-  const double centre = bed_at_offset(e);
+  const double centre = toes ? bed_at_offset(e) : 0.0;
   const double toe_level = centre - 1e-9 * std::abs(centre);  // bed risen this much
   for (int dir : {+1, -1}) {
     const double line = first_below(e, dir, bed_threshold, range);
+    if (!toes) {
+      (dir > 0 ? b.line_starboard : b.line_port) = line;
+      continue;
+    }
     const double toe = first_below(e, dir, toe_level, range);
     double slope = 0.0;
     if (std::isfinite(line) && std::isfinite(toe) && line > toe) {

@@ -151,7 +151,8 @@ class CanalSection : public DepthField {
   /// outwards on each side, the first offset where the bed is shallower than `bed_threshold`
   /// (keel-level line), where it first rises from the bed at e (toe), and the slope between them;
   /// infinity beyond `range`.
-  LateralBanks banks_at(double e, double bed_threshold, double range) const;
+  /// With toes = false only the bank lines (toes left at infinity, slopes at 0).
+  LateralBanks banks_at(double e, double bed_threshold, double range, bool toes = true) const;
   /// Bed depths at e + offsets[k] (starboard) and e - offsets[k] (port) for ascending offsets,
   /// one walk over the profile per side (the values of bed_at_offset).
   void profile_at(double e, const double* offsets, std::size_t n, double* port,
