@@ -23,6 +23,7 @@
 #include "ftsim/analysis/identification.hpp"
 #include "ftsim/autopilot/controllers/tuning.hpp"
 #include "ftsim/autopilot/metrics.hpp"
+#include "ftsim/core/blas_threads.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/output_error.hpp"
 #include "ftsim/core/units.hpp"
@@ -291,6 +292,7 @@ void bind_design(nb::module_& m) {
 
 NB_MODULE(_native, m) {
   m.doc() = "ftsim's C++ engine (use the ftsim package, not this module)";
+  ftsim::stop_idle_blas_threads();  // (core/blas_threads.hpp: ~0.1 s of spinning per import)
   nb::exception<ftsim::InputError>(m, "InputError", PyExc_ValueError);
   nb::exception<ftsim::OutputError>(m, "OutputError", PyExc_OSError);
   nb::exception<ftsim::SimulationError>(m, "SimulationError", PyExc_RuntimeError);
