@@ -30,6 +30,12 @@ seed fuzz_environment
 printf '<environment><coeff name="depth" unit="m" value="25"/><coeff name="current_speed" unit="m/s" value="1"/></environment>' > "$work/fuzz_environment/uniform.xml"
 printf '<environment><bathymetry type="canal" file="../../bathymetry/panama_canal_section.xml"/><coeff name="water_level" unit="m" value="0.5"/></environment>' > "$work/fuzz_environment/canal.xml"
 printf 'ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 10\nNODATA_value -9999\n1 2 3\n4 -9999 6\n' > "$work/fuzz_grid/grid.asc"
+# Study manifests on the light model-scale scenarios, every axis kind: a full execution takes
+# 30-60 ms under ASan where the shipped studies (real waterway meshes and currents) take ~250 ms.
+light='<coeff name="scenario" type="string" value="../scenarios/l7_track_straight_speed.xml"/>'
+printf '<study name="light_axes">%s<coeff name="combine" type="string" value="product"/><coeff name="ukc_min" unit="%%" value="12.5"/><coeff name="bin" unit="m" value="10"/><axis kind="speed"><col name="value" unit="m/s"/><row>1.0</row><row>1.2</row></axis><axis kind="ukc"><col name="value" unit="%%"/><row>50</row><row>100</row></axis><axis kind="initial_offset"><col name="value" unit="m"/><row>0</row><row>0.5</row></axis></study>' "$light" > "$work/fuzz_study/light_axes.xml"
+printf '<study name="light_zip">%s<coeff name="combine" type="string" value="zip"/><axis kind="departure"><coeff name="from" type="string" value="2024-05-23T00:00:00Z"/><coeff name="to" type="string" value="2024-05-23T00:20:00Z"/><coeff name="step" unit="min" value="10"/></axis><axis kind="water_level_offset"><col name="value" unit="m"/><row>0</row><row>0.1</row><row>0.2</row></axis><axis kind="coeff" field="COURSECONTROL_P"><col name="value" unit="-"/><row>1</row><row>2</row><row>3</row></axis></study>' "$light" > "$work/fuzz_study/light_zip.xml"
+printf '<study name="light_files"><coeff name="scenario" type="string" value="../scenarios/l7_course_pid.xml"/><axis kind="autopilot"><col name="value" type="string"/><row>../autopilots/l7_course_pid.xml</row><row>../autopilots/l7_course_fuzzy.xml</row></axis><axis kind="ship"><col name="value" type="string"/><row>../ships/kvlcc2_mmg_l7</row><row>../ships/kvlcc2_l7</row></axis></study>' > "$work/fuzz_study/light_files.xml"
 status=0
 for exe in "$build"/fuzz_*; do
   [ -x "$exe" ] || continue
