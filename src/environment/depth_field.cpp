@@ -15,6 +15,10 @@ namespace {
 // The largest grid a reader builds (8 bytes a node: 800 MB); a header or point set asking for
 // more is an input error, not an allocation failure or an overflowing size.
 constexpr double kMaxGridNodes = 1e8;
+// A grid interpolated from scattered points costs a bucket and an inverse-distance search per
+// node: 1e7 nodes (80 MB) is ~1 s; fuzz_grid found 3 points at 10 m cells spanning 3,300 km
+// (1.5e7 nodes) taking 35-42 s and 0.7-0.9 GB under ASan and its coverage instrumentation.
+constexpr double kMaxPointGridNodes = 1e7;
 std::string count_text(double v) {  // "1.2e+130", "4500"
   char b[32];
   std::snprintf(b, sizeof b, "%.6g", v);
@@ -279,11 +283,11 @@ std::unique_ptr<DepthGrid> grid_points(const std::vector<double>& x, const std::
   const auto [ymin, ymax] = std::minmax_element(y.begin(), y.end());
   const double rows = std::floor((*xmax - *xmin) / cell) + 1,
                cols = std::floor((*ymax - *ymin) / cell) + 1;
-  if (!(rows * cols <= kMaxGridNodes))  // (also a non-finite span)
+  if (!(rows * cols <= kMaxPointGridNodes))  // (also a non-finite span)
     throw InputError(where, "the depth points span " + count_text(rows) + " x " + count_text(cols) +
                                 " cells of " + count_text(cell) +
                                 " m: beyond what ftsim grids (at most " +
-                                count_text(kMaxGridNodes) + " nodes; a larger cell size?)");
+                                count_text(kMaxPointGridNodes) + " nodes; a larger cell size?)");
   if (!(radius / cell <= 1e4))
     throw InputError(where, "search radius " + count_text(radius) +
                                 " m is more than 10,000 cells of " + count_text(cell) + " m");

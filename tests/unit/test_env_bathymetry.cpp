@@ -132,6 +132,12 @@ TEST(EnvGrid, ScatteredPointsOnALatticeReproduceThePlane) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("beyond what ftsim grids"), std::string::npos) << e.what();
   }
+  try {  // fuzz_grid's slow input: 3 points over 3,333 km x 450 m at 10 m cells (1.5e7 nodes)
+    grid_points({0.4, 41, 3333333}, {464, 44, 14.4}, {16, 1, 14}, 10.0, 30.0, {});
+    ADD_FAILURE() << "no error for 1.5e7 nodes";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("beyond what ftsim grids"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(grid_points(x, y, d, 50.0, 1e12, {}), InputError);
 }
 
