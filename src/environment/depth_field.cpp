@@ -24,9 +24,7 @@ std::string count_text(double v) {  // "1.2e+130", "4500"
   std::snprintf(b, sizeof b, "%.6g", v);
   return b;
 }
-}  // namespace
 
-namespace {
 constexpr double kLand = -1.0e4;  // bed depth used for "no water here" in profiles
 
 /// First offset o in [0, range] where f(o) < level (searched with `step`, refined by bisection);

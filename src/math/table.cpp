@@ -87,17 +87,13 @@ Bracket locate(const Axis& a, const AxisIndex& ix, double x) {
     return {n - 2, (x - b[n - 2]) / (b[n - 1] - b[n - 2])};
   }
   std::size_t i;
-  if (ix.uniform && x >= b.front() && x <= b.back()) {
-    // Guess from the uniform spacing, then settle on the binary search's segment: the last
-    // breakpoint <= x (the segment n-2 at the upper end).
+  if ((ix.uniform || !ix.bucket.empty()) && x >= b.front() && x <= b.back()) {
+    // Guess from the uniform spacing (or the segment at the start of x's bucket), then settle
+    // on the binary search's segment: the last breakpoint <= x (the segment n-2 at the upper
+    // end).
     const double g = (x - ix.b0) * ix.inv_step;
-    i = std::min(static_cast<std::size_t>(g > 0 ? g : 0), n - 2);
-    while (i > 0 && b[i] > x) --i;
-    while (i + 2 < n && b[i + 1] <= x) ++i;
-  } else if (!ix.bucket.empty() && x >= b.front() && x <= b.back()) {
-    // The segment at the start of x's bucket, then settled as above.
-    const double g = (x - ix.b0) * ix.inv_step;
-    i = ix.bucket[std::min(static_cast<std::size_t>(g > 0 ? g : 0), ix.bucket.size() - 1)];
+    const auto k = static_cast<std::size_t>(g > 0 ? g : 0);
+    i = ix.uniform ? std::min(k, n - 2) : ix.bucket[std::min(k, ix.bucket.size() - 1)];
     while (i > 0 && b[i] > x) --i;
     while (i + 2 < n && b[i + 1] <= x) ++i;
   } else {

@@ -22,7 +22,7 @@ void TabularRudder::bind(const ShipModel& m) {
                math::same_axis(c_d.table().y_axis(), n.y_axis());
   ah_shares_th_ = one_arg && !a_h.empty() && math::same_axis(a_h.axis(), n.y_axis());
   xh_shares_th_ = one_arg && !x_h.empty() && math::same_axis(x_h.axis(), n.y_axis());
-  shares_ = one_arg;
+  cn_one_arg_ = one_arg;
 }
 
 double TabularRudder::max_t_over_h() const {
@@ -60,7 +60,7 @@ Vec6 TabularRudder::forces(const ForceInput& in, ForceScratch& scratch) const {
   const double q = 0.5 * rho * spec_.area * ur2;
   math::Bracket b_alpha, b_th;
   double cn = 0.0;
-  if (shares_) {
+  if (cn_one_arg_) {
     b_alpha = c_n.table().bracket_x(alpha);
     b_th = c_n.table().bracket_y(th);
     cn = c_n.table().at(b_alpha, b_th);

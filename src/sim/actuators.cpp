@@ -118,7 +118,7 @@ void ActuatorLayer::rudder_limits(std::vector<int>& l) const {
 
 std::vector<int> ActuatorLayer::rudder_limits() const {
   std::vector<int> l;
-  for (const auto& g : gears_) l.push_back(g.limit());
+  rudder_limits(l);
   return l;
 }
 

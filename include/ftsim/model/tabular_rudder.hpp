@@ -51,8 +51,9 @@ class TabularRudder : public ForceComponent {
   std::string name_ = "rudder";
   RudderSpec spec_;
   double lpp_ = 0, draft_ = 0, diameter_ = 0;
-  // Tables located with C_N's brackets (bind(): the same axes).
-  bool shares_ = false, cd_shares_ = false, ah_shares_th_ = false, xh_shares_th_ = false;
+  // C_N a one-argument table (its alpha and T/h brackets located once), and the tables
+  // located with them (bind(): the same axes).
+  bool cn_one_arg_ = false, cd_shares_ = false, ah_shares_th_ = false, xh_shares_th_ = false;
 };
 
 std::unique_ptr<TabularRudder> read_tabular_rudder(const io::XmlSection& sec, const ShipModel& m);
