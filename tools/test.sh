@@ -5,6 +5,7 @@
 # after the suite. FTSIM_SANITIZERS=0 skips the sanitizer and fuzz steps.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
+export CCACHE_BASEDIR="$here"  # as in setup.sh: clones share compiled objects
 "$here/tools/setup.sh"
 cd "$here/build"
 ctest --output-on-failure -j"$(nproc)" --timeout 900

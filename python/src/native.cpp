@@ -33,8 +33,8 @@
 #include "ftsim/planning/planner.hpp"
 #include "ftsim/record/array_sink.hpp"
 #include "ftsim/scenario/manoeuvre_scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 #include "ftsim/scenario/run_to_folder.hpp"
-#include "ftsim/scenario/scenario.hpp"
 #include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/study/batch.hpp"
 
@@ -110,12 +110,12 @@ nb::list run_batch(const std::vector<std::tuple<std::string, ftsim::Scenario, st
                    const std::map<std::string, Ship>& ships, int jobs) {
   std::vector<ftsim::BatchCase> bc;
   for (const auto& [id, s, err] : cases) bc.push_back(ftsim::BatchCase{id, s, err});
-  ftsim::ShipCache cache;
-  for (const auto& [k, v] : ships) cache[k] = v.model;
+  ftsim::Resources resources;
+  for (const auto& [k, v] : ships) resources.put_ship(k, v.model);
   std::vector<ftsim::BatchResult> res;
   {
     nb::gil_scoped_release unlocked;
-    res = ftsim::run_batch(bc, jobs, "", cache);
+    res = ftsim::run_batch(bc, jobs, "", resources);
   }
   nb::list rows;
   for (const auto& r : res) {

@@ -57,7 +57,7 @@ std::vector<std::optional<double>> indexes(const BatchResult& r) {
 
 struct Tuner {
   const AutotuneRequest& q;
-  ShipCache ships;  // loaded once for all evaluations
+  Resources* resources;  // ships and waterway data, loaded once for all evaluations
   std::vector<std::vector<std::optional<double>>> base;
   int evaluations = 0;
   double best_J = 1e300;
@@ -76,7 +76,7 @@ struct Tuner {
     for (std::size_t i = 0; i < q.scenarios.size(); ++i)
       cases.push_back({std::to_string(i) + "_" + q.scenarios[i].name,
                        with_autopilot_values(q.scenarios[i], v), ""});
-    return run_batch(cases, q.jobs, "", ships);
+    return run_batch(cases, q.jobs, "", *resources);
   }
   double score(const std::vector<BatchResult>& rs) const {
     double J = 0;
@@ -120,9 +120,8 @@ AutotuneResult autotune(const AutotuneRequest& q) {
   for (const auto& f : q.fields)
     if (!(f.start > 0) || !(f.lower > 0) || !(f.lower <= f.start && f.start <= f.upper))
       throw InputError("autotune: field " + f.name + " needs 0 < lower <= start <= upper");
-  std::vector<BatchCase> probe;
-  for (const auto& s : q.scenarios) probe.push_back({s.name, s, ""});
-  Tuner t{q, load_batch_ships(probe), {}, 0, 1e300, {}, {}};
+  Resources resources;
+  Tuner t{q, &resources, {}, 0, 1e300, {}, {}};
   const std::vector<double> x0(q.fields.size(), 0.0);
   const auto start = t.run(x0);
   for (std::size_t s = 0; s < start.size(); ++s) {

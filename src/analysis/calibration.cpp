@@ -27,7 +27,7 @@
 #include "ftsim/io/xml_writer.hpp"
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
 #include "ftsim/model/ship_loader.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 namespace ftsim::analysis {
 
@@ -600,12 +600,20 @@ double calibration_cost(const std::vector<TargetResult>& rs) {
 
 namespace {
 
+/// The base ship with a stage's factors, loaded from the edited sections in memory: nothing is
+/// written or read during a fit. `dir` names the ship (its source_dir) as if it had been
+/// written there, so the model is the one the written files would give.
 std::shared_ptr<const ShipModel> ship_with(const ShipFiles& base, const CalibrationStage& st,
                                            const std::vector<double>& f, const std::string& dir) {
   ShipFiles files = base;
   apply_factors(files, st.parameters, f);
-  write_ship_files(files, dir, "");
-  return load_ship(dir);
+  return load_ship(
+      (fs::path(dir) / "ship.xml").string(), files.at("ship.xml"), [&](const std::string& name) {
+        const auto it = files.find(name);
+        if (it == files.end())
+          throw InputError({(fs::path(dir) / name).string(), 0, ""}, "ship file not found");
+        return it->second;
+      });
 }
 
 double round_factor(double f) {
@@ -779,17 +787,13 @@ CalibrationResult calibrate(const CalibrationSpec& spec, int threads, std::ostre
   return calibrate(spec, o);
 }
 
-CalibrationResult calibrate(const CalibrationSpec& spec, const CalibrateOptions& opts) {
-  const auto t0 = std::chrono::steady_clock::now();
+CalibrationResult fit_calibration(const CalibrationSpec& spec, const CalibrateOptions& opts) {
   ShipFiles base = load_ship_files(spec.base_ship);
   add_speed_factor_tables(base, spec.speed_factors);
-  const std::string out_dir = opts.output_dir.empty() ? spec.output_ship : opts.output_dir;
-  const std::string report_path =
-      opts.output_dir.empty() ? spec.report
-                              : (fs::path(opts.output_dir) / "calibration_report.md").string();
   CalibrationResult res;
   res.stages.resize(spec.stages.size());
   std::mutex log_mutex;
+  // The stages' ships are built in memory; this folder only names them (never created).
   const fs::path work =
       fs::temp_directory_path() / ("ftsim_calibrate_" + std::to_string(::getpid()));
   std::atomic<std::size_t> next{0};
@@ -807,11 +811,43 @@ CalibrationResult calibrate(const CalibrationSpec& spec, const CalibrateOptions&
   std::vector<std::thread> pool;
   for (int k = 0; k < std::max(1, opts.threads); ++k) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  fs::remove_all(work);
   for (std::size_t i = 0; i < errors.size(); ++i)
     if (!errors[i].empty())
       throw SimulationError("calibration stage '" + spec.stages[i].name + "' failed: " + errors[i]);
+  return res;
+}
 
+CalibrationResult calibrate(const CalibrationSpec& spec, const CalibrateOptions& opts) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CalibrationResult res = fit_calibration(spec, opts);
+  const std::string out_dir = opts.output_dir.empty() ? spec.output_ship : opts.output_dir;
+  const std::string report_path =
+      opts.output_dir.empty() ? spec.report
+                              : (fs::path(opts.output_dir) / "calibration_report.md").string();
+  write_calibrated_ship(spec, res, out_dir);
+
+  // "After": the written ship, evaluated exactly as the regression does.
+  const auto ship = load_ship(out_dir);
+  for (std::size_t i = 0; i < spec.stages.size(); ++i) {
+    res.stages[i].after = evaluate_stage(*ship, spec, spec.stages[i]);
+    res.stages[i].cost_after = calibration_cost(res.stages[i].after);
+  }
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  io::write_file_atomic(report_path, report_markdown(spec, res, opts));
+  std::vector<TargetResult> after, before;
+  for (const auto& s : res.stages) {
+    after.insert(after.end(), s.after.begin(), s.after.end());
+    before.insert(before.end(), s.before.begin(), s.before.end());
+  }
+  io::write_file_atomic(fs::path(report_path).replace_extension(".csv").string(),
+                        results_csv(after, &before));
+  return res;
+}
+
+void write_calibrated_ship(const CalibrationSpec& spec, const CalibrationResult& res,
+                           const std::string& out_dir) {
+  ShipFiles base = load_ship_files(spec.base_ship);
+  add_speed_factor_tables(base, spec.speed_factors);
   // The calibrated ship: every stage's (rounded) factors on the base ship. Nothing in the files
   // depends on the run (no time, no path of a temporary folder): a rerun writes the same bytes.
   ShipFiles files = base;
@@ -840,23 +876,6 @@ CalibrationResult calibrate(const CalibrationSpec& spec, const CalibrateOptions&
   hdr << ". See calibration_report.md and calibration_factors.csv.";
   write_ship_files(files, out_dir, hdr.str());
   io::write_file_atomic((fs::path(out_dir) / "calibration_factors.csv").string(), csv.str());
-
-  // "After": the written ship, evaluated exactly as the regression does.
-  const auto ship = load_ship(out_dir);
-  for (std::size_t i = 0; i < spec.stages.size(); ++i) {
-    res.stages[i].after = evaluate_stage(*ship, spec, spec.stages[i]);
-    res.stages[i].cost_after = calibration_cost(res.stages[i].after);
-  }
-  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  io::write_file_atomic(report_path, report_markdown(spec, res, opts));
-  std::vector<TargetResult> after, before;
-  for (const auto& s : res.stages) {
-    after.insert(after.end(), s.after.begin(), s.after.end());
-    before.insert(before.end(), s.before.begin(), s.before.end());
-  }
-  io::write_file_atomic(fs::path(report_path).replace_extension(".csv").string(),
-                        results_csv(after, &before));
-  return res;
 }
 
 std::vector<TargetResult> regression(const CalibrationSpec& spec, const std::string& ship_dir) {

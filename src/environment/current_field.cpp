@@ -24,8 +24,8 @@ CurrentQuery SeriesCurrent::at(double t, double, double) const {
   return q;
 }
 
-GridCurrent::GridCurrent(std::unique_ptr<DepthGrid> north, std::unique_ptr<DepthGrid> east,
-                         TimeSeries factor)
+GridCurrent::GridCurrent(std::shared_ptr<const DepthGrid> north,
+                         std::shared_ptr<const DepthGrid> east, TimeSeries factor)
     : n_(std::move(north)), e_(std::move(east)), factor_(std::move(factor)) {}
 
 CurrentQuery GridCurrent::at(double t, double x, double y) const {

@@ -202,26 +202,27 @@ CurrentSpec read_current(const io::XmlSection& s, const std::string& base_dir) {
   return c;
 }
 
-std::unique_ptr<DepthField> make_depth_field(const BathymetrySpec& b) {
+std::shared_ptr<const DepthField> make_depth_field(const BathymetrySpec& b, EnvironmentData& data) {
   if (b.type == "mesh")
-    return std::make_unique<MeshBathymetry>(load_mesh(b.mesh.file, b.mesh.options));
-  if (b.type == "grid") return load_esri_ascii(b.file, b.grid);
-  if (b.type == "points") return load_xyz_points(b.file, b.cellsize, b.radius);
-  return std::make_unique<CanalSection>(b.canal, b.where);
+    return std::make_shared<MeshBathymetry>(data.mesh(b.mesh.file, b.mesh.options));
+  if (b.type == "grid") return data.esri_grid(b.file, b.grid);
+  if (b.type == "points") return data.xyz_points(b.file, b.cellsize, b.radius);
+  return std::make_shared<CanalSection>(b.canal, b.where);
 }
 
-std::unique_ptr<CurrentField> make_current(const CurrentSpec& c, std::optional<double> start) {
+std::unique_ptr<CurrentField> make_current(const CurrentSpec& c, std::optional<double> start,
+                                           EnvironmentData& data) {
   if (c.type == "mesh") {
     if (!start)
       throw InputError(c.where, "a mesh current needs the run's start time (start_time, UTC)");
-    return std::make_unique<MeshCurrent>(load_mesh(c.mesh.file, c.mesh.options), *start);
+    return std::make_unique<MeshCurrent>(data.mesh(c.mesh.file, c.mesh.options), *start);
   }
   if (c.type == "uniform") return std::make_unique<UniformCurrent>(c.speed, c.direction_to);
   if (c.type == "series") return std::make_unique<SeriesCurrent>(c.series);
   GridReadOptions o = c.grid;
-  auto n = load_esri_ascii(c.north_file, o);
-  auto e = load_esri_ascii(c.east_file, o);
-  return std::make_unique<GridCurrent>(std::move(n), std::move(e), c.factor.value_or(TimeSeries{}));
+  return std::make_unique<GridCurrent>(data.esri_grid(c.north_file, o),
+                                       data.esri_grid(c.east_file, o),
+                                       c.factor.value_or(TimeSeries{}));
 }
 
 }  // namespace
@@ -317,11 +318,17 @@ EnvironmentSpec read_environment_fields(const io::XmlSection& sec, const std::st
 
 std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec,
                                               const Particulars& ship) {
+  FileEnvironmentData files;
+  return make_environment(spec, ship, files);
+}
+
+std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec, const Particulars& ship,
+                                              EnvironmentData& data) {
   auto env = std::make_unique<ConfinedEnvironment>();
   env->water_level = spec.water_level;
   if (spec.water_level_series) env->water_level_series = *spec.water_level_series;
   if (spec.bathymetry) {
-    env->depth = make_depth_field(*spec.bathymetry);
+    env->depth = make_depth_field(*spec.bathymetry, data);
   } else {
     double depth = std::numeric_limits<double>::infinity();
     if (spec.depth) depth = *spec.depth;
@@ -330,10 +337,10 @@ std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec,
       throw InputError(spec.where, "water depth " + std::to_string(depth) +
                                        " m is not more than the draft " +
                                        std::to_string(ship.draft) + " m");
-    env->depth = std::make_unique<ConstantDepth>(depth);
+    env->depth = std::make_shared<ConstantDepth>(depth);
   }
   env->rho = spec.rho.value_or(ship.rho);
-  if (spec.current) env->current = make_current(*spec.current, spec.start_time);
+  if (spec.current) env->current = make_current(*spec.current, spec.start_time, data);
   env->level_offset = spec.water_level_offset;
   if (!std::isfinite(spec.water_level_offset))
     throw InputError(spec.where, "water level offset must be finite");
@@ -344,9 +351,9 @@ std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec,
     env->epoch = *spec.start_time;
     if (wf->type == "mesh") {
       env->level_field =
-          std::make_shared<MeshWaterLevel>(load_mesh(wf->mesh.file, wf->mesh.options));
+          std::make_shared<MeshWaterLevel>(data.mesh(wf->mesh.file, wf->mesh.options));
     } else {
-      GaugeRecord rec = read_gauge(wf->file);
+      GaugeRecord rec = *data.gauge(wf->file);
       double gn = 0, ge = 0;
       if (wf->celerity > 0) {
         // The gauge's position in the local frame of the bathymetry mesh.

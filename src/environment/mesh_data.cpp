@@ -1,8 +1,6 @@
 #include "ftsim/environment/mesh_data.hpp"
 
 #include <cmath>
-#include <map>
-#include <mutex>
 
 #include "ftsim/core/datetime.hpp"
 #include "ftsim/core/text.hpp"
@@ -101,19 +99,7 @@ std::shared_ptr<const MeshData> build_mesh_data(RawMesh raw, const MeshReadOptio
 }
 
 std::shared_ptr<const MeshData> load_mesh(const std::string& path, const MeshReadOptions& opt) {
-  static std::mutex mu;
-  static std::map<std::string, std::shared_ptr<const MeshData>> cache;  // kept for the process
-  char org[64] = "";
-  if (opt.origin) std::snprintf(org, sizeof org, "%.10f,%.10f", opt.origin->lat, opt.origin->lon);
-  const std::string key = path + "|" + opt.format + "|" + opt.crs + "|" + org + "|" +
-                          opt.bed_variable + "|" + opt.bed_positive + "|" + opt.level_variable +
-                          "|" + opt.total_depth_variable + "|" + opt.u_variable + "|" +
-                          opt.v_variable;
-  std::lock_guard<std::mutex> lock(mu);
-  if (auto it = cache.find(key); it != cache.end()) return it->second;
-  auto d = build_mesh_data(read_raw_mesh(path, opt), opt, path);
-  cache[key] = d;
-  return d;
+  return build_mesh_data(read_raw_mesh(path, opt), opt, path);
 }
 
 }  // namespace ftsim

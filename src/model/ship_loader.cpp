@@ -294,7 +294,14 @@ std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
   fs::path file(path);
   if (paths::is_folder(file)) file /= "ship.xml";
   if (!paths::is_file(file)) throw InputError({file.string(), 0, ""}, "ship file not found");
-  const io::XmlSection root = io::load_xml(file.string());
+  const fs::path dir = file.parent_path();
+  return load_ship(file.string(), io::load_xml(file.string()),
+                   [&](const std::string& name) { return io::load_xml((dir / name).string()); });
+}
+
+std::shared_ptr<const ShipModel> load_ship(const std::string& path, const io::XmlSection& root,
+                                           const ShipFileReader& read_file) {
+  const fs::path file(path);
   io::expect_root(root, {"ship"});
   return io::reading(root, [&] {
     auto model = std::make_shared<ShipModel>();
@@ -322,7 +329,7 @@ std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
         if (!s->coeffs.empty() || !s->tables.empty() || !s->sections.empty())
           throw InputError(s->where(), "component with file=\"" + *ext +
                                            "\" has content of its own: put it in the file");
-        io::XmlSection sub = io::load_xml((file.parent_path() / *ext).string());
+        io::XmlSection sub = read_file(*ext);
         io::expect_root(sub, {"component"});
         if (const auto sub_type = sub.attribute("type"); sub_type && *sub_type != *type)
           throw InputError(sub.where(), "component file has type '" + *sub_type +

@@ -7,7 +7,6 @@
 
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/study/study.hpp"
 
 namespace ftsim {
@@ -79,27 +78,14 @@ std::vector<BatchCase> make_batch(const std::vector<std::string>& files,
   return out;
 }
 
-ShipCache load_batch_ships(const std::vector<BatchCase>& cases) {
-  ShipCache ships;
-  std::set<std::string> failed;
-  for (const auto& c : cases) {
-    if (ships.count(c.scenario.ship) || failed.count(c.scenario.ship)) continue;
-    try {
-      ships[c.scenario.ship] = load_ship(c.scenario.ship);
-    } catch (const std::exception&) {
-      failed.insert(c.scenario.ship);  // run_batch reports the error on each case
-    }
-  }
-  return ships;
-}
-
 std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
                                    const std::string& out_dir) {
-  return run_batch(cases, jobs, out_dir, load_batch_ships(cases));
+  Resources resources;
+  return run_batch(cases, jobs, out_dir, resources);
 }
 
 std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
-                                   const std::string& out_dir, const ShipCache& ships) {
+                                   const std::string& out_dir, Resources& resources) {
   std::vector<study::PoolCase> pool;
   std::vector<BatchResult> results(cases.size());
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -124,7 +110,7 @@ std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs
     // A folder left by an earlier batch must not stand beside this batch's table.
     if (!out_dir.empty()) std::filesystem::remove_all(std::filesystem::path(out_dir) / cases[i].id);
   };
-  study::run_pool(pool, jobs, out_dir, ships, h);
+  study::run_pool(pool, jobs, out_dir, resources, h);
   return results;
 }
 

@@ -13,7 +13,7 @@
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 namespace ftsim::study {
 

@@ -6,7 +6,6 @@
 #include <thread>
 
 #include "ftsim/core/error.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/record/csv_sink.hpp"
 #include "ftsim/record/output_folder.hpp"
 
@@ -30,16 +29,17 @@ void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)
 }
 
 void run_pool(const std::vector<PoolCase>& cases, int jobs, const std::string& out_dir,
-              const ShipCache& preloaded, const PoolHooks& hooks) {
-  // Each ship once, before the threads start; then shared read-only.
-  ShipCache ships = preloaded;
+              Resources& resources, const PoolHooks& hooks) {
+  // Each ship once, before the threads start (a ship that does not load fails every case that
+  // needs it with its error); meshes, grids and gauges load once, on the first case that needs
+  // them, and the other cases share them (scenario/resources.hpp).
   std::map<std::string, std::string> ship_errors;
   for (const auto& c : cases) {
     if (!c.load_error.empty() || !c.scenario) continue;
     const std::string& f = c.scenario->ship;
-    if (ships.count(f) || ship_errors.count(f)) continue;
+    if (ship_errors.count(f)) continue;
     try {
-      ships[f] = load_ship(f);
+      resources.ship(f);
     } catch (const std::exception& e) {
       ship_errors[f] = e.what();
     }
@@ -52,11 +52,11 @@ void run_pool(const std::vector<PoolCase>& cases, int jobs, const std::string& o
     try {
       if (!c.load_error.empty()) throw InputError(c.load_error);
       if (!c.scenario) throw InputError("case '" + c.id + "' has no scenario");
-      const auto it = ships.find(c.scenario->ship);
-      if (it == ships.end()) throw InputError(ship_errors.at(c.scenario->ship));
+      if (const auto e = ship_errors.find(c.scenario->ship); e != ship_errors.end())
+        throw InputError(e->second);
       if (out_dir.empty()) {
         const RunOutput out =
-            run_scenario(*c.scenario, it->second, RunRecording{nullptr, hooks.keep_trajectory});
+            run_scenario(*c.scenario, resources, RunRecording{nullptr, hooks.keep_trajectory});
         if (hooks.on_run) hooks.on_run(i, out, "");
       } else {
         // Rows stream to trajectory.csv inside a fresh folder renamed into place when the case
@@ -65,7 +65,7 @@ void run_pool(const std::vector<PoolCase>& cases, int jobs, const std::string& o
         RunOutput out;
         {
           CsvSink csv(folder.file("trajectory.csv"));
-          out = run_scenario(*c.scenario, it->second, RunRecording{&csv, hooks.keep_trajectory});
+          out = run_scenario(*c.scenario, resources, RunRecording{&csv, hooks.keep_trajectory});
         }
         // The rows are in trajectory.csv already: write only the summary and events (the kept
         // rows, if any, are moved aside meanwhile).

@@ -393,7 +393,8 @@ RunSummary run_cases(const Manifest& m, const std::vector<Case>& all_cases,
     }
     o.log(line);
   };
-  run_pool(pool, o.jobs, dir, {}, h);
+  Resources own;
+  run_pool(pool, o.jobs, dir, o.resources ? *o.resources : own, h);
   return sum;
 }
 

@@ -11,7 +11,7 @@
 #include "ftsim/autopilot/io/track.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/planning/planner.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 using namespace ftsim;
 using namespace ftsim::planning;

@@ -12,7 +12,7 @@
 
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 using namespace ftsim;
 

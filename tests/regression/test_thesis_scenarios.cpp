@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 using namespace ftsim;
 

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "ftsim/core/error.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 namespace fs = std::filesystem;
 using namespace ftsim;

@@ -11,7 +11,7 @@
 #include "ftsim/io/csv.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_loader.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 namespace fs = std::filesystem;
 using namespace ftsim;

@@ -16,7 +16,7 @@
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
 #include "ftsim/model/ship_loader.hpp"
 #include "ftsim/model/tabular_propeller.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 #include "ftsim/sim/actuators.hpp"
 #include "ftsim/sim/steady_state.hpp"
 

@@ -12,7 +12,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/model/ship_loader.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 #include "ftsim/sim/steady_state.hpp"
 #include "ftsim/study/pmtc_study.hpp"
 

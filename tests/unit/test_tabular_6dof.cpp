@@ -18,7 +18,7 @@
 #include "ftsim/model/tabular_hull.hpp"
 #include "ftsim/model/tabular_propeller.hpp"
 #include "ftsim/model/tabular_rudder.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 #include "ftsim/sim/dynamics.hpp"
 #include "ftsim/sim/steady_state.hpp"
 

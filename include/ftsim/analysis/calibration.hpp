@@ -173,6 +173,12 @@ struct CalibrateOptions {
   bool identifiability = true;
 };
 
+/// Fit every stage (stages are independent: a spec holding one stage fits it exactly as in the
+/// whole spec), in memory: nothing is written. StageFit::after is left empty.
+CalibrationResult fit_calibration(const CalibrationSpec& spec, const CalibrateOptions& options);
+/// The base ship with every stage's factors, and calibration_factors.csv, into `out_dir`.
+void write_calibrated_ship(const CalibrationSpec& spec, const CalibrationResult& fitted,
+                           const std::string& out_dir);
 /// Fit every stage, write the calibrated ship (output_ship) and the report. `threads` > 1 runs
 /// stages in parallel. progress: optional log stream.
 CalibrationResult calibrate(const CalibrationSpec& spec, int threads, std::ostream* progress);

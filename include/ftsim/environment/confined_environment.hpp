@@ -15,10 +15,10 @@ namespace ftsim {
 
 class ConfinedEnvironment : public Environment {
  public:
-  std::unique_ptr<DepthField> depth;      // required
-  double water_level = 0.0;               // constant level above datum (m), if no series
-  TimeSeries water_level_series;          // channel 0 = level (m); overrides the constant
-  std::unique_ptr<CurrentField> current;  // may be null = no current
+  std::shared_ptr<const DepthField> depth;  // required (shared read-only: grids, meshes)
+  double water_level = 0.0;                 // constant level above datum (m), if no series
+  TimeSeries water_level_series;            // channel 0 = level (m); overrides the constant
+  std::unique_ptr<CurrentField> current;    // may be null = no current
   double wind_speed = 0.0;
   double wind_from = 0.0;
   double rho = 1025.0;

@@ -49,12 +49,12 @@ class SeriesCurrent : public CurrentField {
 /// gradient), optionally scaled in time by a factor series (e.g. a tidal coefficient).
 class GridCurrent : public CurrentField {
  public:
-  GridCurrent(std::unique_ptr<DepthGrid> north, std::unique_ptr<DepthGrid> east,
+  GridCurrent(std::shared_ptr<const DepthGrid> north, std::shared_ptr<const DepthGrid> east,
               TimeSeries factor /* may be empty = 1 */);
   CurrentQuery at(double t, double x, double y) const override;
 
  private:
-  std::unique_ptr<DepthGrid> n_, e_;
+  std::shared_ptr<const DepthGrid> n_, e_;
   TimeSeries factor_;
 };
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ftsim/environment/environment.hpp"
+#include "ftsim/environment/environment_data.hpp"
 #include "ftsim/environment/environment_spec.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 
@@ -20,6 +21,10 @@ namespace ftsim {
 /// grid"> section, wind_speed + wind_from (COMING FROM), rho. Unknown fields are InputErrors.
 EnvironmentSpec read_environment(const io::XmlSection& sec, const std::string& base_dir);
 
+/// Builds the environment of a spec; its meshes, grids and gauge records come from `data`
+/// (scenario/resources.hpp shares them between runs). Without `data` every file is read anew.
+std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec, const Particulars& ship,
+                                              EnvironmentData& data);
 std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec, const Particulars& ship);
 /// Shorthand: make_environment(read_environment(sec, base_dir), ship).
 std::unique_ptr<Environment> make_environment(const io::XmlSection& sec,

@@ -61,8 +61,8 @@ RawMesh read_raw_mesh(const std::string& path, const MeshReadOptions& opt);
 /// without a bed, a level) are left out of the index (dry / no data: outside the domain).
 std::shared_ptr<const MeshData> build_mesh_data(RawMesh raw, const MeshReadOptions& opt,
                                                 const std::string& file);
-/// read + build, cached per (path, options) for the life of the process so that the cases of a
-/// study share one copy read-only.
+/// read + build (every call reads the file: scenario/resources.hpp keeps one copy per path and
+/// options for the runs of a program).
 std::shared_ptr<const MeshData> load_mesh(const std::string& path, const MeshReadOptions& opt);
 
 }  // namespace ftsim

@@ -43,6 +43,14 @@ inline constexpr double kDefaultMaxPitchRate = 0.1;
 /// Load a ship from a folder (containing ship.xml) or directly from an .xml file.
 std::shared_ptr<const ShipModel> load_ship(const std::string& path);
 
+/// The section of a file the ship file references (component file="..."), by that name.
+using ShipFileReader = std::function<io::XmlSection(const std::string& name)>;
+/// Load a ship from its parsed ship file `root` (`path` names it: its folder is the ship's
+/// source_dir and, without a name attribute, its name), with the referenced files from
+/// `read_file`: e.g. sections edited in memory (calibration) instead of files.
+std::shared_ptr<const ShipModel> load_ship(const std::string& path, const io::XmlSection& root,
+                                           const ShipFileReader& read_file);
+
 /// Particulars from a <particulars> section (exposed for tools that build ships).
 Particulars read_particulars(const io::XmlSection& sec);
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "ftsim/record/output_folder.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 namespace ftsim {
 

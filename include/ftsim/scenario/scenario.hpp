@@ -2,19 +2,16 @@
 // A scenario = one ship, one environment, one autopilot (standard manoeuvre or controller), the
 // approach (speed, optional propeller rate, position, heading) and the run settings. Read from a
 // scenario XML file (docs/scenario.md) or built in memory by the manoeuvre commands of the CLI.
-// run_scenario(): steady approach -> the pilot's typed spec (read from the autopilot file, or
-// given) -> Simulation -> KPIs + summary.
+// Runs: scenario/run_plan.hpp (prepare -> execute -> summarize -> write).
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "ftsim/environment/environment_spec.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_model.hpp"
+#include "ftsim/sim/dynamics.hpp"
 #include "ftsim/sim/pilot_registry.hpp"
-#include "ftsim/sim/simulation.hpp"
-#include "ftsim/sim/steady_state.hpp"
 
 namespace ftsim {
 
@@ -79,37 +76,5 @@ Scenario scenario_from_input_list(const std::string& path, const InputListRun& r
 /// or neither (deep water). `what` names the source in messages (e.g. "--ukc").
 EnvironmentSpec uniform_environment(std::optional<double> depth, std::optional<double> ukc_pct,
                                     const std::string& what = "command line");
-
-struct RunOutput {
-  RunResult result;
-  SteadyApproach approach;
-  std::shared_ptr<const ShipModel> ship;
-  SimConfig config;
-  double depth = 0;       // water depth at the start (m, inf = deep)
-  std::string manoeuvre;  // type_auto
-  nlohmann::json kpis;
-  nlohmann::json summary;  // the whole summary (summary.json)
-};
-
-/// Where a scenario run's rows go. By default every row is kept in RunOutput::result.trajectory;
-/// with keep_trajectory = false the rows only stream to `sink` and the KPIs are computed from the
-/// few channels their extractor needs (manoeuvres::kpi_channels) or on the fly, so the memory of a
-/// run does not grow with its length beyond those channels.
-struct RunRecording {
-  RowSink* sink = nullptr;
-  bool keep_trajectory = true;
-};
-
-/// Run a scenario (the ship is loaded from scenario.ship unless given).
-RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship = nullptr,
-                       const RunRecording& rec = {});
-
-/// summary.json and events.csv into an existing folder (trajectory.csv too unless the run streamed
-/// its rows, i.e. out.result.trajectory has no columns). OutputError on failure.
-void write_run_files(const RunOutput& out, const std::string& dir);
-
-/// Write DIR/trajectory.csv, DIR/summary.json and DIR/events.csv through an OutputFolder: into
-/// a fresh temporary folder renamed into place, so DIR never mixes two runs' files.
-void write_run(const RunOutput& out, const std::string& dir);
 
 }  // namespace ftsim

@@ -29,8 +29,6 @@ struct BatchResult {
   std::size_t events = 0;
 };
 
-using study::ShipCache;
-
 /// Cases for every scenario x speed x ukc (an empty sweep list keeps the scenario's own value).
 /// A scenario that does not load, or a sweep that cannot apply to it (--ukc on a bathymetry),
 /// becomes a case carrying its load_error; the other cases are unaffected.
@@ -38,17 +36,14 @@ std::vector<BatchCase> make_batch(const std::vector<std::string>& scenario_files
                                   const std::vector<double>& speeds_ms,
                                   const std::vector<double>& ukc_pct);
 
-/// The ship models of the cases, each loaded once (keyed by Scenario::ship). A ship that does not
-/// load is left out; run_batch then reports its error on every case that needs it.
-ShipCache load_batch_ships(const std::vector<BatchCase>& cases);
-
 /// Run every case on `jobs` threads; each case's outputs go to out_dir/<id>/ (nothing is written
-/// when out_dir is empty; a failed case leaves no folder). Results in case order.
+/// when out_dir is empty; a failed case leaves no folder). Results in case order. Ships and
+/// waterway data come from `resources` (repeated batches over the same ships, e.g. autotune,
+/// load them once), or without it from the batch's own.
 std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
                                    const std::string& out_dir);
-/// The same with ships already loaded (repeated batches over the same ships, e.g. autotune).
 std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
-                                   const std::string& out_dir, const ShipCache& ships);
+                                   const std::string& out_dir, Resources& resources);
 
 /// The batch table as CSV (id, status, end reason, sailed time, events, KPIs..., error).
 std::string batch_csv(const std::vector<BatchResult>& results);

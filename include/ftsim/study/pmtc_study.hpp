@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 namespace ftsim::study {
 

@@ -1,26 +1,24 @@
 #pragma once
-// The run machinery shared by studies and batches: a thread pool, ships loaded once and shared
-// read-only by every thread (model constant, state per run), and run_pool(), which runs cases
-// into OUT/<id>/ through an OutputFolder (a fresh temporary folder renamed into place when the
-// case is complete, so a killed or failed run leaves nothing half-written) and records a case
-// that fails (its error) while the rest go on. `ftsim study` (study.hpp) adds plans, resume,
-// shards and statistics on top; `ftsim batch` (batch.hpp) is a thin form of it.
+// The run machinery shared by studies and batches: a thread pool, ships and waterway data loaded
+// once (scenario/resources.hpp) and shared read-only by every thread (model constant, state per
+// run), and run_pool(), which runs cases into OUT/<id>/ through an OutputFolder (a fresh temporary
+// folder renamed into place when the case is complete, so a killed or failed run leaves nothing
+// half-written) and records a case that fails (its error) while the rest go on. `ftsim study`
+// (study.hpp) adds plans, resume, shards and statistics on top; `ftsim batch` (batch.hpp) is a thin
+// form of it.
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 namespace ftsim::study {
 
 /// body(i) for every i in [0, n) on min(jobs, n) threads, indices handed out in increasing
 /// order. body must not throw (catch per case).
 void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)>& body);
-
-/// Ship models keyed by ship folder (Scenario::ship), shared read-only.
-using ShipCache = std::map<std::string, std::shared_ptr<const ShipModel>>;
 
 /// One case of the pool.
 struct PoolCase {
@@ -44,10 +42,10 @@ struct PoolHooks {
   std::function<void(std::size_t i, bool ok)> on_done;
 };
 
-/// Run `cases` on `jobs` threads. The ships of `ships` are used as given; any other ship is
-/// loaded once here (a ship that does not load fails every case that needs it). With `out_dir`
-/// empty nothing is written (on_run gets an empty folder name).
+/// Run `cases` on `jobs` threads. Ships, meshes, grids and gauges come from `resources` (each
+/// loaded once; a ship that does not load fails every case that needs it). With `out_dir` empty
+/// nothing is written (on_run gets an empty folder name).
 void run_pool(const std::vector<PoolCase>& cases, int jobs, const std::string& out_dir,
-              const ShipCache& ships, const PoolHooks& hooks);
+              Resources& resources, const PoolHooks& hooks);
 
 }  // namespace ftsim::study

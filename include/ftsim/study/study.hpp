@@ -71,6 +71,9 @@ struct RunOptions {
   bool resume = false;    // skip cases whose case.json exists
   bool progress = false;  // a progress bar with ETA on stderr (a TTY); else plain lines
   std::function<void(const std::string&)> log;  // lines of progress (may be empty)
+  /// Ships, meshes, grids and gauges shared by the cases (and kept after the study for the
+  /// caller); nullptr: the study's own, each file loaded once for this call.
+  Resources* resources = nullptr;
 };
 
 struct RunSummary {

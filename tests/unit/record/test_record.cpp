@@ -19,7 +19,7 @@
 #include "ftsim/record/array_sink.hpp"
 #include "ftsim/record/csv_sink.hpp"
 #include "ftsim/record/output_folder.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 using namespace ftsim;
 using ftsim::manoeuvres::turning_kpis;

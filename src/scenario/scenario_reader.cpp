@@ -1,27 +1,16 @@
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 
 #include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <set>
-#include <sstream>
 
 #include "ftsim/autopilot/io/track.hpp"
 #include "ftsim/core/datetime.hpp"
 #include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/text.hpp"
-#include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
-#include "ftsim/io/csv.hpp"
-#include "ftsim/manoeuvres/imo_criteria.hpp"
-#include "ftsim/manoeuvres/kpi_registry.hpp"
-#include "ftsim/manoeuvres/manoeuvre_spec.hpp"
-#include "ftsim/model/ship_loader.hpp"
-#include "ftsim/record/csv_sink.hpp"
-#include "ftsim/record/output_folder.hpp"
-#include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/sim/integrator.hpp"
 #include "ftsim/sim/pilot_registry.hpp"
 
@@ -33,8 +22,6 @@ namespace {
 
 using text::lower;
 using text::resolve;
-constexpr double kMaxAngleDeg = 1e6;      // larger "angles" are unit or typing errors
-constexpr double kMaxCoordinate = 1.0e7;  // m: no waterway is 10,000 km from its origin
 
 /// Read a Table 10.1 input list; its FHR-format entries that ftsim does not read are errors.
 autopilot::InputList read_checked_list(const std::string& lp) {
@@ -285,218 +272,6 @@ EnvironmentSpec uniform_environment(std::optional<double> depth, std::optional<d
   e.where = {what, 0, ""};
   e.set_uniform_depth(depth, ukc_pct, what);
   return e;
-}
-
-namespace {
-
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
-
-nlohmann::json build_summary(const Scenario& s, const RunOutput& o) {
-  using nlohmann::json;
-  const Particulars& p = o.ship->particulars;
-  json j;
-  j["scenario"] = s.name;
-  j["manoeuvre"] = o.manoeuvre;
-  j["autopilot_file"] = s.autopilot_file;
-  j["ship"] = {{"name", p.name},   {"folder", s.ship},   {"lpp_m", p.lpp},
-               {"beam_m", p.beam}, {"draft_m", p.draft}, {"scale", p.scale}};
-  j["speed_ms"] = s.speed;
-  j["speed_kn"] = units::to_kn(s.speed);
-  j["rps"] = o.approach.rps;
-  j["rpm"] = units::to_rpm(o.approach.rps);
-  j["rps_source"] = o.approach.pitch_ratio ? "shaft_rps (controllable pitch)"
-                    : s.rps                ? "given"
-                                           : "self-propulsion";
-  if (o.approach.pitch_ratio) {
-    j["pitch_ratio"] = *o.approach.pitch_ratio;
-    j["pitch_ratio_source"] = "self-propulsion";
-  }
-  j["depth_m"] = finite_or_null(o.depth);
-  j["h_over_t"] = finite_or_null(o.depth / p.draft);
-  j["ukc_pct"] = finite_or_null(100.0 * (o.depth / p.draft - 1.0));
-  j["sinkage_m"] = o.approach.sinkage;
-  j["trim_m"] = p.lpp * std::sin(o.approach.trim_angle);
-  j["initial_heading_deg"] = units::to_deg(s.heading);
-  j["integrator"] = o.config.integrator;
-  j["dt_s"] = o.config.dt;
-  j["control_period_s"] = o.config.dt * o.config.control_every;
-  j["output_period_s"] = o.config.dt * o.config.output_every;
-  if (s.start_time) j["start_time"] = format_utc(*s.start_time);
-  if (s.water_level_offset != 0) j["water_level_offset_m"] = s.water_level_offset;
-  j["status"] = o.result.failure.empty() ? "ok" : "failed";
-  if (!o.result.failure.empty()) j["failure"] = o.result.failure;
-  j["warnings"] = o.result.warnings;
-  j["end_reason"] = o.result.end_reason;
-  j["sailed_time_s"] = o.result.sailed_time;
-  j["ticks"] = o.result.ticks;
-  // KPIs: at the top level (the contract keys, e.g. first_overshoot_deg) and grouped in "kpis".
-  for (const auto& [k, v] : o.kpis.items()) j[k] = v;
-  j["kpis"] = o.kpis;
-  double max_rudder = 35.0;
-  for (const auto& r : o.ship->rudders)
-    max_rudder = std::min(max_rudder, units::to_deg(r.max_angle));
-  if (o.result.failure.empty())
-    j["imo_criteria"] = manoeuvres::imo_criteria(o.manoeuvre, o.kpis, p.lpp, s.speed, max_rudder);
-  json ev = json::array();
-  for (const auto& e : o.result.events)
-    ev.push_back(
-        {{"t_s", e.t}, {"kind", e.kind}, {"detail", e.detail}, {"x_m", e.x}, {"y_m", e.y}});
-  j["events"] = ev;
-  return j;
-}
-
-}  // namespace
-
-RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
-                       const RunRecording& rec) {
-  RunOutput o;
-  o.ship = ship ? std::move(ship) : load_ship(s.ship);
-  const ShipModel& m = *o.ship;
-  if (!std::isfinite(s.speed) || s.speed < 0)
-    throw InputError("approach speed must be a finite number >= 0 (got " + std::to_string(s.speed) +
-                     ")");
-  if (s.rps && !std::isfinite(*s.rps)) throw InputError("propeller rate must be a finite number");
-  if (!std::isfinite(s.heading) || !std::isfinite(s.x0) || !std::isfinite(s.y0))
-    throw InputError("initial position and heading must be finite numbers");
-  // Guards at the edge (docs/bad_inputs.md).
-  if (std::abs(s.heading) > units::deg(kMaxAngleDeg))
-    throw InputError("initial heading " + std::to_string(units::to_deg(s.heading)) +
-                     " deg is not an angle (|heading| <= " + std::to_string(kMaxAngleDeg) +
-                     " deg)");
-  const double heading = units::wrap_2pi(s.heading);
-  if (std::abs(s.x0) > kMaxCoordinate || std::abs(s.y0) > kMaxCoordinate)
-    throw InputError("initial position (" + std::to_string(s.x0) + ", " + std::to_string(s.y0) +
-                     ") m is beyond any waterway (|x|, |y| <= 1e7 m in the local frame)");
-  if (s.rps) {
-    for (const auto& p : m.propellers)
-      if (p.is_main() && std::abs(*s.rps) > p.max_rps)
-        throw InputError("propeller rate " + std::to_string(*s.rps * 60) +
-                         " rpm is above the ship's max_rps of propeller " + std::to_string(p.id) +
-                         " (" + std::to_string(p.max_rps * 60) + " rpm)");
-  }
-  const std::string type = s.pilot ? s.pilot->type() : manoeuvres::manoeuvre_type(s.autopilot);
-  if (!(s.speed > 0) && type != "ACCELERATION")
-    throw InputError("approach speed 0: a " + type +
-                     " needs headway (only ACCELERATION may start from rest)");
-  EnvironmentSpec env_spec = s.environment;  // + the run's absolute start and level offset
-  env_spec.start_time = s.start_time;
-  env_spec.water_level_offset += s.water_level_offset;
-  const auto env = make_environment(env_spec, m.particulars);
-
-  SimConfig& cfg = o.config;
-  // Default step: the largest step <= default_dt(ship) that divides 1 s, so the default output
-  // (every 1 s) falls on whole ticks (0.0833 s for a 320 m ship instead of 0.0894 s).
-  // The autopilot's RunFreq (thesis Table 7.8) sets the control period unless the scenario does
-  // (both: they must agree); the default step then divides that period.
-  std::optional<double> control_period = s.control_period;
-  if (const auto* rf = s.pilot ? nullptr : s.autopilot.find("RunFreq")) {
-    const double f = s.autopilot.real("RunFreq", "1/s", "1/s");
-    if (!(f > 0)) throw InputError(s.autopilot.where(*rf), "RunFreq must be > 0 Hz");
-    if (control_period && std::abs(*control_period * f - 1.0) > 1e-9)
-      throw InputError(s.autopilot.where(*rf),
-                       "RunFreq " + rf->value +
-                           " Hz disagrees with the scenario's control_period " +
-                           std::to_string(*control_period) + " s");
-    control_period = 1.0 / f;
-  }
-  const double dt_ship = default_dt(m.particulars);
-  const double unit = control_period.value_or(1.0);  // default step divides this period
-  cfg.dt = s.dt.value_or(dt_ship < unit ? unit / std::ceil(unit / dt_ship - 1e-9) : unit);
-  if (!(cfg.dt > 0) || !std::isfinite(cfg.dt)) throw InputError("dt must be a positive number");
-  cfg.control_every =
-      control_period ? ticks_for_period(*control_period, cfg.dt, "control period") : 1;
-  cfg.output_every = s.output_period
-                         ? ticks_for_period(*s.output_period, cfg.dt, "output period")
-                         : std::max(1, static_cast<int>(std::lround(1.0 / cfg.dt)));  // ~1 s
-  cfg.t_max = s.duration.value_or(3600.0);
-  if (!(cfg.t_max > 0) || !std::isfinite(cfg.t_max)) throw InputError("duration must be positive");
-  cfg.integrator = s.integrator;
-  cfg.stop_on_bank_contact = s.stop_on_bank_contact;
-  cfg.bank_sampling = s.bank_sampling;
-
-  o.approach = steady_approach(m, *env, s.speed, s.rps, heading, s.x0, s.y0);
-  o.depth =
-      env->sample(0.0, o.approach.init.state.eta, o.approach.init.state.nu, m.particulars).depth;
-  // The ship's tables cover T/h in [0, max]: a start beyond is a clamped extrapolation.
-  const double t_over_h = m.particulars.draft / o.depth;
-  // (1e-3: the tables' T/h column names are rounded, e.g. "T/h=0.8333" for h/T = 1.2)
-  if (std::isfinite(o.depth) && t_over_h > m.max_t_over_h() * (1 + 1e-3))
-    throw InputError("water depth " + std::to_string(o.depth) + " m (T/h " +
-                     std::to_string(t_over_h) + ", UKC " +
-                     std::to_string(100.0 * (o.depth / m.particulars.draft - 1.0)) +
-                     " %) is shallower than the ship's tables cover (T/h <= " +
-                     std::to_string(m.max_t_over_h()) +
-                     ", UKC >= " + std::to_string(100.0 * (1.0 / m.max_t_over_h() - 1.0)) + " %)");
-
-  PilotContext ctx;
-  ctx.model = o.ship.get();
-  ctx.environment = env.get();
-  ctx.jobs = s.pilot_jobs;
-  ctx.base_dir =
-      s.autopilot_file.empty() ? s.base_dir : fs::path(s.autopilot_file).parent_path().string();
-  ctx.approach_speed = s.speed;
-  ctx.approach_rps = o.approach.rps;
-  ctx.initial_heading = heading;
-  PilotSpecPtr spec = s.pilot;
-  std::unique_ptr<Pilot> pilot;
-  if (spec) {
-    pilot = spec->make(ctx);
-  } else {
-    // A private copy of the autopilot section: the reader marks what it read, and whatever is
-    // left is an unknown field (the scenario may be shared by several runs). The pilot is made
-    // inside the reading: a failed check against the ship may come from a misspelt field.
-    const io::XmlSection autopilot = s.autopilot;
-    io::reading(autopilot, [&] {
-      spec = read_pilot_spec(autopilot, ctx);
-      pilot = spec->make(ctx);
-    });
-    io::check_consumed(autopilot);
-  }
-  o.manoeuvre = spec->type();
-
-  Simulation sim(m, *env, cfg);
-  // A run that went wrong reports no KPIs (its numbers would look like results).
-  if (rec.keep_trajectory) {
-    TrajectorySink all;
-    TeeSink tee({&all, rec.sink});
-    o.result = sim.run(o.approach.init, *pilot, tee);
-    o.result.trajectory = all.take();
-    o.kpis = o.result.failure.empty() ? manoeuvres::extract_kpis(o.result.trajectory, *spec)
-                                      : nlohmann::json::object();
-  } else {
-    auto kpi = manoeuvres::make_kpi_sink(spec);
-    TeeSink tee({kpi.get(), rec.sink});
-    o.result = sim.run(o.approach.init, *pilot, tee);
-    o.kpis = o.result.failure.empty() ? kpi->kpis() : nlohmann::json::object();
-  }
-  for (const auto& w : pilot->warnings()) o.result.warnings.push_back(w);
-  o.summary = build_summary(s, o);
-  return o;
-}
-
-void write_run_files(const RunOutput& out, const std::string& dir) {
-  if (!out.result.trajectory.columns.empty())
-    io::write_trajectory_csv((fs::path(dir) / "trajectory.csv").string(), out.result.trajectory);
-  io::write_file_atomic((fs::path(dir) / "summary.json").string(), out.summary.dump(2) + "\n");
-  std::string ev = "t [s],kind,detail,x [m],y [m]\n";
-  for (const auto& e : out.result.events) {
-    std::string detail = e.detail;
-    for (char& c : detail)
-      if (c == ',' || c == '\n') c = ';';  // keep the CSV one line per event, no quoting needed
-    append_number(ev, e.t);                // shortest round-trip, whatever the magnitude
-    ev += "," + e.kind + "," + detail + ",";
-    append_number(ev, e.x);
-    ev += ',';
-    append_number(ev, e.y);
-    ev += '\n';
-  }
-  io::write_file_atomic((fs::path(dir) / "events.csv").string(), ev);
-}
-
-void write_run(const RunOutput& out, const std::string& dir) {
-  OutputFolder folder(dir);
-  write_run_files(out, folder.path());
-  folder.commit();
 }
 
 }  // namespace ftsim
