@@ -519,7 +519,7 @@ ZigzagOutcome run_zigzag(const std::shared_ptr<const ShipModel>& ship, const Cal
 }  // namespace
 
 std::vector<TargetResult> evaluate_stage(const ShipModel& ship_ref, const CalibrationSpec& spec,
-                                         const CalibrationStage& stage) {
+                                         const CalibrationStage& stage, int jobs) {
   // A non-owning shared_ptr: run_scenario wants one, the caller owns the model.
   std::shared_ptr<const ShipModel> ship(&ship_ref, [](const ShipModel*) {});
   const double sq = std::sqrt(spec.scale);
@@ -528,6 +528,39 @@ std::vector<TargetResult> evaluate_stage(const ShipModel& ship_ref, const Calibr
   UniformEnvironment env;
   env.rho = ship->particulars.rho;
   env.depth = ship->particulars.draft * (1.0 + stage.ukc_pct / 100.0);
+  auto key_of = [](double speed_kn, const CalibrationTarget& t) {
+    char key[96];
+    std::snprintf(key, sizeof key, "%g|%g|%g|%d", speed_kn, t.rudder_deg, t.heading_deg, t.side);
+    return std::string(key);
+  };
+  if (jobs > 1) {
+    // The stage's distinct zigzags first, on `jobs` threads (each run is independent and
+    // deterministic, so the results are those of the serial loop below).
+    std::vector<std::pair<std::string, CalibrationTarget>> todo;
+    std::set<std::string> seen;
+    for (const auto& t : stage.targets) {
+      if (t.kind == TargetKind::SelfPropulsion) continue;
+      for (double v : {t.speed_kn, t.ref_speed_kn}) {
+        if (!(v > 0)) continue;
+        if (v == t.ref_speed_kn && t.kind != TargetKind::NomotoKRatio &&
+            t.kind != TargetKind::NomotoTRatio)
+          continue;
+        CalibrationTarget at = t;
+        at.speed_kn = v;
+        if (seen.insert(key_of(v, t)).second) todo.emplace_back(key_of(v, t), at);
+      }
+    }
+    std::vector<ZigzagOutcome> done(todo.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+      for (std::size_t i = next++; i < todo.size(); i = next++)
+        done[i] = run_zigzag(ship, spec, stage.ukc_pct, todo[i].second);
+    };
+    std::vector<std::thread> pool;
+    for (int k = 0; k < jobs; ++k) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+    for (std::size_t i = 0; i < todo.size(); ++i) runs.emplace(todo[i].first, done[i]);
+  }
   for (const auto& t : stage.targets) {
     TargetResult r;
     r.target = t;
@@ -541,9 +574,7 @@ std::vector<TargetResult> evaluate_stage(const ShipModel& ship_ref, const Calibr
       }
     } else {
       auto zigzag = [&](double speed_kn) -> const ZigzagOutcome& {
-        char key[96];
-        std::snprintf(key, sizeof key, "%g|%g|%g|%d", speed_kn, t.rudder_deg, t.heading_deg,
-                      t.side);
+        const std::string key = key_of(speed_kn, t);
         auto it = runs.find(key);
         if (it == runs.end()) {
           CalibrationTarget at = t;
@@ -659,8 +690,8 @@ void svd(const std::vector<std::vector<double>>& cols, std::vector<double>& sv,
 }
 
 StageFit fit_stage(const CalibrationSpec& spec, const CalibrationStage& st, const ShipFiles& base,
-                   const std::string& work_dir, const CalibrateOptions& opts,
-                   std::mutex& log_mutex) {
+                   const std::string& work_dir, const CalibrateOptions& opts, std::mutex& log_mutex,
+                   int target_jobs) {
   std::ostream* log = opts.progress;
   StageFit fit;
   fit.stage = st.name;
@@ -679,7 +710,7 @@ StageFit fit_stage(const CalibrationSpec& spec, const CalibrationStage& st, cons
   };
   {
     const auto ship = ship_with(base, st, std::vector<double>(n, 1.0), work_dir);
-    fit.before = evaluate_stage(*ship, spec, st);
+    fit.before = evaluate_stage(*ship, spec, st, target_jobs);
     fit.cost_before = calibration_cost(fit.before);
   }
   // Targets of weight 0 (or at the left-out speed) are reported but not fitted (and not
@@ -696,7 +727,7 @@ StageFit fit_stage(const CalibrationSpec& spec, const CalibrationStage& st, cons
   int evals = 0;
   auto objective = [&](const std::vector<double>& x) {
     const auto ship = ship_with(base, st, factors_of(x), work_dir);
-    double c = calibration_cost(evaluate_stage(*ship, spec, fitted));
+    double c = calibration_cost(evaluate_stage(*ship, spec, fitted, target_jobs));
     for (double v : x) c += spec.prior_weight * v * v;
     ++evals;
     if (c < best) {
@@ -754,8 +785,8 @@ StageFit fit_stage(const CalibrationSpec& spec, const CalibrationStage& st, cons
       std::vector<double> up = fit.factors, dn = fit.factors;
       up[k] *= std::exp(h);
       dn[k] *= std::exp(-h);
-      const auto ru = evaluate_stage(*ship_with(base, st, up, work_dir), spec, st);
-      const auto rd = evaluate_stage(*ship_with(base, st, dn, work_dir), spec, st);
+      const auto ru = evaluate_stage(*ship_with(base, st, up, work_dir), spec, st, target_jobs);
+      const auto rd = evaluate_stage(*ship_with(base, st, dn, work_dir), spec, st, target_jobs);
       std::vector<TargetResult> fu, fd;
       for (std::size_t i = 0; i < st.targets.size(); ++i)
         for (const auto& t : fitted.targets)
@@ -798,18 +829,23 @@ CalibrationResult fit_calibration(const CalibrationSpec& spec, const CalibrateOp
       fs::temp_directory_path() / ("ftsim_calibrate_" + std::to_string(::getpid()));
   std::atomic<std::size_t> next{0};
   std::vector<std::string> errors(spec.stages.size());
+  // Threads beyond one per stage run a stage's zigzags in parallel (e.g. one stage on 2 threads).
+  const int stage_threads =
+      std::max(1, std::min(opts.threads, static_cast<int>(spec.stages.size())));
+  const int target_jobs = std::max(1, opts.threads / stage_threads);
   auto worker = [&]() {
     for (std::size_t i = next++; i < spec.stages.size(); i = next++) {
       try {
-        res.stages[i] = fit_stage(spec, spec.stages[i], base,
-                                  (work / ("stage" + std::to_string(i))).string(), opts, log_mutex);
+        res.stages[i] =
+            fit_stage(spec, spec.stages[i], base, (work / ("stage" + std::to_string(i))).string(),
+                      opts, log_mutex, target_jobs);
       } catch (const std::exception& e) {
         errors[i] = e.what();
       }
     }
   };
   std::vector<std::thread> pool;
-  for (int k = 0; k < std::max(1, opts.threads); ++k) pool.emplace_back(worker);
+  for (int k = 0; k < stage_threads; ++k) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   for (std::size_t i = 0; i < errors.size(); ++i)
     if (!errors[i].empty())

@@ -62,8 +62,10 @@ std::vector<std::string> committed_factors(const std::string& stage) {
 std::string committed_evaluations(const std::string& stage) {
   std::istringstream in(slurp(kSrc / "config/ships/qflex_lng/calibration_report.md"));
   std::string line;
+  while (std::getline(in, line) && line != "## Cost per stage") {
+  }
   while (std::getline(in, line))
-    if (line.rfind("| " + stage + " |", 0) == 0 && line.find("evaluations") == std::string::npos) {
+    if (line.rfind("| " + stage + " |", 0) == 0) {
       const auto last = line.rfind('|', line.size() - 2);
       std::string e = line.substr(last + 1, line.size() - last - 2);
       while (!e.empty() && e.front() == ' ') e.erase(0, 1);
@@ -79,7 +81,7 @@ void check_stage(std::size_t k) {
   const std::string name = s.stages[k].name;
   s.stages = {s.stages[k]};
   CalibrateOptions o;
-  o.threads = 1;
+  o.threads = 2;  // one stage: its zigzags on 2 threads
   const CalibrationResult r = fit_calibration(s, o);
   ASSERT_EQ(r.stages.size(), 1u);
   const auto want = committed_factors(name);

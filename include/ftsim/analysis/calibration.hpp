@@ -132,9 +132,9 @@ struct TargetResult {
 };
 
 /// Simulate every target of a stage with `ship` (runs shared between targets of the same
-/// manoeuvre and speed).
+/// manoeuvre and speed; with jobs > 1 the distinct runs go on that many threads, same results).
 std::vector<TargetResult> evaluate_stage(const ShipModel& ship, const CalibrationSpec& spec,
-                                         const CalibrationStage& stage);
+                                         const CalibrationStage& stage, int jobs = 1);
 /// Weighted cost sum w (error / tolerance)^2 (NaN results cost 1e6 each).
 double calibration_cost(const std::vector<TargetResult>& r);
 
