@@ -401,4 +401,78 @@ void plot_run(const Trajectory& tr, const PlotInfo& info, const std::string& png
   io::write_file_atomic(png_path, io::encode_png_bgr(img.data, img.cols, img.rows, img.step[0]));
 }
 
+void plot_comparison(const Trajectory& tr, const PlotInfo& info, const std::string& png_path) {
+  for (const char* c : {"time", "x_measured", "y_measured", "x_simulated", "y_simulated",
+                        "heading_measured", "heading_simulated", "r_measured", "r_simulated"})
+    if (!has(tr, c))
+      throw InputError({png_path, 0, ""},
+                       std::string("comparison has no '") + c + "' column to plot");
+  if (tr.rows.size() < 2)
+    throw InputError({png_path, 0, ""}, "comparison has fewer than 2 rows: nothing to plot");
+  const auto t = tr.series("time");
+  const auto xm = tr.series("x_measured"), ym = tr.series("y_measured");
+  const auto xs = tr.series("x_simulated"), ys = tr.series("y_simulated");
+
+  cv::Mat img(info.height, info.width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int top = 80;
+  text(img, info.title.empty() ? "ftsim replay" : info.title, {info.width / 2, 32}, 0.8, kBlack, 2);
+  if (!info.subtitle.empty()) text(img, info.subtitle, {info.width / 2, 60}, 0.5, kBlack);
+
+  const int side = std::min(info.height - top - 80, info.width / 2 - 60);
+  Panel trk;
+  trk.r = cv::Rect(90, top + 25, side, side);
+  double e0 = 1e300, e1 = -1e300, n0 = 1e300, n1 = -1e300;
+  range_of(ym, e0, e1);
+  range_of(ys, e0, e1);
+  range_of(xm, n0, n1);
+  range_of(xs, n0, n1);
+  const double margin = info.lpp.value_or(0.0) * 0.6;
+  e0 -= margin, e1 += margin, n0 -= margin, n1 += margin;
+  const double span = std::max({e1 - e0, n1 - n0, 1e-3}) * 1.08;
+  const double ec = 0.5 * (e0 + e1), nc = 0.5 * (n0 + n1);
+  trk.x0 = ec - span / 2, trk.x1 = ec + span / 2, trk.y0 = nc - span / 2, trk.y1 = nc + span / 2;
+  trk.frame(img, "east y [m]", "north x [m]  (track of midship)", 8, 8);
+  trk.series(img, ym, xm, kBlack, 2);
+  trk.series(img, ys, xs, kRed, 2);
+  Legend tl;
+  tl.items = {{"measured", kBlack}, {"simulated", kRed}};
+  tl.draw(img, trk.r);
+
+  struct Hist {
+    std::string label, measured, simulated;
+    double min_span;
+  };
+  std::vector<Hist> hs = {{"heading [deg]", "heading_measured", "heading_simulated", 5.0},
+                          {"yaw rate [deg/s]", "r_measured", "r_simulated", 0.5}};
+  if (has(tr, "rudder_measured")) hs.push_back({"rudder [deg]", "rudder_measured", "", 5.0});
+  if (has(tr, "rps_measured")) hs.push_back({"propeller [rps]", "rps_measured", "", 1.0});
+  const int hx = trk.r.x + trk.r.width + 110, hw = info.width - hx - 30;
+  const int gap = 30, bottom = info.height - 50;
+  const int ph =
+      (bottom - (top + 25) - gap * (static_cast<int>(hs.size()) - 1)) / static_cast<int>(hs.size());
+  for (std::size_t k = 0; k < hs.size(); ++k) {
+    Panel p;
+    p.r = cv::Rect(hx, top + 25 + static_cast<int>(k) * (ph + gap), hw, ph);
+    p.x0 = t.front(), p.x1 = t.back();
+    const auto m = tr.series(hs[k].measured);
+    const auto sim = hs[k].simulated.empty() ? std::vector<double>() : tr.series(hs[k].simulated);
+    double lo = 1e300, hi = -1e300;
+    range_of(m, lo, hi);
+    range_of(sim, lo, hi);
+    pad(lo, hi, hs[k].min_span);
+    p.y0 = lo, p.y1 = hi;
+    const bool last = k + 1 == hs.size();
+    p.frame(img, last ? "time [s]" : "", hs[k].label, 10, 4, last);
+    p.series(img, t, m, kBlack, 2);
+    if (!sim.empty()) {
+      p.series(img, t, sim, kRed, 2);
+      Legend lg;
+      lg.items = {{"measured", kBlack}, {"simulated", kRed}};
+      lg.draw(img, p.r);
+    }
+  }
+  CV_Assert(img.type() == CV_8UC3);
+  io::write_file_atomic(png_path, io::encode_png_bgr(img.data, img.cols, img.rows, img.step[0]));
+}
+
 }  // namespace ftsim::plot

@@ -28,4 +28,10 @@ PlotInfo info_from_summary(const std::string& summary_json_path);
 /// panels whose columns are missing are left out. InputError if the track is too short to plot.
 void plot_run(const Trajectory& traj, const PlotInfo& info, const std::string& png_path);
 
+/// Measured against simulated (ftsim replay): the two tracks, heading and yaw rate, with the
+/// recorded rudder and propeller rate below. `comparison` has the columns of
+/// analysis::ReplayResult::comparison (time, x/y/heading/r _measured and _simulated, ...).
+void plot_comparison(const Trajectory& comparison, const PlotInfo& info,
+                     const std::string& png_path);
+
 }  // namespace ftsim::plot
