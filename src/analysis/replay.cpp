@@ -287,7 +287,13 @@ MeasuredRecord read_record(const std::string& csv_path, const RecordMapping& m) 
   const io::CsvTable tab = io::read_csv(csv_path);
   std::set<std::string> names(tab.header.begin(), tab.header.end());
   auto column = [&](const ColumnRef& c) {
-    const auto it = std::find(tab.header.begin(), tab.header.end(), c.name);
+    auto it = std::find(tab.header.begin(), tab.header.end(), c.name);
+    // NAME also finds a header "NAME [unit]" (ftsim's own CSVs), when no header is NAME itself.
+    if (it == tab.header.end())
+      it = std::find_if(tab.header.begin(), tab.header.end(), [&](const std::string& h) {
+        return h.size() > c.name.size() + 3 &&
+               h.compare(0, c.name.size() + 2, c.name + " [") == 0 && h.back() == ']';
+      });
     if (it == tab.header.end()) {
       const std::string hint = io::nearest_name(c.name, names);
       throw InputError({csv_path, 1, c.option},
@@ -314,12 +320,6 @@ MeasuredRecord read_record(const std::string& csv_path, const RecordMapping& m) 
   MeasuredRecord r;
   r.file = csv_path;
   r.t = column(m.time);
-  if (r.t.size() < 2) throw InputError({csv_path, 0, ""}, "the record has fewer than 2 rows");
-  for (std::size_t i = 1; i < r.t.size(); ++i)
-    if (!(r.t[i] > r.t[i - 1]))
-      throw InputError({csv_path, static_cast<int>(i + 2), m.time.name},
-                       "time does not increase (" + std::to_string(r.t[i]) + " s after " +
-                           std::to_string(r.t[i - 1]) + " s)");
   r.x = column(m.x);
   r.y = column(m.y);
   r.heading = column(m.heading);
@@ -337,6 +337,12 @@ MeasuredRecord read_record(const std::string& csv_path, const RecordMapping& m) 
     r.wind_speed = column(*m.wind_speed);
     r.wind_from = column(*m.wind_from);
   }
+  if (r.t.size() < 2) throw InputError({csv_path, 0, ""}, "the record has fewer than 2 rows");
+  for (std::size_t i = 1; i < r.t.size(); ++i)
+    if (!(r.t[i] > r.t[i - 1]))
+      throw InputError({csv_path, static_cast<int>(i + 2), m.time.name},
+                       "time does not increase (" + std::to_string(r.t[i]) + " s after " +
+                           std::to_string(r.t[i - 1]) + " s)");
   return r;
 }
 

@@ -10,6 +10,7 @@
 #include "ftsim/analysis/calibration.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/model/ship_loader.hpp"
+#include "regression_records.hpp"
 
 namespace {
 
@@ -67,6 +68,8 @@ struct RegressionArgs {
   std::string ship;
   std::vector<double> predict_kn;
   bool json = false;
+  std::string records, junit;
+  CLI::Option* spec_opt = nullptr;
 };
 
 /// Predictions at speeds without recorded data: for each stage (depth), the self-propulsion
@@ -134,14 +137,30 @@ const ftsim::cli::Registrar kRegression("regression", [](CLI::App& app) {
       app.add_subcommand("regression",
                          "Compare the calibrated ship with the recorded tests (case, recorded, "
                          "simulated, error, tolerance)");
-  s->add_option("spec", args->spec, "calibration spec (default config/calibration/qflex_lng.xml)");
+  args->spec_opt = s->add_option("spec", args->spec,
+                                 "calibration spec (default config/calibration/qflex_lng.xml)");
   s->add_option("--ship", args->ship, "ship folder to test (default: the spec's output ship)");
   s->add_flag("--json", args->json, "JSON output");
+  s->add_option("--records", args->records,
+                "instead of the spec: every record of this folder (calibration specs *.xml, "
+                "records.lst of time series replayed with its replay_mapping.txt) against --ship; "
+                "exit 4 if a case fails");
+  s->add_option("--junit", args->junit,
+                "with --records: JUnit XML, one testcase per record and "
+                "quantity");
   s->add_option("--predict", args->predict_kn,
                 "instead of the recorded cases: predictions at these speeds (kn), e.g. "
                 "--predict 11 13 16");
   s->callback([args] {
     using namespace ftsim::analysis;
+    if (!args->records.empty()) {
+      if (args->spec_opt->count() > 0 || !args->predict_kn.empty())
+        throw ftsim::InputError("--records takes no spec and no --predict");
+      ftsim::cli::exit_code() =
+          ftsim::cli::records_regression(args->records, args->ship, args->junit, args->json);
+      return;
+    }
+    if (!args->junit.empty()) throw ftsim::InputError("--junit needs --records");
     const CalibrationSpec spec = read_calibration_spec(args->spec);
     if (!args->predict_kn.empty()) {
       for (double v : args->predict_kn)

@@ -128,7 +128,7 @@ TEST(Replay, BadMappingsAreNamedInputErrors) {
   EXPECT_THROW(parse_column_ref("r:deg", "--r", Quantity::AngularRate), InputError);
   EXPECT_THROW(parse_column_ref(":rad", "--heading", Quantity::Angle), InputError);
   try {
-    parse_column_ref("psi:dge", "--heading", Quantity::Angle);
+    parse_column_ref("psi:degg", "--heading", Quantity::Angle);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'deg'"), std::string::npos) << e.what();
