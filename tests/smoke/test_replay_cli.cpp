@@ -124,6 +124,19 @@ TEST(ReplayCli, BadMappingsExit2) {
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("--x"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+  // --environment: the file is read strictly (a misspelt field is an input error).
+  const fs::path env = tmp("env.xml");
+  std::ofstream(env)
+      << "<environment><coeff name=\"depht\" unit=\"m\" value=\"0.4\"/></environment>\n";
+  r = ftsim(base + " --environment " + env.string());
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("did you mean 'depth'"), std::string::npos) << r.err;
+  std::ofstream(env)
+      << "<environment><coeff name=\"depth\" unit=\"m\" value=\"0.4\"/></environment>\n";
+  r = ftsim(base + " --environment " + env.string() + " --no-plot");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  fs::remove(env);
+  fs::remove_all(out);
 }
 
 /// One Esso group as a CI regression: every record x 6 quantities, all within the guards.
