@@ -5,9 +5,10 @@
 //   - calibration specs (*.xml with a <calibration> root, e.g. config/calibration): their
 //     summary targets (K, T, overshoots, self-propulsion rates of config/calibration/recorded),
 //     each with the spec's tolerance;
-//   - records.lst: time-series records replayed with the folder's replay_mapping.txt, one line
-//     per file or glob (relative to the folder) followed by the tolerances of the quantities to
-//     check, e.g.  ../data/turning/*.csv rmse_r_deg_s=1.0 max_position_error_m=12
+//   - records.lst: time-series records replayed with the folder's replay_mapping.txt (or the
+//     file of a `mapping FILE` line; `dt SECONDS` sets the tick), one line per file or glob
+//     (relative to the folder) followed by the tolerances of the quantities to check, e.g.
+//     ../data/turning/*.csv rmse_r_deg_s=1.0 max_position_error_m=12
 // A case fails when its value exceeds the tolerance (or the run failed); exit 4 if any fails.
 #include "regression_records.hpp"
 
@@ -82,7 +83,9 @@ std::vector<std::string> expand(const fs::path& dir, const std::string& pattern,
 void replay_cases(const fs::path& dir, const std::string& ship_dir, std::vector<Case>& cases) {
   const fs::path list = dir / "records.lst";
   // The mapping: replay_mapping.txt beside the list, or the file of a `mapping FILE` line.
+  // `dt SECONDS`: the replays' integration tick (default: as ftsim replay).
   std::string mapping_file = (dir / "replay_mapping.txt").string();
+  analysis::ReplayOptions opt;
   {
     std::ifstream in(list);
     std::string line, word, file;
@@ -90,10 +93,16 @@ void replay_cases(const fs::path& dir, const std::string& ship_dir, std::vector<
     while (std::getline(in, line)) {
       ++n;
       std::stringstream ss(line);
-      if (ss >> word && word == "mapping") {
+      if (!(ss >> word)) continue;
+      if (word == "mapping") {
         if (!(ss >> file))
           throw InputError({list.string(), n, "mapping"}, "expected 'mapping FILE'");
         mapping_file = (dir / file).lexically_normal().string();
+      } else if (word == "dt") {
+        double dt = 0;
+        if (!(ss >> dt) || !(dt > 0) || !std::isfinite(dt))
+          throw InputError({list.string(), n, "dt"}, "expected 'dt SECONDS' (positive)");
+        opt.dt = dt;
       }
     }
   }
@@ -113,7 +122,7 @@ void replay_cases(const fs::path& dir, const std::string& ship_dir, std::vector<
     ++n;
     std::stringstream ss(line);
     std::string pattern;
-    if (!(ss >> pattern) || pattern[0] == '#' || pattern == "mapping") continue;
+    if (!(ss >> pattern) || pattern[0] == '#' || pattern == "mapping" || pattern == "dt") continue;
     std::vector<std::pair<std::string, double>> tols;
     std::string tok;
     while (ss >> tok) {
@@ -145,7 +154,7 @@ void replay_cases(const fs::path& dir, const std::string& ship_dir, std::vector<
       analysis::ReplayErrors e;
       try {
         const analysis::ReplayResult r =
-            analysis::replay(*ship, *env, analysis::read_record(file, mapping));
+            analysis::replay(*ship, *env, analysis::read_record(file, mapping), opt);
         e = r.errors;
         failure = r.failure;
       } catch (const SimulationError& err) {
