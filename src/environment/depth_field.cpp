@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "ftsim/core/input_file.hpp"
 #include "ftsim/core/text.hpp"
 
 namespace ftsim {
@@ -162,13 +163,7 @@ double parse_number(const std::string& tok, const SourceLocation& where) {
   return v;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError({path, 0, ""}, "cannot open file");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+std::string read_file(const std::string& path) { return paths::read_input_file(path); }
 
 }  // namespace
 

@@ -52,6 +52,7 @@ RawMesh read_selafin(const std::string& path, const MeshReadOptions& opt);  // m
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMaxMeshValues = 2e8;  // per variable (nodes x times, cells x nodes per cell)
 
 class NcFile {
  public:
@@ -146,8 +147,7 @@ class NcFile {
   }
   /// The whole variable as doubles; _FillValue / missing_value and non-finite values -> NaN.
   std::vector<double> doubles(const std::string& name) const {
-    std::size_t n = 1;
-    for (auto s : shape(name)) n *= s;
+    const std::size_t n = values(name, shape(name));
     std::vector<double> out(n);
     const int rc = nc_get_var_double(id_, var(name), out.data());
     if (rc != NC_NOERR)
@@ -158,8 +158,7 @@ class NcFile {
   /// Slab [start, start+count) of a variable as doubles (masked as doubles()).
   std::vector<double> slab(const std::string& name, const std::vector<std::size_t>& start,
                            const std::vector<std::size_t>& count) const {
-    std::size_t n = 1;
-    for (auto s : count) n *= s;
+    const std::size_t n = values(name, count);
     std::vector<double> out(n);
     const int rc = nc_get_vara_double(id_, var(name), start.data(), count.data(), out.data());
     if (rc != NC_NOERR)
@@ -168,8 +167,7 @@ class NcFile {
     return out;
   }
   std::vector<long long> integers(const std::string& name) const {
-    std::size_t n = 1;
-    for (auto s : shape(name)) n *= s;
+    const std::size_t n = values(name, shape(name));
     std::vector<long long> out(n);
     const int rc = nc_get_var_longlong(id_, var(name), out.data());
     if (rc != NC_NOERR)
@@ -180,7 +178,7 @@ class NcFile {
   std::vector<std::string> strings(const std::string& name) const {
     const auto sh = shape(name);
     if (sh.size() != 2) throw InputError(where(name), "expected a 2-D char variable");
-    std::vector<char> buf(sh[0] * sh[1]);
+    std::vector<char> buf(values(name, sh));
     if (nc_get_var_text(id_, var(name), buf.data()) != NC_NOERR)
       throw InputError(where(name), "cannot read as text");
     std::vector<std::string> out;
@@ -194,6 +192,17 @@ class NcFile {
   const std::string& path() const { return path_; }
 
  private:
+  /// The number of values of a read, at most kMaxMeshValues (node and cell count limit): a
+  /// header may declare dimensions whose product no memory holds (or that overflow size_t).
+  std::size_t values(const std::string& name, const std::vector<std::size_t>& dims) const {
+    double n = 1;
+    for (auto d : dims) n *= static_cast<double>(d);
+    if (n > kMaxMeshValues)
+      throw InputError(where(name), "variable of " + std::to_string(n) +
+                                        " values is beyond what ftsim reads (at most 2e8 values "
+                                        "per variable: node and cell count limit)");
+    return static_cast<std::size_t>(n);
+  }
   void mask(const std::string& name, std::vector<double>& v) const {
     const auto fill = num_att(name, "_FillValue");
     const auto miss = num_att(name, "missing_value");

@@ -138,6 +138,11 @@ RawMesh read_selafin(const std::string& path, const MeshReadOptions&) {
     throw InputError(r.where("NELEM"), "NELEM " + std::to_string(nelem) + ", NPOIN " +
                                            std::to_string(npoin) + ", NDP " + std::to_string(ndp) +
                                            " (ftsim reads 2-D triangles or quads)");
+  if (nelem > 50'000'000 || npoin > 50'000'000)
+    throw InputError(r.where("NELEM"), "NELEM " + std::to_string(nelem) + ", NPOIN " +
+                                           std::to_string(npoin) +
+                                           ": beyond what ftsim reads (at most 5e7 elements and "
+                                           "nodes: node count limit)");
   const auto ikle = r.ints("IKLE", static_cast<std::size_t>(nelem) * static_cast<std::size_t>(ndp));
   r.ints("IPOBO", static_cast<std::size_t>(npoin));
   std::size_t size = 0;

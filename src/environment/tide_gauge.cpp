@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "ftsim/core/datetime.hpp"
+#include "ftsim/core/input_file.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 
@@ -37,6 +38,7 @@ void push(GaugeRecord& r, double t, double v, const SourceLocation& w) {
 GaugeRecord read_noos(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError({path, 0, ""}, "tide-gauge file not found");
+  paths::check_input_size(path);
   GaugeRecord r;
   r.file = path;
   std::string line;
@@ -82,6 +84,7 @@ GaugeRecord read_noos(const std::string& path) {
 GaugeRecord read_gauge_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError({path, 0, ""}, "tide-gauge file not found");
+  paths::check_input_size(path);
   GaugeRecord r;
   r.file = path;
   std::string line;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/input_file.hpp"
 #include "ftsim/core/output_error.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/record/csv_sink.hpp"
@@ -78,6 +79,7 @@ std::vector<std::string> split(const std::string& line) {
 CsvTable read_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError({path, 0, ""}, "cannot open file");
+  paths::check_input_size(path);
   CsvTable t;
   t.file = path;
   std::string line;

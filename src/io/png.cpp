@@ -11,6 +11,7 @@
 namespace ftsim::io {
 
 namespace {
+constexpr double kMaxPngPixels = 1e8;  // 10,000 x 10,000
 void append(png_structp p, png_bytep data, png_size_t n) {
   auto* out = static_cast<std::string*>(png_get_io_ptr(p));
   out->append(reinterpret_cast<const char*>(data), n);
@@ -77,6 +78,14 @@ GreyImage read_png_grey(const std::string& path) {
         type == PNG_COLOR_TYPE_PALETTE)
       png_set_rgb_to_gray_fixed(p, 1, -1, -1);  // ITU-R 601 weights, as OpenCV's grey
     png_read_update_info(p, info);
+    // The size is checked before the pixels are allocated: a header may claim 2^31 x 2^31.
+    const double pixels = static_cast<double>(png_get_image_width(p, info)) *
+                          static_cast<double>(png_get_image_height(p, info));
+    if (pixels > kMaxPngPixels)
+      throw InputError({path, 0, ""},
+                       "image of " + std::to_string(png_get_image_width(p, info)) + " x " +
+                           std::to_string(png_get_image_height(p, info)) +
+                           " pixels is beyond what ftsim reads (at most 1e8 pixels)");
     img.width = static_cast<int>(png_get_image_width(p, info));
     img.height = static_cast<int>(png_get_image_height(p, info));
     const std::size_t stride = png_get_rowbytes(p, info);
@@ -87,6 +96,9 @@ GreyImage read_png_grey(const std::string& path) {
       rows[static_cast<std::size_t>(r)] = img.pixels.data() + static_cast<std::size_t>(r) * stride;
     png_read_image(p, rows.data());
     png_read_end(p, nullptr);
+  } catch (const InputError&) {
+    png_destroy_read_struct(&p, &info, nullptr);
+    throw;
   } catch (const std::exception& e) {
     png_destroy_read_struct(&p, &info, nullptr);
     throw InputError({path, 0, ""}, std::string("cannot read PNG image: ") + e.what());

@@ -8,12 +8,19 @@
 #include <pugixml.hpp>
 #include <sstream>
 
+#include "ftsim/core/input_file.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 
 namespace ftsim::io {
 
 namespace {
+
+// Size limits of every XML file ftsim reads (InputError beyond, before any work): the shipped
+// files are at most ~125 kB, nest 4 elements deep and hold a few thousand elements.
+constexpr std::size_t kXmlMaxBytes = std::size_t{64} << 20;  // 64 MiB
+constexpr int kXmlMaxDepth = 64;
+constexpr std::size_t kXmlMaxElements = 2'000'000;
 
 using text::lower;
 bool iequal(const std::string& a, const std::string& b) { return lower(a) == lower(b); }
@@ -620,7 +627,49 @@ void expect_root(const XmlSection& root, const std::vector<std::string>& tags) {
                                      suggestion(root.tag, cand));
 }
 
+namespace {
+/// The size limits of an ftsim XML file (docs/bad_inputs.md, "Nesting and size limits"), checked
+/// on pugixml's tree (its parser and its tree walk here are iterative) before anything recursive
+/// (Builder::build, check_consumed, the XML writer) sees the tree: those recurse once per nesting
+/// level, so the depth limit bounds their stack.
+void check_tree_limits(const pugi::xml_node& root, const std::string& name,
+                       const LineIndex& lines) {
+  std::size_t elements = 0;
+  int depth = 1;
+  pugi::xml_node n = root;
+  while (n) {
+    if (n.type() == pugi::node_element) {
+      if (++elements > kXmlMaxElements)
+        throw InputError({name, lines.line(n.offset_debug()), "<" + std::string(n.name()) + ">"},
+                         "the file has more than " + std::to_string(kXmlMaxElements) +
+                             " elements: beyond what an ftsim XML file holds (element count "
+                             "limit)");
+      if (depth > kXmlMaxDepth)
+        throw InputError({name, lines.line(n.offset_debug()), "<" + std::string(n.name()) + ">"},
+                         "elements nested more than " + std::to_string(kXmlMaxDepth) +
+                             " deep (element depth limit; ftsim's files nest a few levels)");
+    }
+    // Depth-first, without recursion: first child, else next sibling, else up.
+    if (n.type() == pugi::node_element && n.first_child()) {
+      n = n.first_child();
+      ++depth;
+      continue;
+    }
+    while (n && n != root && !n.next_sibling()) {
+      n = n.parent();
+      --depth;
+    }
+    if (!n || n == root) break;
+    n = n.next_sibling();
+  }
+}
+}  // namespace
+
 XmlSection parse_xml(const std::string& text, const std::string& name) {
+  if (text.size() > kXmlMaxBytes)
+    throw InputError({name, 0, ""}, "the file is " + std::to_string(text.size()) +
+                                        " bytes: more than the " + std::to_string(kXmlMaxBytes) +
+                                        " bytes an ftsim XML file may have (file size limit)");
   pugi::xml_document doc;
   auto res = doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_auto);
   LineIndex lines(text);
@@ -629,6 +678,7 @@ XmlSection parse_xml(const std::string& text, const std::string& name) {
                      std::string("malformed XML: ") + res.description());
   pugi::xml_node root = doc.document_element();
   if (!root) throw InputError({name, 0, ""}, "no root element");
+  check_tree_limits(root, name, lines);
   XmlSection sec;
   Builder b{name, lines};
   b.build(root, sec);
@@ -636,11 +686,7 @@ XmlSection parse_xml(const std::string& text, const std::string& name) {
 }
 
 XmlSection load_xml(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, ""}, "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_xml(ss.str(), path);
+  return parse_xml(paths::read_input_file(path, kXmlMaxBytes), path);
 }
 
 }  // namespace ftsim::io

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/input_file.hpp"
 #include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/environment/confined_environment.hpp"
@@ -21,6 +22,12 @@
 namespace ftsim::planning {
 
 namespace fs = std::filesystem;
+
+namespace {
+// Size limit of a planning grid (map image or bathymetry raster): beyond it a plan takes minutes.
+constexpr double kMaxPlanCells = 5e7;
+constexpr const char* kMaxPlanCellsText = "5e7";
+}  // namespace
 
 bool GridMap::contains(const Point& p) const {
   return p.x >= x0 && p.y >= y0 && p.x <= x0 + static_cast<double>(rows) * cell &&
@@ -44,6 +51,12 @@ GridMap load_image_map(const std::string& path, double resolution, int threshold
   if (img.empty()) throw InputError({path, 0, "--map"}, "empty map image");
   if (img.rows < 2 || img.cols < 2)
     throw InputError({path, 0, "--map"}, "map image must be at least 2 x 2 pixels");
+  if (static_cast<double>(img.rows) * static_cast<double>(img.cols) > kMaxPlanCells)
+    throw InputError({path, 0, "--map"},
+                     "map image of " + std::to_string(img.cols) + " x " + std::to_string(img.rows) +
+                         " pixels is too large to plan on (more than " + kMaxPlanCellsText +
+                         " cells, map size limit): scale the image down and "
+                         "give a larger --resolution");
   GridMap m;
   m.rows = static_cast<std::size_t>(img.rows);
   m.cols = static_cast<std::size_t>(img.cols);
@@ -85,10 +98,11 @@ GridMap bathymetry_map(const DepthField& field, double water_level, const Extent
     throw InputError({name, 0, "--cell"},
                      "planning cell too large for the extent (fewer than "
                      "2 x 2 cells)");
-  if (static_cast<double>(m.rows) * static_cast<double>(m.cols) > 5e7)
-    throw InputError({name, 0, "--cell"},
-                     "planning grid of " + std::to_string(m.rows) + " x " + std::to_string(m.cols) +
-                         " cells is too large (more than 5e7): give a larger --cell");
+  if (static_cast<double>(m.rows) * static_cast<double>(m.cols) > kMaxPlanCells)
+    throw InputError({name, 0, "--cell"}, "planning grid of " + std::to_string(m.rows) + " x " +
+                                              std::to_string(m.cols) +
+                                              " cells is too large (more than " +
+                                              kMaxPlanCellsText + "): give a larger --cell");
   m.source = name;
   m.free.assign(m.size(), 0);
   m.depth.assign(m.size(), 0.0);
@@ -114,11 +128,7 @@ GridMap bathymetry_map(const DepthField& field, double water_level, const Extent
 namespace {
 
 std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, "--bathymetry"}, "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return paths::read_input_file(path, paths::kMaxTextInputBytes, "--bathymetry");
 }
 
 /// Extent of an ESRI ASCII grid from its header (the cell rectangles, in ftsim axes).

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "ftsim/core/input_file.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 
@@ -23,13 +24,7 @@ std::string trim(const std::string& s) {
 }
 using text::lower;
 using text::upper;
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, ""}, "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const std::string& path) { return paths::read_input_file(path); }
 
 /// "x [m]" -> name "x", unit "m".
 std::pair<std::string, std::string> split_header(const std::string& cell) {
