@@ -1,11 +1,14 @@
 #include "ftsim/environment/environment_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 
 #include "ftsim/core/text.hpp"
 #include "ftsim/environment/confined_environment.hpp"
+#include "ftsim/environment/environment_checks.hpp"
 #include "ftsim/environment/mesh_fields.hpp"
 #include "ftsim/environment/tide_gauge.hpp"
 
@@ -315,8 +318,57 @@ EnvironmentSpec read_environment_fields(const io::XmlSection& sec, const std::st
 }
 }  // namespace
 
+namespace {
+/// Plausibility of the current and the wind (docs/bad_inputs.md, "Plausibility at load"): the
+/// strongest tidal races run at ~8 m/s (Saltstraumen, Seymour Narrows), hurricane-force wind
+/// starts at 33 m/s and the strongest gusts measured reach ~110 m/s; the hull tables hold the
+/// forces of water passing a ship at manoeuvring speeds, the windage tables those of a ship in
+/// wind, not in a tornado. Froude-scaled for a model-scale ship file.
+constexpr double kMaxCurrentFullScale = 8.0;  // m/s
+constexpr double kMaxWindFullScale = 70.0;    // m/s
+void check_current_and_wind(const EnvironmentSpec& spec, const Particulars& ship) {
+  const double f = 1.0 / std::sqrt(ship.scale > 0 ? ship.scale : 1.0);
+  auto limit_text = [&](double full) {
+    char b[96];
+    std::snprintf(b, sizeof b, "%.3g m/s (%.3g m/s at full scale, scale 1/%.4g)", full * f, full,
+                  ship.scale);
+    return std::string(b);
+  };
+  if (spec.current) {
+    double top = 0;
+    const CurrentSpec& c = *spec.current;
+    if (c.type == "uniform") top = c.speed;
+    if (c.type == "series")
+      for (const double t : c.series.times())
+        top = std::max(top, std::hypot(c.series.value(t, 0), c.series.value(t, 1)));
+    if (!(top <= kMaxCurrentFullScale * f))
+      throw InputError(c.where, "current speed " + std::to_string(top) +
+                                    " m/s is beyond any waterway's (at most " +
+                                    limit_text(kMaxCurrentFullScale) +
+                                    "): check the value and its unit (m/s, kn)");
+  }
+  if (!(spec.wind_speed <= kMaxWindFullScale * f))
+    throw InputError(spec.where, "wind_speed " + std::to_string(spec.wind_speed) +
+                                     " m/s is beyond any manoeuvring condition (at most " +
+                                     limit_text(kMaxWindFullScale) +
+                                     "): check the value and its unit (m/s, kn)");
+}
+}  // namespace
+
+void check_environment_for_ship(const EnvironmentSpec& spec, const ShipModel& ship) {
+  check_current_and_wind(spec, ship.particulars);  // (a wind beyond any is named as such first)
+  if (spec.wind_speed > 0 && !ship.find_component("wind"))
+    throw InputError(spec.where,
+                     "wind_speed " + std::to_string(spec.wind_speed) + " m/s, but the ship '" +
+                         ship.particulars.name +
+                         "' has no wind component: the wind would have no effect; add a "
+                         "<component type=\"wind\"> (windage tables, docs/environment.md) to "
+                         "the ship or drop wind_speed");
+}
+
 std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec,
                                               const Particulars& ship) {
+  check_current_and_wind(spec, ship);
   auto env = std::make_unique<ConfinedEnvironment>();
   env->water_level = spec.water_level;
   if (spec.water_level_series) env->water_level_series = *spec.water_level_series;

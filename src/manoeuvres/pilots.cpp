@@ -168,6 +168,21 @@ std::unique_ptr<Pilot> RudderStepSpec::make(const PilotContext& ctx) const {
 }
 std::unique_ptr<Pilot> SpeedChangeSpec::make(const PilotContext& ctx) const {
   check_ranges(*this, spec_location(*this));
+  // The manoeuvre's options against each other and the approach (docs/bad_inputs.md): a STOP
+  // whose end speed is not below the approach speed would "stop" at its first tick; one that
+  // orders a rate above the approach rate would never slow down.
+  if (stop && ctx.approach_speed > 0 && !(end_speed < ctx.approach_speed))
+    throw InputError(spec_location(*this),
+                     "end_speed " + std::to_string(end_speed) +
+                         " m/s is not below the approach speed " +
+                         std::to_string(ctx.approach_speed) +
+                         " m/s: the STOP would end at its first tick (--end-speed, end_speed)");
+  if (stop && !target_pitch_ratio && ctx.approach_speed > 0 && ctx.approach_rps > 0 &&
+      target_rps >= ctx.approach_rps)
+    throw InputError(spec_location(*this),
+                     "the STOP orders " + std::to_string(target_rps) +
+                         " rps, not below the approach rate " + std::to_string(ctx.approach_rps) +
+                         " rps: the ship would not slow down (order 0 or astern: --rps, rps)");
   if (ctx.model) {
     const SourceLocation w = spec_location(*this);
     if (ctx.model->has_cpp() != target_pitch_ratio.has_value())

@@ -1,12 +1,17 @@
 #include "ftsim/model/ship_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <set>
+#include <sstream>
 
 #include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/model/hydrostatics.hpp"
+#include "ftsim/model/plausibility.hpp"
 
 namespace ftsim {
 
@@ -288,7 +293,117 @@ void check_vertical_terms(const ShipModel& m, const io::XmlSection& root) {
                                          " in the tabular hull)");
 }
 
+/// One plausibility check of a loaded ship: value against (lo, hi), read from `field` of
+/// <particulars> or of rudder `rudder` (0 = the particulars).
+struct PlausibilityCheck {
+  std::string name;  // the name accept_implausible lists
+  double value, lo, hi;
+  std::string what, field;
+  int rudder = 0;
+  bool fails() const { return !(value > lo && value < hi); }
+  std::string message() const {
+    auto num = [](double v) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.4g", v);
+      return std::string(buf);
+    };
+    return what + " = " + num(value) + " is outside the plausible range (" +
+           num(std::max(lo, 0.0)) + ", " + num(hi) + ")";
+  }
+};
+
+const std::set<std::string> kPlausibilityChecks = {
+    "C_B", "L/B", "kxx", "kyy", "kzz", "KG", "xG", "GM_T", "GM_L", "Aw", "max_angle", "max_rate"};
+
+/// The checks (docs/bad_inputs.md, "Plausibility at load"), from the loaded model alone.
+std::vector<PlausibilityCheck> plausibility_checks(const ShipModel& m) {
+  const Particulars& p = m.particulars;
+  const double L = p.lpp, B = p.beam, T = p.draft;
+  const double zg2 = p.zg * p.zg, xg2 = p.xg * p.xg;
+  // The radius of gyration about G from the inertia about the origin (parallel axes; a
+  // remainder within rounding of the transfer term is 0, as the file gave).
+  auto radius = [&](double inertia, double transfer) {
+    const double r = inertia - p.mass * transfer;
+    return r > 1e-9 * std::abs(inertia) ? std::sqrt(r / p.mass) : 0.0;
+  };
+  std::vector<PlausibilityCheck> c = {
+      {"C_B", p.volume / (L * B * T), 0.3, 1.0, "block coefficient C_B = volume / (Lpp B T)",
+       "volume"},
+      {"L/B", L / B, 1.5, 20.0, "Lpp / B", "B"},
+      {"kxx", radius(p.ixx, zg2) / B, 0.2, 0.5, "roll radius of gyration kxx / B", "kxx"},
+      {"kyy", radius(p.iyy, xg2 + zg2) / L, 0.15, 0.4, "pitch radius of gyration kyy / Lpp", "kyy"},
+      {"kzz", radius(p.izz, xg2) / L, 0.15, 0.4, "yaw radius of gyration kzz / Lpp", "kzz"},
+      // KG above the keel within the hull: no ship's depth reaches its beam.
+      {"KG", (p.draft - p.zg) / B, 0.0, 1.0, "KG / B (centre of gravity above the keel)", "KG"},
+      {"xG", std::abs(p.xg) / L, -1.0, 0.1, "|xG| / Lpp (centre of gravity from amidships)", "xG"},
+      {"GM_T", p.gm_t / B, 0.0, 1.0, "GM_T / B", "GM_T"},
+      {"GM_L", p.gm_l / L, 0.0, 10.0, "GM_L / Lpp", "GM_L"},
+      {"Aw", p.waterplane_area / (L * B), 0.3, 1.0 + 1e-9, "waterplane coefficient Aw / (Lpp B)",
+       "Aw"}};
+  // A steering gear: conventional rudders reach 35 deg, flap and Schilling rudders 70; SOLAS asks
+  // 35 to 30 deg in 28 s (2.3 deg/s), fast gears turn a few times that. Rates at full scale (a
+  // model-scale file runs sqrt(scale) faster).
+  for (const RudderSpec& r : m.rudders) {
+    const std::string id = "rudder " + std::to_string(r.id) + " ";
+    c.push_back({"max_angle", units::to_deg(r.max_angle), 0.0, 90.0 + 1e-9, id + "max_angle (deg)",
+                 "max_angle", r.id});
+    c.push_back({"max_rate", units::to_deg(r.max_rate) / std::sqrt(p.scale), 1.0 - 1e-9, 20.0,
+                 id + "max_rate at full scale (deg/s)", "max_rate", r.id});
+  }
+  return c;
+}
+
+/// Plausibility at load: a failed check is an InputError at its field unless <particulars>
+/// lists its name in accept_implausible (then implausible_values() lists it for the summary).
+void check_plausible(const ShipModel& m, const io::XmlSection& root) {
+  const io::XmlSection& ps = root.require_section("particulars");
+  std::set<std::string> accepted;
+  if (ps.has("accept_implausible")) {
+    const io::XmlCoeff& c = ps.require("accept_implausible");
+    std::string item;
+    std::stringstream ss(c.value);
+    while (ss >> item) {
+      while (!item.empty() && item.back() == ',') item.pop_back();
+      if (item.empty()) continue;
+      if (!kPlausibilityChecks.count(item)) {
+        const std::string near = io::nearest_name(item, kPlausibilityChecks);
+        throw InputError(ps.where(c), "accept_implausible: unknown check '" + item + "'" +
+                                          (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                          "; the checks are C_B, L/B, kxx, kyy, kzz, KG, xG, "
+                                          "GM_T, GM_L, Aw, max_angle, max_rate");
+      }
+      accepted.insert(item);
+    }
+  }
+  const auto rudders = root.sections_named("rudder");
+  for (const auto& c : plausibility_checks(m)) {
+    if (!c.fails() || accepted.count(c.name)) continue;
+    const io::XmlSection& s = c.rudder > 0 && static_cast<std::size_t>(c.rudder) <= rudders.size()
+                                  ? *rudders[static_cast<std::size_t>(c.rudder - 1)]
+                                  : ps;
+    // The field as the file gives it (Ixx for kxx, zG for KG), else the section.
+    std::string field = c.field;
+    if (c.field == "KG" && ps.has("zG")) field = "zG";
+    if (c.field.size() == 3 && c.field[0] == 'k' && ps.has("I" + c.field.substr(1)))
+      field = "I" + c.field.substr(1);
+    const io::XmlCoeff* f = s.find(field);
+    throw InputError(f ? s.where(*f) : s.where(),
+                     c.message() + ": check the value and its unit, or add '" + c.name +
+                         "' to <coeff name=\"accept_implausible\" type=\"string\"/> in "
+                         "<particulars> to run it anyway (a warning in the summary)");
+  }
+}
+
 }  // namespace
+
+std::vector<std::string> implausible_values(const ShipModel& m) {
+  std::vector<std::string> out;
+  for (const auto& c : plausibility_checks(m))
+    if (c.fails())
+      out.push_back("ship '" + m.particulars.name + "' (" + m.source_dir + "): " + c.message() +
+                    " (accepted: accept_implausible)");
+  return out;
+}
 
 std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
   fs::path file(path);
@@ -342,6 +457,7 @@ std::shared_ptr<const ShipModel> load_ship(const std::string& path) {
     if (model->components().empty()) throw InputError(root.where(), "ship has no force components");
     check_cpp(*model, root);
     check_vertical_terms(*model, root);
+    check_plausible(*model, root);
     io::check_consumed(root);
     return std::shared_ptr<const ShipModel>(model);
   });

@@ -13,11 +13,13 @@
 #include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
+#include "ftsim/environment/environment_checks.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/manoeuvres/imo_criteria.hpp"
 #include "ftsim/manoeuvres/kpi_registry.hpp"
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
+#include "ftsim/model/plausibility.hpp"
 #include "ftsim/model/ship_loader.hpp"
 #include "ftsim/record/csv_sink.hpp"
 #include "ftsim/record/output_folder.hpp"
@@ -335,8 +337,17 @@ nlohmann::json build_summary(const Scenario& s, const RunOutput& o) {
   double max_rudder = 35.0;
   for (const auto& r : o.ship->rudders)
     max_rudder = std::min(max_rudder, units::to_deg(r.max_angle));
-  if (o.result.failure.empty())
+  // The IMO criteria (MSC.137(76)) are for a steady forward approach: not with the propellers
+  // astern (e.g. --rps -1, a ship slowing from its approach speed).
+  const bool astern = o.approach.rps < 0;
+  if (o.result.failure.empty() && !astern)
     j["imo_criteria"] = manoeuvres::imo_criteria(o.manoeuvre, o.kpis, p.lpp, s.speed, max_rudder);
+  if (o.result.failure.empty() && astern) {
+    j["imo_criteria"] = json::array();
+    j["warnings"].push_back("the approach's propeller rate " + std::to_string(o.approach.rps) +
+                            " rps is astern: not a steady forward approach, so no IMO criteria "
+                            "(MSC.137(76)) are reported");
+  }
   json ev = json::array();
   for (const auto& e : o.result.events)
     ev.push_back(
@@ -381,6 +392,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
   EnvironmentSpec env_spec = s.environment;  // + the run's absolute start and level offset
   env_spec.start_time = s.start_time;
   env_spec.water_level_offset += s.water_level_offset;
+  check_environment_for_ship(env_spec, m);
   const auto env = make_environment(env_spec, m.particulars);
 
   SimConfig& cfg = o.config;
@@ -470,6 +482,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
     o.kpis = o.result.failure.empty() ? kpi->kpis() : nlohmann::json::object();
   }
   for (const auto& w : pilot->warnings()) o.result.warnings.push_back(w);
+  for (const auto& w : implausible_values(m)) o.result.warnings.push_back(w);  // accepted
   o.summary = build_summary(s, o);
   return o;
 }
