@@ -23,6 +23,12 @@ GreyRanking grey_relational_ranking(const std::vector<Alternative>& alts,
                      std::to_string(m) + " indexes");
   for (double v : w)
     if (!(v >= 0) || !std::isfinite(v)) throw InputError("--weights must be finite and >= 0");
+  double sum = 0;
+  for (double v : w) sum += v;
+  if (!(sum > 0))
+    throw InputError(
+        "--weights are all 0: no index would rank the alternatives (give at least "
+        "one positive weight)");
   if (!(rho > 0 && rho <= 1)) throw InputError("rho must be in (0, 1]");
   const std::size_t n = alts.size();
   auto label = [&](std::size_t j) {

@@ -76,10 +76,11 @@ void print_predictions(const ftsim::analysis::CalibrationSpec& spec, const std::
   using namespace ftsim::analysis;
   const auto ship = ftsim::load_ship(ship_dir.empty() ? spec.output_ship : ship_dir);
   nlohmann::json j = nlohmann::json::array();
+  std::string text;  // printed when every prediction has run
   if (!json)
-    std::cout
-        << "UKC%   speed_kn  rps_model  rpm_full  overshoot1_deg  overshoot2_deg  K_model_1/s  "
-           "T_model_s   (20/5 zigzag, starboard first; model-scale values by Froude scaling)\n";
+    text =
+        "UKC%   speed_kn  rps_model  rpm_full  overshoot1_deg  overshoot2_deg  K_model_1/s  "
+        "T_model_s   (20/5 zigzag, starboard first; model-scale values by Froude scaling)\n";
   for (const auto& st : spec.stages) {
     CalibrationStage p = st;
     p.targets.clear();
@@ -104,6 +105,12 @@ void print_predictions(const ftsim::analysis::CalibrationSpec& spec, const std::
       double vals[5];
       for (int k = 0; k < 5; ++k) vals[k] = r[5 * i + static_cast<std::size_t>(k)].simulated;
       v = vals;
+      if (!std::isfinite(v[0]))
+        throw ftsim::InputError("--predict " + std::to_string(speeds[i]) +
+                                " kn: the ship has no self-propulsion rate for this speed at UKC " +
+                                std::to_string(st.ukc_pct) +
+                                " % (beyond what its propellers reach); give speeds the ship "
+                                "sails");
       if (json) {
         auto num = [](double x) {
           return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
@@ -121,10 +128,11 @@ void print_predictions(const ftsim::analysis::CalibrationSpec& spec, const std::
         std::snprintf(line, sizeof line, "%-6g %8g %10.4g %9.4g %15.3g %15.3g %12.4g %10.4g\n",
                       st.ukc_pct, speeds[i], v[0], v[0] / std::sqrt(spec.scale) * 60, v[1], v[2],
                       v[3], v[4]);
-        std::cout << line;
+        text += line;
       }
     }
   }
+  std::cout << text;
   if (json) std::cout << nlohmann::json{{"spec", spec.file}, {"predictions", j}}.dump(2) << "\n";
 }
 

@@ -21,8 +21,12 @@ const ftsim::cli::Registrar reg("mesh", [](CLI::App& app) {
   auto* s = app.add_subcommand("mesh", "Describe a mesh file and its local frame");
   s->add_option("file", a->file, "mesh file")->required();
   s->add_option("--crs", a->crs, "CRS of the file's coordinates (when it states none)");
-  s->add_option("--origin-lat", a->lat, "frame origin latitude (deg)");
-  s->add_option("--origin-lon", a->lon, "frame origin longitude (deg)");
+  auto* lat = s->add_option("--origin-lat", a->lat, "frame origin latitude (deg)")
+                  ->check(CLI::Range(-90.0, 90.0));
+  auto* lon = s->add_option("--origin-lon", a->lon, "frame origin longitude (deg)")
+                  ->check(CLI::Range(-180.0, 360.0));
+  lat->needs(lon);  // one without the other would be dropped
+  lon->needs(lat);
   s->add_option("--nodes", a->nodes, "write the nodes (x north, y east, bed depth) to this CSV");
   s->callback([a] {
     ftsim::MeshReadOptions o;

@@ -53,7 +53,8 @@ const ftsim::cli::Registrar reg_study("study", [](CLI::App& app) {
   s->add_flag("--resume", a->resume, "skip cases already complete in the output folder");
   s->add_option("--shard", a->shard,
                 "run shard i of N (1-based; default from SLURM_ARRAY_TASK_ID/COUNT)");
-  s->add_option("--ukc-min", a->ukc_min, "UKC rule for the windows (% of draft)");
+  s->add_option("--ukc-min", a->ukc_min, "UKC rule for the windows (% of draft)")
+      ->check(CLI::Range(0.0, 1000.0));
   s->add_flag("--quiet,-q", a->quiet, "no progress output");
   s->callback([a] {
     const auto m = ftsim::study::load_manifest(a->manifest);
@@ -116,7 +117,8 @@ const ftsim::cli::Registrar reg_merge("study-merge", [](CLI::App& app) {
                                "Combine the shard folders of a study into one (as one run)");
   s->add_option("dirs", a->dirs, "shard output folders")->required();
   s->add_option("--out,-o", a->out, "merged output folder")->required();
-  s->add_option("--ukc-min", a->ukc_min, "UKC rule for the windows (% of draft)");
+  s->add_option("--ukc-min", a->ukc_min, "UKC rule for the windows (% of draft)")
+      ->check(CLI::Range(0.0, 1000.0));
   s->callback([a] {
     const auto st = ftsim::study::merge_studies(
         a->dirs, a->out, a->ukc_min >= 0 ? std::optional<double>(a->ukc_min) : std::nullopt);

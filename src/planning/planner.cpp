@@ -426,6 +426,15 @@ PlanResult plan(const GridMap& map, const Point& start, const Point& goal, const
   for (const auto& w : r.waypoints) wp.push_back({w.x, w.y});
   r.path_length = polyline_length(r.path);
   r.length = polyline_length(wp);
+  // A track needs two waypoints (the track reader refuses one), and one shorter than a cell is
+  // no plan: start and goal are in one cell.
+  if (r.waypoints.size() < 2 || !(r.length >= map.cell))
+    throw InputError({"", 0, "--goal"},
+                     "the plan from " + fmt_point(start) + " to " + fmt_point(goal) + " is " +
+                         (r.waypoints.size() < 2 ? std::string("a single waypoint")
+                                                 : std::to_string(r.length) + " m long") +
+                         ", less than one cell of " + std::to_string(map.cell) +
+                         " m: no track; give a goal farther from the start or a finer map");
   r.path_min_clearance = min_clearance(map, r.path);
   r.min_clearance = min_clearance(map, wp);
   return r;
