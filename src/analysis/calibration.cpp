@@ -28,6 +28,8 @@
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
 #include "ftsim/model/ship_loader.hpp"
 #include "ftsim/scenario/scenario.hpp"
+#include "ftsim/sim/steady_state.hpp"
+#include "ftsim/sim/unreachable_speed.hpp"
 
 namespace ftsim::analysis {
 
@@ -487,7 +489,9 @@ ZigzagOutcome run_zigzag(const std::shared_ptr<const ShipModel>& ship, const Cal
   try {
     out = run_scenario(s, ship);
   } catch (const SimulationError&) {
-    return z;  // e.g. the speed cannot be reached at max_rps: every KPI undefined (NaN)
+    return z;  // the run failed: every KPI undefined (NaN)
+  } catch (const UnreachableSpeedError&) {
+    return z;  // the speed cannot be reached at max_rps: every KPI undefined (NaN)
   }
   auto get = [&](const char* key) {
     const auto& k = out.kpis;
@@ -538,6 +542,7 @@ std::vector<TargetResult> evaluate_stage(const ShipModel& ship_ref, const Calibr
       try {
         r.simulated = self_propulsion_rps(*ship, env, t.speed_kn * units::knot) * sq;
       } catch (const SimulationError&) {
+      } catch (const UnreachableSpeedError&) {
       }
     } else {
       auto zigzag = [&](double speed_kn) -> const ZigzagOutcome& {

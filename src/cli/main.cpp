@@ -1,6 +1,10 @@
 // The ftsim command line. Subcommands register themselves (see command.hpp).
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "command.hpp"
 #include "ftsim/core/blas_threads.hpp"
@@ -18,6 +22,25 @@ int& exit_code() {
 }
 }  // namespace ftsim::cli
 
+namespace {
+/// Every number option (CLI11 type FLOAT, also in vectors) takes finite values only: NaN and inf
+/// parse as doubles and would be dropped or misread by the command (`mesh --origin-lat nan`).
+void finite_numbers_only(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& s) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (end == s.c_str() || *end != '\0' || std::isfinite(v)) return {};  // (CLI11 converts)
+        return "value '" + s + "' is not a finite number";
+      },
+      "", "finite");
+  for (CLI::Option* o : app.get_options())
+    if (o->get_type_name().find("FLOAT") != std::string::npos) o->check(finite);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    finite_numbers_only(*sub);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   ftsim::stop_idle_blas_threads();  // (core/blas_threads.hpp: ~0.1 s of spinning otherwise)
   CLI::App app{"ftsim - fast-time ship manoeuvring simulator"};
@@ -25,10 +48,21 @@ int main(int argc, char** argv) {
   auto& reg = ftsim::cli::command_registry();
   std::sort(reg.begin(), reg.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   for (auto& c : reg) c.setup(app);
+  finite_numbers_only(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; a misspelt, missing or malformed option is an input error
+    // (exit 2, as documented), not CLI11's own codes 100-120. The message names the option.
+    // CLI11 reports a missing required option before an unknown one: name the unknown first
+    // (`zigzag --speed-knn 5` said only "--ship is required").
+    const std::vector<std::string> extra = app.remaining(true);
+    if (e.get_exit_code() != 0 && !extra.empty() && !dynamic_cast<const CLI::ExtrasError*>(&e)) {
+      std::string list;
+      for (const auto& x : extra) list += " " + x;
+      std::cerr << "The following arguments were not expected:" << list << "\n";
+    }
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const ftsim::InputError& e) {
     std::cerr << "ftsim: input error: " << e.what() << "\n";
     return 2;

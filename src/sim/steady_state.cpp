@@ -4,7 +4,9 @@
 #include <limits>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/units.hpp"
 #include "ftsim/sim/dynamics.hpp"
+#include "ftsim/sim/unreachable_speed.hpp"
 
 namespace ftsim {
 
@@ -82,8 +84,9 @@ double self_propulsion_setting(const ShipModel& m, const Environment& env, doubl
     settle_vertical(m, env, s, 0.5 * (lo + hi));
     double flo = surge_acceleration(m, env, s, lo), fhi = surge_acceleration(m, env, s, hi);
     if (fhi < 0)
-      throw SimulationError("speed " + std::to_string(u) + " m/s cannot be reached: thrust at " +
-                            what + " is too small");
+      throw UnreachableSpeedError("speed " + std::to_string(u) + " m/s (" +
+                                  std::to_string(units::to_kn(u)) +
+                                  " kn) cannot be reached: thrust at " + what + " is too small");
     if (flo > 0) return lo0;
     for (int it = 0; it < 100 && hi - lo > 1e-10 * span; ++it) {
       const double mid = 0.5 * (lo + hi);
