@@ -1,0 +1,1 @@
+<environment><bathymetry type="canal" file="../../bathymetry/panama_canal_section.xml"/><coeff name="water_level" unit="m" value="0.5"/></environment>

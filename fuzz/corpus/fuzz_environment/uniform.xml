@@ -1,0 +1,1 @@
+<environment><coeff name="depth" unit="m" value="25"/><coeff name="current_speed" unit="m/s" value="1"/></environment>

@@ -1,0 +1,1 @@
+<study name="light_files"><coeff name="scenario" type="string" value="../scenarios/l7_course_pid.xml"/><axis kind="autopilot"><col name="value" type="string"/><row>../autopilots/l7_course_pid.xml</row><row>../autopilots/l7_course_fuzzy.xml</row></axis><axis kind="ship"><col name="value" type="string"/><row>../ships/kvlcc2_mmg_l7</row><row>../ships/kvlcc2_l7</row></axis></study>

@@ -1,0 +1,1 @@
+<study name="year"><coeff name="scenario" type="string" value="../scenarios/l7_track_straight_speed.xml"/><axis kind="departure"><coeff name="from" type="string" value="2024-01-01T00:00:00Z"/><coeff name="to" type="string" value="2025-01-01T00:00:00Z"/><coeff name="step" unit="s" value="1"/></axis></study>
