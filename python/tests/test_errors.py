@@ -85,3 +85,10 @@ def test_accel_needs_a_rate(cli, tmp_path):
     with pytest.raises(ftsim.InputError) as e:
         ftsim.accel("config/ships/kvlcc2", speed_kn=5)
     assert str(e.value) == msg
+
+
+def test_deep_nesting_is_an_input_error_not_a_crash(tmp_path):
+    # 100,000 nested elements killed the interpreter (recursion in the XML reader; issue 24).
+    (tmp_path / "ship.xml").write_text("<ship>" + "<a>" * 100000 + "</a>" * 100000 + "</ship>")
+    with pytest.raises(ftsim.InputError, match="element depth limit"):
+        ftsim.Ship.load(str(tmp_path))
