@@ -5,9 +5,11 @@
 
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
+#include "ftsim/environment/environment_checks.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/manoeuvres/kpi_registry.hpp"
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
+#include "ftsim/model/plausibility.hpp"
 
 namespace ftsim {
 
@@ -94,6 +96,7 @@ RunPlan prepare(const Scenario& s, Resources& resources) {
   EnvironmentSpec env_spec = s.environment;  // + the run's absolute start and level offset
   env_spec.start_time = s.start_time;
   env_spec.water_level_offset += s.water_level_offset;
+  check_environment_for_ship(env_spec, m);
   p.environment = make_environment(env_spec, m.particulars, resources);
   const Environment& env = *p.environment;
   p.config = run_config(s, m);
@@ -163,6 +166,7 @@ RunOutput execute(const RunPlan& p, const RunRecording& rec) {
     o.kpis = o.result.failure.empty() ? kpi->kpis() : nlohmann::json::object();
   }
   for (const auto& w : pilot->warnings()) o.result.warnings.push_back(w);
+  for (const auto& w : implausible_values(*p.ship)) o.result.warnings.push_back(w);  // accepted
   o.summary = summarize(p, o);
   return o;
 }

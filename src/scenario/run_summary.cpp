@@ -65,8 +65,17 @@ nlohmann::json summarize(const RunPlan& plan, const RunOutput& o) {
   double max_rudder = 35.0;
   for (const auto& r : o.ship->rudders)
     max_rudder = std::min(max_rudder, units::to_deg(r.max_angle));
-  if (o.result.failure.empty())
+  // The IMO criteria (MSC.137(76)) are for a steady forward approach: not with the propellers
+  // astern (e.g. --rps -1, a ship slowing from its approach speed).
+  const bool astern = o.approach.rps < 0;
+  if (o.result.failure.empty() && !astern)
     j["imo_criteria"] = manoeuvres::imo_criteria(o.manoeuvre, o.kpis, p.lpp, s.speed, max_rudder);
+  if (o.result.failure.empty() && astern) {
+    j["imo_criteria"] = json::array();
+    j["warnings"].push_back("the approach's propeller rate " + std::to_string(o.approach.rps) +
+                            " rps is astern: not a steady forward approach, so no IMO criteria "
+                            "(MSC.137(76)) are reported");
+  }
   json ev = json::array();
   for (const auto& e : o.result.events)
     ev.push_back(
