@@ -7,7 +7,13 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 "$here/tools/setup.sh"
 cd "$here/build"
-ctest --output-on-failure -j"$(nproc)" --timeout 900
+ctest_log="$here/build/Testing/ctest_output.log"
+mkdir -p "$(dirname "$ctest_log")"
+rc=0
+ctest --output-on-failure -j"$(nproc)" --timeout 900 2>&1 | tee "$ctest_log" || rc=$?
+echo "== the five slowest tests (ctest's own times)"
+"$here/tools/slowest_tests.sh" "$ctest_log" 5
+[ "$rc" = 0 ] || exit "$rc"
 echo "== the Python package (python/tests, against build/ftsim)"
 cd "$here"
 FTSIM_CLI="$here/build/ftsim" "$here/.venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
