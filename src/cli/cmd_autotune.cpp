@@ -19,6 +19,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
+#include "ftsim/record/safe_output.hpp"
 #include "run_output.hpp"
 
 namespace {
@@ -135,8 +136,8 @@ const ftsim::cli::Registrar reg("autotune", [](CLI::App& app) {
     q.weights = a->weights;
     q.max_evaluations = a->max_evals;
     q.jobs = a->jobs;
+    const output::OutputDir od(a->out);  // checked and locked before the tuning runs
     const AutotuneResult r = autotune(q);
-    fs::create_directories(a->out);
     // The best autopilot file(s): each scenario's file with the tuned fields edited in place.
     std::map<std::string, std::string> values;
     for (const auto& [k, v] : r.best) values[k] = format_gain(v);
@@ -145,7 +146,7 @@ const ftsim::cli::Registrar reg("autotune", [](CLI::App& app) {
     std::set<std::string> done;
     for (const auto& sc : q.scenarios) {
       if (sc.autopilot_file.empty() || !done.insert(sc.autopilot_file).second) continue;
-      const std::string dst = (fs::path(a->out) / fs::path(sc.autopilot_file).filename()).string();
+      const std::string dst = od.file(fs::path(sc.autopilot_file).filename().string());
       io::write_file_atomic(dst,
                             set_coeff_values(slurp(sc.autopilot_file), values, sc.autopilot_file));
       written.push_back(dst);

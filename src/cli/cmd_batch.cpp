@@ -6,6 +6,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
+#include "ftsim/record/safe_output.hpp"
 #include "ftsim/study/batch.hpp"
 
 namespace {
@@ -30,8 +31,9 @@ const ftsim::cli::Registrar reg("batch", [](CLI::App& app) {
     for (double k : a->speeds_kn) speeds.push_back(ftsim::units::kn(k));
     const auto cases = ftsim::make_batch(a->scenarios, speeds, a->ukc);
     const int jobs = a->jobs > 0 ? a->jobs : static_cast<int>(std::thread::hardware_concurrency());
-    const auto results = ftsim::run_batch(cases, jobs, a->out);
-    ftsim::io::write_file_atomic(a->out + "/batch.csv", ftsim::batch_csv(results));
+    const ftsim::output::OutputDir od(a->out);  // checked, locked, marked before the runs
+    const auto results = ftsim::run_batch(cases, jobs, od.path());
+    ftsim::io::write_file_atomic(od.file("batch.csv"), ftsim::batch_csv(results));
     int failed = 0;
     for (const auto& r : results) {
       std::cout << (r.ok ? "ok     " : "FAILED ") << r.id << "  " << (r.ok ? r.end_reason : r.error)

@@ -9,6 +9,7 @@
 #include "ftsim/core/datetime.hpp"
 #include "ftsim/environment/mesh_data.hpp"
 #include "ftsim/io/csv.hpp"
+#include "ftsim/record/safe_output.hpp"
 
 namespace {
 struct MeshArgs {
@@ -28,6 +29,10 @@ const ftsim::cli::Registrar reg("mesh", [](CLI::App& app) {
     ftsim::MeshReadOptions o;
     o.crs = a->crs;
     if (a->lat < 1e8 && a->lon < 1e8) o.origin = ftsim::GeoPoint{a->lat, a->lon};
+    if (!a->nodes.empty()) {  // both targets checked at once (never a device, FIFO or link)
+      ftsim::output::file_target(a->nodes);
+      ftsim::output::file_target(a->nodes + ".triangles.csv");
+    }
     const auto d = ftsim::load_mesh(a->file, o);
     std::cout << d->format << ": " << d->mesh->nodes() << " nodes, " << d->mesh->cells()
               << " cells, " << d->mesh->triangles() << " triangles; CRS " << d->crs

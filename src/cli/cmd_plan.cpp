@@ -16,6 +16,7 @@
 #include "ftsim/io/csv.hpp"
 #include "ftsim/planning/plan_output.hpp"
 #include "ftsim/planning/planner.hpp"
+#include "ftsim/record/safe_output.hpp"
 
 namespace {
 
@@ -174,8 +175,8 @@ void run(const PlanArgs& a, const CLI::App& cmd) {
   j["tolerance_m"] = r.tolerance;
   j["saturation"] = po.saturation;
   j["arrival_time"] = r.arrival[map.cell_of(goal)];
-  const std::filesystem::path out(a.out);
-  std::filesystem::create_directories(out);
+  const ftsim::output::OutputDir od(a.out);  // checked, locked, marked (record/safe_output.hpp)
+  const std::filesystem::path out(od.path());
   ftsim::io::write_file_atomic((out / "track.xml").string(), pl::track_xml(r, name, how.str()));
   ftsim::io::write_file_atomic((out / "track.csv").string(), pl::track_csv(r, how.str()));
   pl::write_plan_png(map, r, start, goal, (out / "plan.png").string());

@@ -9,6 +9,7 @@
 #include "command.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/io/csv.hpp"
+#include "ftsim/record/safe_output.hpp"
 #include "ftsim/study/pmtc_study.hpp"
 
 namespace {
@@ -37,6 +38,7 @@ const ftsim::cli::Registrar reg("pmtc-study", [](CLI::App& app) {
   s->callback([a] {
     namespace fs = std::filesystem;
     if (a->jobs < 1) throw ftsim::InputError("--jobs must be >= 1");
+    const ftsim::output::OutputDir od(a->out);  // checked and locked before the runs
     const auto& files = a->scenarios.empty() ? kDefault : a->scenarios;
     std::vector<ftsim::study::StudyRun> runs;
     for (const auto& f : files) {

@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "ftsim/core/error.hpp"
+#include "ftsim/record/safe_output.hpp"
 #include "ftsim/study/study.hpp"
 
 namespace {
@@ -56,6 +57,8 @@ const ftsim::cli::Registrar reg_study("study", [](CLI::App& app) {
   s->add_option("--ukc-min", a->ukc_min, "UKC rule for the windows (% of draft)");
   s->add_flag("--quiet,-q", a->quiet, "no progress output");
   s->callback([a] {
+    // The folder is checked and locked at once, and stays locked through the statistics.
+    const ftsim::output::OutputDir od(a->out);
     const auto m = ftsim::study::load_manifest(a->manifest);
     const auto all = ftsim::study::expand(m);
     const auto [si, sn] = parse_shard(a->shard);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "command.hpp"
@@ -17,6 +18,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
+#include "ftsim/record/safe_output.hpp"
 #include "ftsim/scenario/scenario.hpp"
 #include "run_output.hpp"
 
@@ -195,6 +197,9 @@ nlohmann::json tune_sweep(const TuneArgs& a) {
   q.method = parse_ident_method(a.ident_method);
   q.out_dir = a.out;
   q.jobs = a.jobs;
+  // Checked and locked before the zigzags run (record/safe_output.hpp).
+  const std::optional<output::OutputDir> od =
+      a.out.empty() ? std::nullopt : std::optional<output::OutputDir>(std::in_place, a.out);
   const SweepResult r = sweep_gains(q);
   nlohmann::json pts = nlohmann::json::array();
   for (const auto& p : r.points)

@@ -10,32 +10,12 @@
 #include "ftsim/core/output_error.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/record/csv_sink.hpp"
+#include "ftsim/record/safe_output.hpp"
 
 namespace ftsim::io {
 
 void write_file_atomic(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path p(path);
-  std::error_code ec;
-  if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
-  if (ec) throw OutputError(p.parent_path().string(), "cannot create folder: " + ec.message());
-  const fs::path tmp = p.string() + ".part";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw OutputError(path, "cannot write file");
-    out << text;
-    out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(tmp, ec);
-      throw OutputError(path, "write failed");
-    }
-  }
-  fs::rename(tmp, p, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw OutputError(path, "cannot rename into place: " + ec.message());
-  }
+  output::write_file(path, text);  // the one safe writer (record/safe_output.hpp)
 }
 
 std::string trajectory_csv(const Trajectory& traj) {

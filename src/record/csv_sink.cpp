@@ -9,6 +9,7 @@
 
 #include "ftsim/core/output_error.hpp"
 #include "ftsim/record/number_format.hpp"
+#include "ftsim/record/safe_output.hpp"
 
 namespace ftsim {
 
@@ -36,7 +37,7 @@ CsvSink::~CsvSink() {
 
 void CsvSink::begin(const std::vector<Column>& columns) {
   namespace fs = std::filesystem;
-  const fs::path p(path_);
+  const fs::path p(output::file_target(path_));  // never through a device, FIFO or link
   std::error_code ec;
   if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
   if (ec) throw OutputError(p.parent_path().string(), "cannot create folder: " + ec.message());

@@ -1,12 +1,9 @@
 #include "ftsim/record/output_folder.hpp"
 
-#include <unistd.h>
-
-#include <algorithm>
-#include <atomic>
 #include <filesystem>
 
 #include "ftsim/core/output_error.hpp"
+#include "ftsim/record/safe_output.hpp"
 
 namespace ftsim {
 
@@ -17,56 +14,66 @@ const std::vector<std::string> OutputFolder::kResultFiles = {
     "autopilot.xml",  "case.json",    "failed.json"};  // the last two: a study's case folders
 
 namespace {
-std::atomic<long> g_counter{0};
+constexpr const char* kResultList[] = {"trajectory.csv", "summary.json",   "events.csv",
+                                       "plot.png",       "trajectory.png", "autopilot.xml",
+                                       "case.json",      "failed.json",    nullptr};
+constexpr const char* kMarkerText = "ftsim output folder (docs/bad_inputs.md, \"Outputs\")\n";
 
-fs::path sibling(const fs::path& target, const std::string& tag) {
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  return parent / ("." + target.filename().string() + "." + tag + "-" + std::to_string(::getpid()) +
-                   "-" + std::to_string(g_counter++));
+/// Refuse a target ftsim must not replace (OutputError); true if it is a foreign folder that
+/// --force lets the run write into.
+bool check_target(const std::string& target) {
+  std::string first;
+  const auto k = output::folder_kind(target, kResultList, &first);
+  if (k != output::FolderKind::foreign) return false;
+  if (output::policy().force) return true;
+  throw OutputError(target, "holds '" + first +
+                                "', which is not an ftsim result file: not replacing it "
+                                "(choose an empty or new output folder, or give --force to "
+                                "write the run's files into it and keep the others)");
 }
 }  // namespace
 
-OutputFolder::OutputFolder(std::string target) : target_(std::move(target)) {
-  fs::path t(target_);
-  while (!t.empty() && !t.has_filename()) t = t.parent_path();  // "out/" -> "out"
-  if (t.empty() || t.filename() == "." || t.filename() == "..")
-    throw OutputError(target_, "the output folder must be named (not '.' or '..')");
-  target_ = t.string();
+OutputFolder::OutputFolder(std::string target) {
+  target_ = output::resolve_folder(output::normalise_folder(target));
+  lock_ = std::make_unique<output::Lock>(target_);
+  check_target(target_);  // at once, not after the run
+  const fs::path t(target_);
   std::error_code ec;
   if (t.has_parent_path()) fs::create_directories(t.parent_path(), ec);
   if (ec) throw OutputError(t.parent_path().string(), "cannot create folder: " + ec.message());
-  const fs::path tmp = sibling(t, "part");
-  if (!fs::create_directory(tmp, ec) || ec)
-    throw OutputError(tmp.string(), "cannot create folder" + (ec ? ": " + ec.message() : ""));
-  tmp_ = tmp.string();
+  tmp_ = output::sibling(target_, "part");
+  output::make_temp_dir(tmp_);
 }
 
 OutputFolder::~OutputFolder() {
   if (committed_) return;
   std::error_code ec;
   fs::remove_all(tmp_, ec);
+  output::forget_temp(tmp_);
 }
 
-std::string OutputFolder::file(const std::string& name) const {
-  return (fs::path(tmp_) / name).string();
-}
+std::string OutputFolder::file(const std::string& name) const { return output::inside(tmp_, name); }
 
 void OutputFolder::commit() {
   std::error_code ec;
   const fs::path t(target_);
+  const bool merge = check_target(target_);
+  if (merge) {  // --force into a folder of other files: move ours in, keep theirs
+    for (const auto& e : fs::directory_iterator(tmp_, ec)) {
+      const fs::path dst = t / e.path().filename();
+      output::file_target(dst.string());  // never over a device, link or folder
+      fs::rename(e.path(), dst, ec);
+      if (ec) throw OutputError(dst.string(), "cannot rename into place: " + ec.message());
+    }
+    fs::remove_all(tmp_, ec);
+    output::forget_temp(tmp_);
+    committed_ = true;
+    return;
+  }
+  output::write_file(file(output::kMarker), kMarkerText);
   fs::path old;
   if (fs::exists(fs::symlink_status(t, ec))) {
-    if (!fs::is_directory(fs::symlink_status(t, ec)))
-      throw OutputError(target_, "exists and is not a folder");
-    for (const auto& e : fs::directory_iterator(t, ec)) {
-      const std::string n = e.path().filename().string();
-      if (!e.is_regular_file() ||
-          std::find(kResultFiles.begin(), kResultFiles.end(), n) == kResultFiles.end())
-        throw OutputError(target_, "holds '" + n +
-                                       "', which is not an ftsim result file: not replacing it "
-                                       "(choose an empty or new output folder)");
-    }
-    old = sibling(t, "old");
+    old = output::sibling(target_, "old");
     fs::rename(t, old, ec);
     if (ec) throw OutputError(target_, "cannot move the previous results aside: " + ec.message());
   }
@@ -77,6 +84,7 @@ void OutputFolder::commit() {
     throw OutputError(target_, "cannot rename the new results into place: " + ec.message());
   }
   committed_ = true;
+  output::forget_temp(tmp_);
   if (!old.empty()) fs::remove_all(old, ec);
 }
 

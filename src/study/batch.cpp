@@ -8,6 +8,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/model/ship_loader.hpp"
+#include "ftsim/record/safe_output.hpp"
 #include "ftsim/study/study.hpp"
 
 namespace ftsim {
@@ -65,7 +66,8 @@ std::vector<BatchCase> make_batch(const std::vector<std::string>& files,
       std::string id = m.base.name;
       for (const auto& [axis, label] : c.params)
         id += axis == "speed" ? "_" + label + "kn" : "_ukc" + label;
-      b.id = id;
+      b.name = id;                   // as the user named it: kept in batch.csv
+      b.id = output::safe_name(id);  // a folder name, never a path ("../x", "/tmp/x", "")
       out.push_back(std::move(b));
     }
   }
@@ -105,6 +107,7 @@ std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs
   for (std::size_t i = 0; i < cases.size(); ++i) {
     pool.push_back({cases[i].id, &cases[i].scenario, cases[i].load_error});
     results[i].id = cases[i].id;
+    results[i].name = cases[i].name.empty() ? cases[i].id : cases[i].name;
   }
   study::PoolHooks h;
   h.on_run = [&](std::size_t i, const RunOutput& out, const std::string&) {
@@ -122,7 +125,7 @@ std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs
     results[i].ok = false;
     results[i].error = error;
     // A folder left by an earlier batch must not stand beside this batch's table.
-    if (!out_dir.empty()) std::filesystem::remove_all(std::filesystem::path(out_dir) / cases[i].id);
+    if (!out_dir.empty()) std::filesystem::remove_all(output::inside(out_dir, cases[i].id));
   };
   study::run_pool(pool, jobs, out_dir, ships, h);
   return results;
@@ -140,7 +143,7 @@ std::string batch_csv(const std::vector<BatchResult>& results) {
   o.precision(8);
   o << "id,status,end_reason,sailed_time [s],events";
   for (const auto& k : keys) o << "," << k;
-  o << ",error\n";
+  o << ",error,name\n";
   auto quote = [](std::string s) {
     for (auto& ch : s)
       if (ch == '"' || ch == '\n') ch = '\'';
@@ -155,7 +158,7 @@ std::string batch_csv(const std::vector<BatchResult>& results) {
       if (r.kpis.is_object() && r.kpis.contains(k) && r.kpis[k].is_number())
         o << r.kpis[k].get<double>();
     }
-    o << "," << quote(r.error) << "\n";
+    o << "," << quote(r.error) << "," << quote(r.name) << "\n";
   }
   return o.str();
 }

@@ -9,6 +9,7 @@
 #include "ftsim/model/ship_loader.hpp"
 #include "ftsim/record/csv_sink.hpp"
 #include "ftsim/record/output_folder.hpp"
+#include "ftsim/record/safe_output.hpp"
 
 namespace ftsim::study {
 
@@ -61,7 +62,7 @@ void run_pool(const std::vector<PoolCase>& cases, int jobs, const std::string& o
       } else {
         // Rows stream to trajectory.csv inside a fresh folder renamed into place when the case
         // is complete (record/output_folder.hpp).
-        OutputFolder folder((fs::path(out_dir) / c.id).string());
+        OutputFolder folder(output::inside(out_dir, c.id));  // a plain name, never a path
         RunOutput out;
         {
           CsvSink csv(folder.file("trajectory.csv"));

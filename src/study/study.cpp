@@ -17,6 +17,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/record/output_folder.hpp"
+#include "ftsim/record/safe_output.hpp"
 #include "study_stats.hpp"
 
 namespace ftsim::study {
@@ -304,7 +305,8 @@ std::string eta_text(double s) {
 
 RunSummary run_cases(const Manifest& m, const std::vector<Case>& all_cases,
                      const std::vector<Case>& cases, const std::string& dir, const RunOptions& o) {
-  fs::create_directories(dir);
+  // Checked, locked, marked; what a killed run left is removed (record/safe_output.hpp).
+  const output::OutputDir out_dir(dir);
   const std::string plan = plan_json(m, all_cases).dump(1) + "\n";
   const fs::path plan_path = fs::path(dir) / "plan.json";
   if (paths::exists(plan_path)) {
@@ -365,7 +367,7 @@ RunSummary run_cases(const Manifest& m, const std::vector<Case>& all_cases,
     json params = json::array();
     for (const auto& [k, v] : c.params) params.push_back({k, v});
     f["params"] = params;
-    OutputFolder folder((fs::path(dir) / c.id).string());
+    OutputFolder folder(output::inside(dir, c.id));
     io::write_file_atomic(folder.file("failed.json"), f.dump(1) + "\n");
     folder.commit();
   };
@@ -445,7 +447,7 @@ nlohmann::json merge_studies(const std::vector<std::string>& dirs, const std::st
       throw InputError({d, 0, ""}, "this folder's plan differs from " + dirs.front() +
                                        "'s (another study or manifest)");
   }
-  fs::create_directories(out);
+  const output::OutputDir out_dir(out);
   io::write_file_atomic((fs::path(out) / "plan.json").string(), plan);
   const json p = json::parse(plan);
   for (const auto& c : p["cases"]) {

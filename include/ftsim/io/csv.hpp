@@ -1,8 +1,9 @@
 #pragma once
 // CSV output. Every header cell carries its unit: "heading [deg]". Files are written to a
-// temporary name ("<path>.part") and renamed on success, so a failed run never leaves half a
-// file; failures throw OutputError (core/output_error.hpp). Numbers: shortest round-trip text.
-// A run streams its rows through record/csv_sink.hpp instead of building the text in memory.
+// temporary name beside it and renamed on success (record/safe_output.hpp: the one safe writer,
+// which also refuses devices, FIFOs, sockets and symbolic links), so a failed run never leaves half
+// a file; failures throw OutputError (core/output_error.hpp). Numbers: shortest round-trip text. A
+// run streams its rows through record/csv_sink.hpp instead of building the text in memory.
 #include <string>
 #include <vector>
 

@@ -14,13 +14,15 @@
 namespace ftsim {
 
 struct BatchCase {
-  std::string id;  // folder name of the case's outputs
+  std::string id;  // folder name of the case's outputs: a plain name (record/safe_output.hpp)
   Scenario scenario;
   std::string load_error;  // the scenario (or its sweep) could not be set up: reported, not run
+  std::string name = {};   // the case as named (scenario name + sweep), when id had to differ
 };
 
 struct BatchResult {
   std::string id;
+  std::string name;  // BatchCase::name (or id)
   bool ok = false;
   std::string error;       // the message when !ok
   std::string end_reason;  // when ok
@@ -32,6 +34,9 @@ struct BatchResult {
 using study::ShipCache;
 
 /// Cases for every scenario x speed x ukc (an empty sweep list keeps the scenario's own value).
+/// The case ids are the scenario names with the sweep values, made safe folder names
+/// (output::safe_name: "../x", "/tmp/x", "" and the like never become paths) and distinct; the
+/// name as given stays in BatchCase::name and batch.csv's column `name`.
 /// A scenario that does not load, or a sweep that cannot apply to it (--ukc on a bathymetry),
 /// becomes a case carrying its load_error; the other cases are unaffected.
 std::vector<BatchCase> make_batch(const std::vector<std::string>& scenario_files,
@@ -50,7 +55,7 @@ std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs
 std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
                                    const std::string& out_dir, const ShipCache& ships);
 
-/// The batch table as CSV (id, status, end reason, sailed time, events, KPIs..., error).
+/// The batch table as CSV (id, status, end reason, sailed time, events, KPIs..., error, name).
 std::string batch_csv(const std::vector<BatchResult>& results);
 
 }  // namespace ftsim

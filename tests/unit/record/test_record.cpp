@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "ftsim/record/array_sink.hpp"
 #include "ftsim/record/csv_sink.hpp"
 #include "ftsim/record/output_folder.hpp"
+#include "ftsim/record/safe_output.hpp"
 #include "ftsim/scenario/scenario.hpp"
 
 using namespace ftsim;
@@ -127,18 +129,45 @@ TEST(RecordOutputFolder, ReplacesOnlyOnCommitAndNeverMixes) {
     std::ofstream(f.file("summary.json")) << "new";
     f.commit();
   }
-  EXPECT_EQ(entries(target), std::vector<fs::path>{"summary.json"});  // old events.csv gone
+  auto in_target = entries(target);
+  std::sort(in_target.begin(), in_target.end());
+  // old events.csv gone; the marker of ftsim's own folders (record/safe_output.hpp)
+  EXPECT_EQ(in_target, (std::vector<fs::path>{".ftsim-output", "summary.json"}));
   EXPECT_EQ(entries(d), std::vector<fs::path>{"run"});
   // A folder with files ftsim did not write is never replaced.
   std::ofstream(target / "my_notes.txt") << "keep";
-  {
-    OutputFolder f(target.string());
-    EXPECT_THROW(f.commit(), OutputError);
-  }
+  EXPECT_THROW(OutputFolder{target.string()}, OutputError);  // at once, before any run
   EXPECT_TRUE(fs::exists(target / "my_notes.txt"));
   EXPECT_THROW(OutputFolder("."), OutputError);
   EXPECT_THROW(OutputFolder("/proc/ftsim_no/run"), OutputError);
   fs::remove_all(d);
+}
+
+// The safe writer's name rules (issue 24 item 2): a case id is a plain name or is mapped to one.
+TEST(RecordSafeOutput, CaseIdsAreNamesNotPaths) {
+  for (const char* bad : {"", ".", "..", "../x", "/tmp/x", "a/b", "a\\b", ".hidden", "CON",
+                          "nul.txt", "com1", "LPT9.csv", "batch.csv", "stats", "a\tb"})
+    EXPECT_FALSE(output::name_problem(bad).empty()) << bad;
+  EXPECT_FALSE(output::name_problem(std::string(101, 'a')).empty());
+  for (const char* good : {"c0001", "kvlcc2_12kn_ukc20", "a..b", "CONSOLE", "com10", "ü"})
+    EXPECT_TRUE(output::name_problem(good).empty()) << good;
+  EXPECT_TRUE(output::name_problem(std::string(100, 'a')).empty());
+  EXPECT_EQ(output::safe_name("../escaped"), "_._escaped");
+  EXPECT_EQ(output::safe_name("/tmp/x"), "_tmp_x");
+  EXPECT_EQ(output::safe_name(""), "unnamed");
+  EXPECT_EQ(output::safe_name("CON"), "_CON");
+  EXPECT_EQ(output::safe_name("ok_name"), "ok_name");
+  EXPECT_EQ(output::safe_name(std::string(300, 'n')).size(), 90u);
+  for (const char* hostile : {"../..", "/", "//", "..\\..", "\n", "a/../../b", "NUL"})
+    EXPECT_TRUE(output::name_problem(output::safe_name(hostile)).empty()) << hostile;
+  // Writes inside a folder stay inside it; root and dot folders are refused at once.
+  EXPECT_THROW(output::inside("out", "../x"), OutputError);
+  EXPECT_THROW(output::inside("out", "/etc/passwd"), OutputError);
+  EXPECT_EQ(output::inside("out", "c0001/case.json"), "out/c0001/case.json");
+  for (const char* odd : {"", "/", "//", "///", ".", "..", "x/..", "./", "x/./"})
+    EXPECT_THROW(output::normalise_folder(odd), OutputError) << odd;
+  EXPECT_EQ(output::normalise_folder("out//"), "out");
+  EXPECT_EQ(output::normalise_folder("/tmp/run"), "/tmp/run");
 }
 
 TEST(RecordSinks, ChannelSelectionKeepsNamedColumnsInOrder) {
