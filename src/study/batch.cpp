@@ -143,7 +143,10 @@ std::string batch_csv(const std::vector<BatchResult>& results) {
   o.precision(8);
   o << "id,status,end_reason,sailed_time [s],events";
   for (const auto& k : keys) o << "," << k;
-  o << ",error,name\n";
+  // The names as given, where a case id had to differ (a name that is not a plain folder name).
+  bool renamed = false;
+  for (const auto& r : results) renamed = renamed || (!r.name.empty() && r.name != r.id);
+  o << ",error" << (renamed ? ",name" : "") << "\n";
   auto quote = [](std::string s) {
     for (auto& ch : s)
       if (ch == '"' || ch == '\n') ch = '\'';
@@ -158,7 +161,9 @@ std::string batch_csv(const std::vector<BatchResult>& results) {
       if (r.kpis.is_object() && r.kpis.contains(k) && r.kpis[k].is_number())
         o << r.kpis[k].get<double>();
     }
-    o << "," << quote(r.error) << "," << quote(r.name) << "\n";
+    o << "," << quote(r.error);
+    if (renamed) o << "," << quote(r.name.empty() ? r.id : r.name);
+    o << "\n";
   }
   return o.str();
 }

@@ -55,7 +55,8 @@ std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs
 std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
                                    const std::string& out_dir, const ShipCache& ships);
 
-/// The batch table as CSV (id, status, end reason, sailed time, events, KPIs..., error, name).
+/// The batch table as CSV (id, status, end reason, sailed time, events, KPIs..., error, and name
+/// when some case id differs from its name).
 std::string batch_csv(const std::vector<BatchResult>& results);
 
 }  // namespace ftsim
