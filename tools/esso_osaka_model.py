@@ -116,6 +116,7 @@ def ship_xml(c):
          value="Esso Osaka 3.0 m model of the FRT-DS-ESSO free-running tests (Wakita et al. 2022; Miyauchi et al. 2022; CC BY-NC-SA 4.0). MMG model of Yasukawa and Yoshimura (2015); hull derivatives from Kijima et al. (1990), added masses from Clarke et al. (1983), resistance from ITTC-57, propeller open water and wake/flow-straightening constants borrowed from Y&amp;Y's KVLCC2 (docs/esso_osaka.md, tools/esso_osaka_model.py). Not fitted to the records."/>
 
   <particulars>
+    <coeff name="accept_implausible" type="string" value="max_rate" comment="a replay rig, not a steering gear: the gear must not limit the recorded rudder angle (docs/replay.md), so the rate is far above any real gear's"/>
     <coeff name="Lpp" unit="m" type="real" value="{fmt(L)}" comment="data README"/>
     <coeff name="B" unit="m" type="real" value="{fmt(B)}" comment="data README"/>
     <coeff name="T" unit="m" type="real" value="{fmt(d)}" comment="data README, even keel"/>

@@ -152,7 +152,11 @@ TEST(InputLimits, EveryShippedShipIsPlausible) {
       if (e.path().filename() != "ship.xml") continue;
       SCOPED_TRACE(e.path().string());
       const auto ship = ftsim::load_ship(e.path().string());
-      const auto w = ftsim::implausible_values(*ship);
+      auto w = ftsim::implausible_values(*ship);
+      // The Esso Osaka replay model accepts its rudder rate on purpose: it applies the recorded
+      // angle, so its "gear" must not limit it (docs/replay.md). No other shipped ship accepts.
+      if (e.path().parent_path().filename() == "esso_osaka_model")
+        std::erase_if(w, [](const std::string& s) { return s.find("max_rate") != s.npos; });
       EXPECT_TRUE(w.empty()) << w.front();
       ++n;
     }
