@@ -103,90 +103,165 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot) const {
   return res;
 }
 
-RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& sink) const {
-  const ShipModel& m = model_;
-  const std::size_t nr = m.rudders.size(), np = m.propellers.size();
-  if (init.actuators.rudder.size() != nr || init.actuators.rps.size() != np)
-    throw InputError("initial condition has " + std::to_string(init.actuators.rudder.size()) +
-                     " rudders / " + std::to_string(init.actuators.rps.size()) +
-                     " propellers; the ship has " + std::to_string(nr) + " / " +
-                     std::to_string(np));
-  if (!init.actuators.pitch.empty() && init.actuators.pitch.size() != np)
-    throw InputError("initial condition has " + std::to_string(init.actuators.pitch.size()) +
-                     " pitch ratios; the ship has " + std::to_string(np) + " propellers");
-  if (m.has_cpp() && init.actuators.pitch.empty())
-    throw InputError(
-        "the ship has controllable-pitch propellers: the initial condition needs "
-        "their pitch ratios (steady_approach gives them)");
-  const bool pitched = !init.actuators.pitch.empty();
-  ShipDynamics dyn(m, env_);
-  dyn.set_bank_sampling(cfg_.bank_sampling);
-  auto integrator = make_integrator(cfg_.integrator, cfg_.integrator_options);
-  const double dt = cfg_.dt;
-  const double draft = m.particulars.draft;
-
-  // Guards before the first step: the run's length and, for the explicit integrator, its step.
-  const double ticks_needed = std::ceil(cfg_.t_max / dt - 1e-9);
-  if (!(ticks_needed <= static_cast<double>(cfg_.max_ticks)))
-    throw InputError("the run would take " + std::to_string(ticks_needed) + " steps (" +
-                     std::to_string(cfg_.t_max) + " s at dt " + std::to_string(dt) +
-                     " s), more than the bound of " + std::to_string(cfg_.max_ticks) +
-                     ": shorten the duration or enlarge the step");
-  if (!(ticks_needed / cfg_.output_every <= static_cast<double>(cfg_.max_rows)))
-    throw InputError("the run would write up to " +
-                     std::to_string(ticks_needed / cfg_.output_every) +
-                     " output rows, more than the bound of " + std::to_string(cfg_.max_rows) +
-                     ": enlarge the output period");
-  if (cfg_.integrator == "rk4") {
-    StateVector xs = pack(init.state);
-    DynamicsBreakdown b0;
-    StateVector xd0;
-    dyn.derivative(0.0, xs, init.actuators, xd0, &b0);
-    const double bound = rk4_stability_bound(m, b0.added_mass);
-    if (dt > bound)
-      throw InputError("dt " + std::to_string(dt) + " s is beyond the RK4 stability bound " +
-                       std::to_string(bound) +
-                       " s of this ship (2 / omega of its fastest heave/roll/pitch mode): use a "
-                       "smaller step or the cvode integrator");
-  }
-
+struct SimulationRun::Impl {
+  const ShipModel& m;
+  const SimConfig& cfg;
+  Pilot* pilot;
+  RowSink* sink;
+  const double t_start;
+  std::size_t nr, np;
+  bool pitched;
+  ShipDynamics dyn;
+  std::unique_ptr<Integrator> integrator;
+  double dt, draft;
   RunResult res;
-  std::vector<Column> columns = base_columns(m);
-  if (cfg_.record_forces) {
-    for (const auto& c : m.components())
-      for (int k = 0; k < 6; ++k)
-        columns.push_back(
-            {std::string(kForceNames[k]) + "_" + std::string(c->name()), kForceUnits[k]});
-    // The named terms of components that are a sum of several (e.g. X_hull_beta, K_hull_damping,
-    // Y_propeller1_hull, X_rudder1_drag): docs/tabular_model.md.
-    for (const auto& c : m.components())
-      for (const auto& term : c->term_names())
-        for (int k = 0; k < 6; ++k)
-          columns.push_back(
-              {std::string(kForceNames[k]) + "_" + std::string(c->name()) + "_" + term,
-               kForceUnits[k]});
-  }
-  const auto pilot_cols = pilot.columns();
-  for (const auto& c : pilot_cols) columns.push_back(c);
-  const std::size_t ncols = columns.size();
-  sink.begin(columns);
-
-  StateVector x = pack(init.state);
-  StateVector x_prev = x;
-  Actuators act = init.actuators;
+  std::size_t ncols = 0;
+  StateVector x, x_prev;
+  Actuators act;
   Commands cmd;
-  cmd.rudder = act.rudder;
-  cmd.rps = act.rps;
-  cmd.pitch = act.pitch;
-  cmd.rudder_status.assign(nr, 2);
-
-  ActuatorLayer actuators(m, init.actuators);
+  ActuatorLayer actuators;
   // xd = f(t, x) at the current tick with its breakdown `bd`: the end-of-tick derivative of the
   // previous tick serves the measurement, the output row, the event checks and, as k1, the next
   // tick's integration (first-same-as-last), so every tick costs 4 RHS evaluations with RK4.
   StateVector xd;
   Measurement me;
-  auto measure = [&](double t, const DynamicsBreakdown& bd) {
+  std::vector<double> row;
+  bool in_bank_contact = false;
+  long max_ticks = 0;
+  long tick = 0;
+  DynamicsBreakdown bd;
+  Actuators a0, a1, at;
+  double t0 = 0.0;
+  Rhs rhs;
+  bool stop = false;
+  bool ended = false;
+  bool finished = false;
+
+  Impl(const Simulation& sim, const Environment& env, const InitialCondition& init, Pilot* p,
+       RowSink* s, double ts)
+      : m(sim.model()),
+        cfg(sim.config()),
+        pilot(p),
+        sink(s),
+        t_start(ts),
+        nr(m.rudders.size()),
+        np(m.propellers.size()),
+        pitched(!init.actuators.pitch.empty()),
+        dyn(m, env),
+        actuators(m, check_init(m, init).actuators) {
+    dyn.set_bank_sampling(cfg.bank_sampling);
+    integrator = make_integrator(cfg.integrator, cfg.integrator_options);
+    dt = cfg.dt;
+    draft = m.particulars.draft;
+    guards(init);
+    begin_columns();
+    x = pack(init.state);
+    x_prev = x;
+    act = init.actuators;
+    cmd.rudder = act.rudder;
+    cmd.rps = act.rps;
+    cmd.pitch = act.pitch;
+    cmd.rudder_status.assign(nr, 2);
+    row.reserve(ncols + 8);
+    // The right-hand side over a tick [t0, t0 + dt]: actuators interpolated from a0 to a1 (made
+    // once: a std::function of this closure would allocate if built every tick).
+    rhs = [this](double t, const StateVector& xs, StateVector& xdot) {
+      const double sfrac = std::clamp((t - t0) / dt, 0.0, 1.0);
+      for (std::size_t i = 0; i < nr; ++i)
+        at.rudder[i] = a0.rudder[i] + sfrac * (a1.rudder[i] - a0.rudder[i]);
+      for (std::size_t i = 0; i < np; ++i) at.rps[i] = a0.rps[i] + sfrac * (a1.rps[i] - a0.rps[i]);
+      if (pitched)
+        for (std::size_t i = 0; i < np; ++i)
+          at.pitch[i] = a0.pitch[i] + sfrac * (a1.pitch[i] - a0.pitch[i]);
+      dyn.derivative(t, xs, at, xdot);
+    };
+    max_ticks = static_cast<long>(std::ceil(cfg.t_max / dt - 1e-9));
+    dyn.derivative(t_start, x, act, xd, &bd);
+    measure(t_start);
+    if (pilot) pilot->start(me, cmd);
+    stop = check_events(t_start);
+    if (!res.events.empty()) {
+      // The start itself is unsafe (aground, in bank contact, outside the domain).
+      const Event& e = res.events.front();
+      const std::string what = "the run starts with " + e.kind + ": " + e.detail;
+      if (!cfg.allow_unsafe_start && res.failure.empty())
+        throw InputError(what + " (allow_unsafe_start to run it anyway)");
+      res.warnings.push_back(what);
+    }
+    record(t_start);
+    ended = stop;
+  }
+
+  static const InitialCondition& check_init(const ShipModel& m, const InitialCondition& init) {
+    const std::size_t nr = m.rudders.size(), np = m.propellers.size();
+    if (init.actuators.rudder.size() != nr || init.actuators.rps.size() != np)
+      throw InputError("initial condition has " + std::to_string(init.actuators.rudder.size()) +
+                       " rudders / " + std::to_string(init.actuators.rps.size()) +
+                       " propellers; the ship has " + std::to_string(nr) + " / " +
+                       std::to_string(np));
+    if (!init.actuators.pitch.empty() && init.actuators.pitch.size() != np)
+      throw InputError("initial condition has " + std::to_string(init.actuators.pitch.size()) +
+                       " pitch ratios; the ship has " + std::to_string(np) + " propellers");
+    if (m.has_cpp() && init.actuators.pitch.empty())
+      throw InputError(
+          "the ship has controllable-pitch propellers: the initial condition needs "
+          "their pitch ratios (steady_approach gives them)");
+    return init;
+  }
+
+  double time_of(long k) const { return t_start + static_cast<double>(k) * dt; }
+
+  // Guards before the first step: the run's length and, for the explicit integrator, its step.
+  void guards(const InitialCondition& init) {
+    const double ticks_needed = std::ceil(cfg.t_max / dt - 1e-9);
+    if (!(ticks_needed <= static_cast<double>(cfg.max_ticks)))
+      throw InputError("the run would take " + std::to_string(ticks_needed) + " steps (" +
+                       std::to_string(cfg.t_max) + " s at dt " + std::to_string(dt) +
+                       " s), more than the bound of " + std::to_string(cfg.max_ticks) +
+                       ": shorten the duration or enlarge the step");
+    if (!(ticks_needed / cfg.output_every <= static_cast<double>(cfg.max_rows)))
+      throw InputError("the run would write up to " +
+                       std::to_string(ticks_needed / cfg.output_every) +
+                       " output rows, more than the bound of " + std::to_string(cfg.max_rows) +
+                       ": enlarge the output period");
+    if (cfg.integrator == "rk4") {
+      StateVector xs = pack(init.state);
+      DynamicsBreakdown b0;
+      StateVector xd0;
+      dyn.derivative(t_start, xs, init.actuators, xd0, &b0);
+      const double bound = rk4_stability_bound(m, b0.added_mass);
+      if (dt > bound)
+        throw InputError("dt " + std::to_string(dt) + " s is beyond the RK4 stability bound " +
+                         std::to_string(bound) +
+                         " s of this ship (2 / omega of its fastest heave/roll/pitch mode): use a "
+                         "smaller step or the cvode integrator");
+    }
+  }
+
+  void begin_columns() {
+    if (!sink) return;
+    std::vector<Column> columns = base_columns(m);
+    if (cfg.record_forces) {
+      for (const auto& c : m.components())
+        for (int k = 0; k < 6; ++k)
+          columns.push_back(
+              {std::string(kForceNames[k]) + "_" + std::string(c->name()), kForceUnits[k]});
+      // The named terms of components that are a sum of several (e.g. X_hull_beta,
+      // K_hull_damping, Y_propeller1_hull, X_rudder1_drag): docs/tabular_model.md.
+      for (const auto& c : m.components())
+        for (const auto& term : c->term_names())
+          for (int k = 0; k < 6; ++k)
+            columns.push_back(
+                {std::string(kForceNames[k]) + "_" + std::string(c->name()) + "_" + term,
+                 kForceUnits[k]});
+    }
+    if (pilot)
+      for (const auto& c : pilot->columns()) columns.push_back(c);
+    ncols = columns.size();
+    sink->begin(columns);
+  }
+
+  void measure(double t) {
     me.t = t;
     me.eta = x.head<6>();
     me.nu = x.tail<6>();
@@ -195,11 +270,10 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     actuators.rudder_limits(me.rudder_limit);
     me.env.assign(bd.env);
     me.model = &m;
-  };
+  }
 
-  std::vector<double> row;
-  row.reserve(ncols + 8);
-  auto record = [&](double t, const DynamicsBreakdown& bd) {
+  void record(double t) {
+    if (!sink) return;
     row.clear();
     const Vec6 eta = x.head<6>(), nu = x.tail<6>();
     const auto& e = bd.env;
@@ -223,20 +297,19 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     for (double th : bd.scratch.thrust) row.push_back(th);
     for (std::size_t i = 0; i < np; ++i)
       if (m.propellers[i].is_cpp()) row.push_back(act.pitch[i]);
-    if (cfg_.record_forces)
+    if (cfg.record_forces)
       for (const auto& f : bd.component_forces)
         for (int k = 0; k < 6; ++k) row.push_back(f[k]);
-    if (cfg_.record_forces)
+    if (cfg.record_forces)
       for (const auto& terms : bd.term_forces)
         for (const auto& f : terms)
           for (int k = 0; k < 6; ++k) row.push_back(f[k]);
-    pilot.values(row);
+    if (pilot) pilot->values(row);
     row.resize(ncols, std::nan(""));
-    sink.row(row);
-  };
+    sink->row(row);
+  }
 
-  bool in_bank_contact = false;
-  auto check_events = [&](double t, const DynamicsBreakdown& bd) -> bool {
+  bool check_events(double t) {
     const Vec6 eta = x.head<6>();
     for (int i = 0; i < 12; ++i)
       if (!std::isfinite(x[i])) {
@@ -270,7 +343,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     const auto& e = bd.env;
     if (e.outside_domain) {
       res.events.push_back({t, "outside_domain", "ship left the waterway / grid", eta[0], eta[1]});
-      if (cfg_.stop_outside_domain) {
+      if (cfg.stop_outside_domain) {
         res.end_reason = "outside domain";
         return true;
       }
@@ -279,15 +352,6 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     const double lpp = m.particulars.lpp;
     const double z_bow = eta[kHeave] - 0.5 * lpp * std::sin(eta[kPitch]);
     const double z_stern = eta[kHeave] + 0.5 * lpp * std::sin(eta[kPitch]);
-    // Outside the waterway first: the depth there is no water depth (a mesh or grid gives the
-    // datum), so it must not read as a grounding.
-    if (e.outside_domain) {
-      res.events.push_back({t, "outside_domain", "ship left the waterway / grid", eta[0], eta[1]});
-      if (cfg_.stop_outside_domain) {
-        res.end_reason = "outside domain";
-        return true;
-      }
-    }
     const double keel[3] = {draft + z_bow, draft + eta[kHeave], draft + z_stern};
     const double bed[3] = {e.depth_bow, e.depth, e.depth_stern};
     const char* where[3] = {"bow", "midship", "stern"};
@@ -297,7 +361,7 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
                               std::string("keel below the bed at the ") + where[k] + " (depth " +
                                   std::to_string(bed[k]) + " m)",
                               eta[0], eta[1]});
-        if (cfg_.stop_on_grounding) {
+        if (cfg.stop_on_grounding) {
           res.end_reason = "grounding";
           return true;
         }
@@ -313,64 +377,39 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
           {t, "bank_contact",
            e.bank.dist_port < e.bank.dist_starboard ? "port bank" : "starboard bank", eta[0],
            eta[1]});
-      if (cfg_.stop_on_bank_contact) {
+      if (cfg.stop_on_bank_contact) {
         res.end_reason = "bank contact";
         return true;
       }
     }
     return false;
-  };
-
-  const long max_ticks = static_cast<long>(std::ceil(cfg_.t_max / dt - 1e-9));
-  long tick = 0;
-  DynamicsBreakdown bd;
-  dyn.derivative(0.0, x, act, xd, &bd);
-  measure(0.0, bd);
-  pilot.start(me, cmd);
-  bool stop = check_events(0.0, bd);
-  if (!res.events.empty()) {
-    // The start itself is unsafe (aground, in bank contact, outside the domain).
-    const Event& e = res.events.front();
-    const std::string what = "the run starts with " + e.kind + ": " + e.detail;
-    if (!cfg_.allow_unsafe_start && res.failure.empty())
-      throw InputError(what + " (allow_unsafe_start to run it anyway)");
-    res.warnings.push_back(what);
   }
-  record(0.0, bd);
-  Actuators a0, a1, at;
-  double t0 = 0.0;
-  // The right-hand side over a tick [t0, t0 + dt]: actuators interpolated from a0 to a1 (made
-  // once: a std::function of this closure would allocate if built every tick).
-  const Rhs rhs = [&](double t, const StateVector& xs, StateVector& xdot) {
-    const double s = std::clamp((t - t0) / dt, 0.0, 1.0);
-    for (std::size_t i = 0; i < nr; ++i)
-      at.rudder[i] = a0.rudder[i] + s * (a1.rudder[i] - a0.rudder[i]);
-    for (std::size_t i = 0; i < np; ++i) at.rps[i] = a0.rps[i] + s * (a1.rps[i] - a0.rps[i]);
-    if (pitched)
-      for (std::size_t i = 0; i < np; ++i)
-        at.pitch[i] = a0.pitch[i] + s * (a1.pitch[i] - a0.pitch[i]);
-    dyn.derivative(t, xs, at, xdot);
-  };
-  while (!stop) {
-    t0 = static_cast<double>(tick) * dt;
-    if (tick % cfg_.control_every == 0 && tick > 0) {
-      measure(t0, bd);
-      pilot.update(me, dt * cfg_.control_every, cmd);
-      for (auto& ev : pilot.take_events()) res.events.push_back(ev);
-    } else if (tick == 0) {
-      pilot.update(me, dt * cfg_.control_every, cmd);
+
+  bool step() {
+    if (ended) return false;
+    t0 = time_of(tick);
+    if (pilot) {
+      if (tick % cfg.control_every == 0 && tick > 0) {
+        measure(t0);
+        pilot->update(me, dt * cfg.control_every, cmd);
+        for (auto& ev : pilot->take_events()) res.events.push_back(ev);
+      } else if (tick == 0) {
+        pilot->update(me, dt * cfg.control_every, cmd);
+      }
     }
     // The run ends here: make sure the final state is the last row (the KPIs need the end).
-    const bool last_recorded = tick % cfg_.output_every == 0;
-    if (pilot.finished()) {
-      res.end_reason = pilot.finish_reason();
-      if (!last_recorded) record(t0, bd);
-      break;
+    const bool last_recorded = tick % cfg.output_every == 0;
+    if (pilot && pilot->finished()) {
+      res.end_reason = pilot->finish_reason();
+      if (!last_recorded) record(t0);
+      ended = true;
+      return false;
     }
     if (tick >= max_ticks) {
       res.end_reason = "time limit";
-      if (!last_recorded) record(t0, bd);
-      break;
+      if (!last_recorded) record(t0);
+      ended = true;
+      return false;
     }
     if (cmd.rudder.size() != nr || cmd.rps.size() != np || (pitched && cmd.pitch.size() != np))
       throw SimulationError("pilot gave orders for a different number of rudders/propellers");
@@ -382,20 +421,55 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
     integrator->advance_from(rhs, t0, t0 + dt, x, xd);
     act = a1;
     ++tick;
-    const double t1 = static_cast<double>(tick) * dt;
-    const bool out_tick = tick % cfg_.output_every == 0;
+    const double t1 = time_of(tick);
+    const bool out_tick = tick % cfg.output_every == 0;
     dyn.derivative(t1, x, act, xd, &bd);
-    stop = check_events(t1, bd);
-    if (out_tick || stop) record(t1, bd);
+    stop = check_events(t1);
+    if (out_tick || stop) record(t1);
+    ended = stop;
+    return !stop;
   }
-  res.ticks = tick;
-  res.sailed_time = static_cast<double>(tick) * dt;
-  res.final_state = unpack(x);
-  res.final_actuators = act;
-  res.rhs_evaluations = integrator->evaluations() + tick + 1;  // + the end-of-tick derivatives
-  sink.end();
-  if (res.end_reason.empty()) res.end_reason = "time limit";
-  return res;
+
+  RunResult finish() {
+    if (finished) throw SimulationError("SimulationRun::finish called twice");
+    finished = true;
+    ended = true;
+    res.ticks = tick;
+    res.sailed_time = time_of(tick) - t_start;
+    res.final_state = unpack(x);
+    res.final_actuators = act;
+    res.rhs_evaluations = integrator->evaluations() + tick + 1;  // + the end-of-tick derivatives
+    if (sink) sink->end();
+    if (res.end_reason.empty()) res.end_reason = "time limit";
+    return std::move(res);
+  }
+};
+
+SimulationRun::SimulationRun(const Simulation& sim, const InitialCondition& init, Pilot* pilot,
+                             RowSink* sink, double t_start)
+    : impl_(std::make_unique<Impl>(sim, sim.environment(), init, pilot, sink, t_start)) {}
+SimulationRun::~SimulationRun() = default;
+bool SimulationRun::step() { return impl_->step(); }
+bool SimulationRun::ended() const { return impl_->ended; }
+RunResult SimulationRun::finish() { return impl_->finish(); }
+Commands& SimulationRun::orders() { return impl_->cmd; }
+const Measurement& SimulationRun::measurement() {
+  impl_->measure(impl_->time_of(impl_->tick));
+  return impl_->me;
+}
+long SimulationRun::tick() const { return impl_->tick; }
+double SimulationRun::time() const { return impl_->time_of(impl_->tick); }
+RigidState SimulationRun::state() const { return unpack(impl_->x); }
+const Actuators& SimulationRun::actuators() const { return impl_->act; }
+const std::vector<Event>& SimulationRun::events() const { return impl_->res.events; }
+const std::string& SimulationRun::end_reason() const { return impl_->res.end_reason; }
+const std::string& SimulationRun::failure() const { return impl_->res.failure; }
+
+RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& sink) const {
+  SimulationRun run(*this, init, &pilot, &sink);
+  while (run.step()) {
+  }
+  return run.finish();
 }
 
 }  // namespace ftsim

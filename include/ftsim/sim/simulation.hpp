@@ -73,6 +73,50 @@ struct InitialCondition {
   Actuators actuators;  // initial rudder angles and propeller rates (sized to the model)
 };
 
+class Simulation;
+
+/// One run, advanced a tick at a time: Simulation::run is a loop over it (bit for bit the same
+/// run). The constructor does what happens at t0 (guards, the sink's columns, the pilot's start
+/// and its first orders, the first row); step() integrates one tick and returns false once the
+/// run has ended (the pilot finished, an event stopped it, the time limit); finish() closes the
+/// sink and gives the result.
+///
+/// Without a pilot (nullptr: "external orders", the C ABI's ship model) nobody decides the
+/// orders: the caller sets orders() before each step(); the run then has no time limit of its
+/// own (SimConfig::t_max still bounds it) and records rows only when a sink is given.
+class SimulationRun {
+ public:
+  /// t_start: the time of tick 0 (t = t_start + tick dt); 0 in every ftsim run.
+  SimulationRun(const Simulation& sim, const InitialCondition& init, Pilot* pilot, RowSink* sink,
+                double t_start = 0.0);
+  ~SimulationRun();
+  SimulationRun(const SimulationRun&) = delete;
+  SimulationRun& operator=(const SimulationRun&) = delete;
+
+  /// One tick. False when the run has ended (then nothing more happens).
+  bool step();
+  bool ended() const;
+  /// sink.end() and the result (once).
+  RunResult finish();
+
+  /// The orders held for the next tick (external orders: set them; with a pilot: its last).
+  Commands& orders();
+  /// What a pilot measures at the current tick (t, state, actuators, limits, environment).
+  const Measurement& measurement();
+  long tick() const;
+  double time() const;
+  RigidState state() const;
+  const Actuators& actuators() const;
+  /// The events so far and why the run ended ("" while it runs).
+  const std::vector<Event>& events() const;
+  const std::string& end_reason() const;
+  const std::string& failure() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 class Simulation {
  public:
   Simulation(const ShipModel& model, const Environment& env, SimConfig cfg);
@@ -85,6 +129,7 @@ class Simulation {
 
   const ShipModel& model() const { return model_; }
   const SimConfig& config() const { return cfg_; }
+  const Environment& environment() const { return env_; }
 
  private:
   const ShipModel& model_;
