@@ -87,8 +87,13 @@ set_target_properties(ftsim_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(ftsim_lib PRIVATE -fno-semantic-interposition)
 endif()
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/capi/ftsim_c.cpp PROPERTIES
+  COMPILE_DEFINITIONS "FTSIM_VERSION_STRING=\"${PROJECT_VERSION}\"")
 if(FTSIM_PYTHON)
   add_subdirectory(python)
+endif()
+if(NOT FTSIM_PYTHON OR FTSIM_PROGRAMS)
+  include(cmake/ftsim_c.cmake)  # libftsim.so.0, the C interface, and its install rules
 endif()
 if(NOT FTSIM_PROGRAMS)
   return()
@@ -115,6 +120,7 @@ target_link_options(ftsim PRIVATE -Wl,--as-needed)  # only the libraries it call
 
 enable_testing()
 file(GLOB_RECURSE FTSIM_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp)
+list(FILTER FTSIM_TEST_SOURCES EXCLUDE REGEX "/tests/capi/")
 add_executable(ftsim_tests ${FTSIM_TEST_SOURCES})
 target_compile_options(ftsim_tests PRIVATE ${FTSIM_WARNINGS})
 target_include_directories(ftsim_tests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
@@ -124,6 +130,17 @@ target_compile_definitions(ftsim_tests PRIVATE FTSIM_BINARY_DIR="${PROJECT_BINAR
 add_dependencies(ftsim_tests ftsim)
 include(GoogleTest)
 gtest_discover_tests(ftsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+# The C interface's tests (tests/capi/, docs/embedding.md): their own small program, so they
+# build without the whole suite; and the embedding example against the installed package.
+file(GLOB FTSIM_CAPI_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/capi/*.cpp)
+add_executable(ftsim_capi_tests ${FTSIM_CAPI_TEST_SOURCES})
+target_compile_options(ftsim_capi_tests PRIVATE ${FTSIM_WARNINGS})
+target_link_libraries(ftsim_capi_tests PRIVATE ftsim_lib GTest::gtest GTest::gtest_main)
+gtest_discover_tests(ftsim_capi_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  DISCOVERY_TIMEOUT 60)
+add_test(NAME Embed.InstalledPackageKeepsTheFoldingLine
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/test_embed.sh ${PROJECT_BINARY_DIR}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # Style: every C++ source is clang-formatted (.clang-format); fails when clang-format is missing.
 add_test(NAME Style.ClangFormat COMMAND ${PROJECT_SOURCE_DIR}/tools/format_check.sh)
 
