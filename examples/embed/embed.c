@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   ftsim_controller_status_get(c, &cs);
   if (cs.n_rudders < 1 || cs.n_rudders > FTSIM_MAX_RUDDERS || cs.has_pitch) {
     fprintf(stderr, "this host ship needs rudders and fixed-pitch propellers\n");
-    ftsim_controller_close(c);
+    ftsim_controller_close(&c);
     return 2;
   }
   ftsim_measurement m;
@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     if (st != FTSIM_OK) {
       fprintf(stderr, "step at %g s: %s: %s\n", t, ftsim_status_name(st),
               ftsim_controller_message(c));
-      ftsim_controller_close(c);
+      ftsim_controller_close(&c);
       return 2;
     }
     ftsim_controller_status_get(c, &cs);
@@ -117,6 +117,6 @@ int main(int argc, char** argv) {
          "control period %.4g s, host step %.4g s\n",
          argv[1], finished ? "end of track" : "NOT finished", t, waypoints, worst, max_xte,
          cs.control_period, h);
-  ftsim_controller_close(c);
+  ftsim_controller_close(&c);
   return finished && worst < max_xte ? 0 : 1;
 }

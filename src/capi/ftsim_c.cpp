@@ -597,7 +597,11 @@ const char* ftsim_controller_message(const ftsim_controller* h) {
   return h ? h->message.c_str() : "the controller handle is NULL";
 }
 
-void ftsim_controller_close(ftsim_controller* h) { delete h; }
+void ftsim_controller_close(ftsim_controller** h) {
+  if (!h) return;
+  delete *h;
+  *h = nullptr;
+}
 
 // ------------------------------------------------------------------------------------------
 // Ship model
@@ -754,6 +758,10 @@ const char* ftsim_ship_message(const ftsim_ship* h) {
   return h ? h->message.c_str() : "the ship handle is NULL";
 }
 
-void ftsim_ship_close(ftsim_ship* h) { delete h; }
+void ftsim_ship_close(ftsim_ship** h) {
+  if (!h) return;
+  delete *h;
+  *h = nullptr;
+}
 
 }  // extern "C"

@@ -49,7 +49,7 @@ HostRun host_loop(const std::string& scenario, const std::string& autopilot,
       FTSIM_OK)
       << msg;
   if (!ctl) {
-    ftsim_ship_close(ship);
+    ftsim_ship_close(&ship);
     return out;
   }
   const long every = std::lround(info.control_period / info.tick);
@@ -82,8 +82,8 @@ HostRun host_loop(const std::string& scenario, const std::string& autopilot,
     EXPECT_EQ(ss, FTSIM_OK) << ftsim_ship_message(ship);
     if (ss != FTSIM_OK) break;
   }
-  ftsim_controller_close(ctl);
-  ftsim_ship_close(ship);
+  ftsim_controller_close(&ctl);
+  ftsim_ship_close(&ship);
   return out;
 }
 

@@ -182,8 +182,9 @@ ftsim_status ftsim_controller_warning_text(const ftsim_controller* h, int index,
                                            size_t size);
 /* The last error message of this handle ("" after success; valid until the next call on it). */
 const char* ftsim_controller_message(const ftsim_controller* h);
-/* Close (NULL is accepted and does nothing). */
-void ftsim_controller_close(ftsim_controller* h);
+/* Close *h and set *h to NULL, so that a later call with the same variable gets FTSIM_ERR_NULL
+ * instead of touching freed memory (h == NULL or *h == NULL: nothing happens). */
+void ftsim_controller_close(ftsim_controller** h);
 
 /* ------------------------------------------------------------------------------------------ */
 /* Ship model */
@@ -223,7 +224,8 @@ ftsim_status ftsim_ship_environment(ftsim_ship* h, ftsim_environment* env);
 ftsim_status ftsim_ship_events(ftsim_ship* h, int* count);
 ftsim_status ftsim_ship_event_text(const ftsim_ship* h, int index, char* buffer, size_t size);
 const char* ftsim_ship_message(const ftsim_ship* h);
-void ftsim_ship_close(ftsim_ship* h);
+/* Close *h and set *h to NULL (as ftsim_controller_close). */
+void ftsim_ship_close(ftsim_ship** h);
 
 #ifdef __cplusplus
 }
