@@ -23,6 +23,8 @@ seed fuzz_ship config/ships/*/ship.xml config/ships/*/*/ship.xml
 seed fuzz_autopilot config/autopilots/*.xml
 seed fuzz_scenario config/scenarios/*.xml
 seed fuzz_track tracks/*
+seed fuzz_capi  # raw bytes: a call sequence (fuzz/fuzz_capi.cpp)
+printf '\x00\x00\x02\x01\x00\x00\x01\x03\x01\x01\x00\x02\x04\x06' > "$work/fuzz_capi/steps.bin"
 seed fuzz_calibration config/calibration/*.xml
 seed fuzz_grid bathymetry/*.asc
 seed fuzz_study config/studies/*.xml

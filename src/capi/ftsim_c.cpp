@@ -83,8 +83,17 @@ void need(const void* p, const char* what) {
   if (!p) fail(FTSIM_ERR_NULL, std::string(what) + " is NULL");
 }
 
-void finite(double v, const std::string& what) {
-  if (!std::isfinite(v)) fail(FTSIM_ERR_STATE, what + " is not finite (" + std::to_string(v) + ")");
+/// The message is built only when the check fails (these checks run on every step).
+void finite(double v, const char* what, int index = -1) {
+  if (std::isfinite(v)) return;
+  std::string w = what;
+  if (index >= 0) w += " " + std::to_string(index);
+  fail(FTSIM_ERR_STATE, w + " is not finite (" + std::to_string(v) + ")");
+}
+void finite(double v, const char* what, const char* name) {
+  if (std::isfinite(v)) return;
+  fail(FTSIM_ERR_STATE,
+       std::string(what) + " " + name + " is not finite (" + std::to_string(v) + ")");
 }
 
 std::string event_text(const Event& e) {
@@ -109,12 +118,12 @@ void to_measurement(const ftsim_measurement& c, const ShipModel& m, double ox, d
   const char* en[6] = {"x", "y", "z", "roll", "pitch", "heading"};
   const char* nn[6] = {"u", "v", "w", "p", "q", "r"};
   for (int k = 0; k < 6; ++k) {
-    finite(c.eta[k], std::string("measurement eta ") + en[k]);
-    finite(c.nu[k], std::string("measurement nu ") + nn[k]);
+    finite(c.eta[k], "measurement eta", en[k]);
+    finite(c.nu[k], "measurement nu", nn[k]);
   }
   const bool water = !std::isnan(c.nu_r[0]);
   if (water)
-    for (int k = 0; k < 6; ++k) finite(c.nu_r[k], std::string("measurement nu_r ") + nn[k]);
+    for (int k = 0; k < 6; ++k) finite(c.nu_r[k], "measurement nu_r", nn[k]);
   me.t = c.t;
   for (int k = 0; k < 6; ++k) {
     me.eta[k] = c.eta[k];
@@ -128,7 +137,7 @@ void to_measurement(const ftsim_measurement& c, const ShipModel& m, double ox, d
   me.act.rps.resize(np);
   me.rudder_limit.resize(nr);
   for (std::size_t i = 0; i < nr; ++i) {
-    finite(c.rudder[i], "measurement rudder " + std::to_string(i + 1));
+    finite(c.rudder[i], "measurement rudder", static_cast<int>(i + 1));
     me.act.rudder[i] = c.rudder[i];
     if (c.rudder_limit[i] < -1 || c.rudder_limit[i] > 1)
       fail(FTSIM_ERR_STATE, "measurement rudder_limit " + std::to_string(i + 1) +
@@ -136,13 +145,13 @@ void to_measurement(const ftsim_measurement& c, const ShipModel& m, double ox, d
     me.rudder_limit[i] = c.rudder_limit[i];
   }
   for (std::size_t i = 0; i < np; ++i) {
-    finite(c.rps[i], "measurement rps " + std::to_string(i + 1));
+    finite(c.rps[i], "measurement rps", static_cast<int>(i + 1));
     me.act.rps[i] = c.rps[i];
   }
   if (c.has_pitch) {
     me.act.pitch.resize(np);
     for (std::size_t i = 0; i < np; ++i) {
-      finite(c.pitch[i], "measurement pitch " + std::to_string(i + 1));
+      finite(c.pitch[i], "measurement pitch", static_cast<int>(i + 1));
       me.act.pitch[i] = c.pitch[i];
     }
   } else {
@@ -206,7 +215,7 @@ void from_orders(const ftsim_orders& o, const ShipModel& m, Commands& cmd) {
   cmd.rudder_status.resize(nr);
   cmd.rps.resize(np);
   for (std::size_t i = 0; i < nr; ++i) {
-    finite(o.rudder[i], "order rudder " + std::to_string(i + 1));
+    finite(o.rudder[i], "order rudder", static_cast<int>(i + 1));
     if (o.rudder_status[i] < 0 || o.rudder_status[i] > 2)
       fail(FTSIM_ERR_STATE, "order rudder_status " + std::to_string(i + 1) +
                                 " must be 0, 1 or 2, got " + std::to_string(o.rudder_status[i]));
@@ -214,13 +223,13 @@ void from_orders(const ftsim_orders& o, const ShipModel& m, Commands& cmd) {
     cmd.rudder_status[i] = o.rudder_status[i];
   }
   for (std::size_t i = 0; i < np; ++i) {
-    finite(o.rps[i], "order rps " + std::to_string(i + 1));
+    finite(o.rps[i], "order rps", static_cast<int>(i + 1));
     cmd.rps[i] = o.rps[i];
   }
   if (o.has_pitch) {
     cmd.pitch.resize(np);
     for (std::size_t i = 0; i < np; ++i) {
-      finite(o.pitch[i], "order pitch " + std::to_string(i + 1));
+      finite(o.pitch[i], "order pitch", static_cast<int>(i + 1));
       cmd.pitch[i] = o.pitch[i];
     }
   } else {
@@ -339,7 +348,7 @@ struct ftsim_ship {
   std::unique_ptr<SimulationRun> run;
   std::size_t events_seen = 0;
   std::vector<std::string> events_reported;
-  Measurement last;
+  Commands cmd;  // the last orders (storage reused)
 
   void start(const InitialCondition& init, double t) {
     run.reset();
@@ -498,6 +507,9 @@ ftsim_status ftsim_controller_step(ftsim_controller* h, double t, const ftsim_me
       h->collect();
     } else {
       const double k = std::floor((t - h->t_first) / h->period + 1e-9);
+      if (!(k < 1e15))
+        fail(FTSIM_ERR_TIME, "t = " + std::to_string(t) + " s is more than 1e15 control periods " +
+                                 "after the first step");
       if (k > static_cast<double>(h->k_last)) {
         const long kk = static_cast<long>(k);
         h->pilot->update(h->me, h->period * static_cast<double>(kk - h->k_last), h->cmd);
@@ -666,15 +678,17 @@ ftsim_status ftsim_ship_step(ftsim_ship* h, const ftsim_orders* orders, double d
     }
     if (!(dt > 0) || !std::isfinite(dt))
       fail(FTSIM_ERR_TIME, "dt must be a positive number of seconds, got " + std::to_string(dt));
+    if (dt / h->setup.config.dt > 1e7)
+      fail(FTSIM_ERR_TIME, "dt " + std::to_string(dt) + " s is more than 1e7 ticks of " +
+                               std::to_string(h->setup.config.dt) + " s in one step");
     int n = 0;
     try {
       n = ticks_for_period(dt, h->setup.config.dt, "ship step dt");
     } catch (const InputError& e) {
       fail(FTSIM_ERR_TIME, e.what());
     }
-    Commands cmd;
-    from_orders(*orders, *h->ship, cmd);
-    h->run->orders() = std::move(cmd);
+    from_orders(*orders, *h->ship, h->cmd);  // checked before anything changes
+    h->run->orders() = h->cmd;
     for (int k = 0; k < n; ++k)
       if (!h->run->step()) {
         stopped = true;
