@@ -23,4 +23,4 @@ count() {  # count OUT PATTERN...
 inproc=$(count "$tmp/in.out" 'ftsim::Simulation::run(*')
 abi=$(count "$tmp/abi.out" 'ftsim_controller_step' 'ftsim_ship_step')
 echo "$filter: in-process Simulation::run $inproc instructions, through the C interface" \
-  "(controller + ship steps) $abi instructions: ratio $(echo "scale=4; $abi / $inproc" | bc)"
+  "(controller + ship steps) $abi instructions: ratio $(awk -v a="$abi" -v b="$inproc" 'BEGIN { printf "%.4f", a / b }')"

@@ -17,7 +17,7 @@ case "${1:-}" in
       name=$(basename "$sc" .xml)
       start=$(date +%s.%N)
       "$bin" run "$sc" --out "$out/$name" >"$out/$name.log" 2>&1
-      echo "$name rc=$? $(echo "$(date +%s.%N) - $start" | bc) s"
+      echo "$name rc=$? $(awk -v a="$(date +%s.%N)" -v b="$start" 'BEGIN { printf "%.2f", a - b }') s"
     done
     ;;
   compare)

@@ -10,7 +10,8 @@ build="${1:-$here/build}"
 pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libsundials-dev libnlopt-cxx-dev libnlopt-dev
       libceres-dev libpugixml-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
       nlohmann-json3-dev libopencv-dev libpng-dev libfmt-dev libnetcdf-dev netcdf-bin libproj-dev libboost-dev
-      clang libclang-rt-14-dev clang-format ccache python3-scikit-fmm python3-venv python3-dev)
+      clang libclang-rt-14-dev clang-format ccache python3-scikit-fmm python3-venv python3-dev
+      valgrind)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
