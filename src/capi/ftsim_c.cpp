@@ -482,6 +482,7 @@ ftsim_status ftsim_controller_step(ftsim_controller* h, double t, const ftsim_me
       h->t_last = t;
       to_orders(h->cmd, *orders);
       stopped = true;
+      h->message = "the autopilot has finished (" + h->pilot->finish_reason() + ")";
       return;
     }
     if (!h->started) {
@@ -521,12 +522,9 @@ ftsim_status ftsim_controller_step(ftsim_controller* h, double t, const ftsim_me
     h->t_last = t;
     to_orders(h->cmd, *orders);
     stopped = h->finished;
+    if (stopped) h->message = "the autopilot has finished (" + h->pilot->finish_reason() + ")";
   });
-  if (st == FTSIM_OK && stopped) {
-    h->message = "the autopilot has finished (" + h->pilot->finish_reason() + ")";
-    return FTSIM_ERR_STOPPED;
-  }
-  return st;
+  return st == FTSIM_OK && stopped ? FTSIM_ERR_STOPPED : st;
 }
 
 ftsim_status ftsim_controller_set_track(ftsim_controller* h, const char* track_file) {
@@ -674,6 +672,9 @@ ftsim_status ftsim_ship_step(ftsim_ship* h, const ftsim_orders* orders, double d
     need(orders, "orders");
     if (h->run->ended()) {
       stopped = true;
+      if (state) from_measurement(h->run->measurement(), *state);
+      h->message =
+          "the run has ended (" + h->run->end_reason() + "): ftsim_ship_set_state to start again";
       return;
     }
     if (!(dt > 0) || !std::isfinite(dt))
@@ -695,14 +696,11 @@ ftsim_status ftsim_ship_step(ftsim_ship* h, const ftsim_orders* orders, double d
         break;
       }
     if (state) from_measurement(h->run->measurement(), *state);
+    if (stopped)
+      h->message =
+          "the run has ended (" + h->run->end_reason() + "): ftsim_ship_set_state to start again";
   });
-  if (st == FTSIM_OK && stopped) {
-    h->message =
-        "the run has ended (" + h->run->end_reason() + "): ftsim_ship_set_state to start again";
-    if (state && h->run) from_measurement(h->run->measurement(), *state);
-    return FTSIM_ERR_STOPPED;
-  }
-  return st;
+  return st == FTSIM_OK && stopped ? FTSIM_ERR_STOPPED : st;
 }
 
 ftsim_status ftsim_ship_get_state(ftsim_ship* h, ftsim_measurement* state) {

@@ -329,3 +329,55 @@ TEST(CApiEdits, DesiredSpeedMovesThePropellerOrder) {
   EXPECT_LT(slow, 1.0);
   EXPECT_GT(fast, 1.0);
 }
+
+TEST(CApiBadInputs, StepsAfterTheEndAreRefusedWithTheReason) {
+  // A ship set aground (keel 5 m below its equilibrium in the 14.4 m Panama canal): its run has
+  // ended, a step says so and gives the state; a new state starts it again.
+  ftsim_ship* s = nullptr;
+  char msg[256];
+  ASSERT_EQ(ftsim_ship_open_scenario("config/scenarios/panama_canal.xml", &s, msg, sizeof msg),
+            FTSIM_OK)
+      << msg;
+  ftsim_measurement st, good;
+  ASSERT_EQ(ftsim_ship_get_state(s, &good), FTSIM_OK);
+  ftsim_ship_info info;
+  ASSERT_EQ(ftsim_ship_get_info(s, &info), FTSIM_OK);
+  ftsim_measurement aground = good;
+  aground.eta[2] += 5.0;
+  ASSERT_EQ(ftsim_ship_set_state(s, &aground), FTSIM_OK) << ftsim_ship_message(s);
+  ftsim_orders o;
+  std::memset(&o, 0, sizeof o);
+  o.n_rudders = good.n_rudders;
+  o.n_propellers = good.n_propellers;
+  for (int i = 0; i < good.n_rudders; ++i) o.rudder_status[i] = 2;
+  for (int i = 0; i < good.n_propellers; ++i) o.rps[i] = good.rps[i];
+  EXPECT_EQ(ftsim_ship_step(s, &o, info.tick, &st), FTSIM_ERR_STOPPED);
+  EXPECT_TRUE(contains(ftsim_ship_message(s), "grounding")) << ftsim_ship_message(s);
+  EXPECT_EQ(st.eta[2], aground.eta[2]);
+  int n = 0;
+  ASSERT_EQ(ftsim_ship_events(s, &n), FTSIM_OK);
+  EXPECT_GE(n, 1);
+  char text[128];
+  EXPECT_EQ(ftsim_ship_event_text(s, 0, text, sizeof text), FTSIM_OK);
+  EXPECT_TRUE(contains(text, "grounding")) << text;
+  ASSERT_EQ(ftsim_ship_set_state(s, &good), FTSIM_OK);
+  EXPECT_EQ(ftsim_ship_step(s, &o, info.tick, &st), FTSIM_OK) << ftsim_ship_message(s);
+  ftsim_ship_close(&s);
+
+  // A controller at the end of its course (vaarlengte 120 s): STOPPED, the last orders, why.
+  ftsim_controller* c = open_controller();
+  ASSERT_NE(c, nullptr);
+  ftsim_orders orders;
+  ftsim_status cs = FTSIM_OK;
+  for (int k = 0; k <= 2000 && cs == FTSIM_OK; ++k) {
+    const ftsim_measurement m = straight(0.1 * k);
+    cs = ftsim_controller_step(c, m.t, &m, &orders);
+  }
+  EXPECT_EQ(cs, FTSIM_ERR_STOPPED);
+  EXPECT_TRUE(contains(ftsim_controller_message(c), "vaarlengte")) << ftsim_controller_message(c);
+  EXPECT_EQ(orders.n_rudders, 1);
+  ftsim_controller_status status;
+  ASSERT_EQ(ftsim_controller_status_get(c, &status), FTSIM_OK);
+  EXPECT_EQ(status.finished, 1);
+  ftsim_controller_close(&c);
+}

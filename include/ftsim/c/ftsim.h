@@ -173,7 +173,7 @@ typedef struct ftsim_controller_status {
   int has_pitch;               /* 1: the ship has controllable-pitch propellers */
 } ftsim_controller_status;
 
-/* Status at the last control tick. The event and warning texts: ftsim_controller_event_text /
+/* Status at the last control tick (before the first step: NaN distances, waypoint 0). The event and warning texts: ftsim_controller_event_text /
  * ftsim_controller_warning_text (index 0.. count-1 of the last status call). */
 ftsim_status ftsim_controller_status_get(ftsim_controller* h, ftsim_controller_status* s);
 ftsim_status ftsim_controller_event_text(const ftsim_controller* h, int index, char* buffer,
