@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages ftsim needs (only those missing), then configures and builds; then
-# the Python package (python/, docs/python.md): a virtual environment .venv with the pinned build
+# the Python package (python/, pyproject.toml, docs/python.md): a virtual environment .venv with the pinned build
 # and test requirements (python/requirements.txt) and ftsim installed into it, built in
 # <build-dir>-python (incremental). FTSIM_PYTHON=0 skips the Python part.
 # Usage: tools/setup.sh [build-dir]   (default: build)
@@ -23,6 +23,9 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# Paths relative to the checkout in ccache's hashes: the Python module's build (build-python/)
+# and the wheel's build from the unpacked sdist (tools/build_wheel.sh) reuse these objects.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 
@@ -37,5 +40,5 @@ if [ "${FTSIM_PYTHON:-1}" = 1 ]; then
   skb=(-Cbuild-dir="$build-python" -Ccmake.define.CMAKE_CXX_COMPILER="$cxx")
   command -v ccache >/dev/null && skb+=(-Ccmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache)
   "$venv/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation \
-    --no-deps --force-reinstall "${skb[@]}" "$here/python"
+    --no-deps --force-reinstall "${skb[@]}" "$here"
 fi

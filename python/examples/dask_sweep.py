@@ -6,6 +6,7 @@
 #     from dask_jobqueue import SLURMCluster
 #     cluster = SLURMCluster(cores=8, processes=8, memory="16GB", walltime="01:00:00")
 #     cluster.scale(jobs=4)
+# Needs dask[distributed] (pip install "ftsim-ship[dask]", or [examples] for every example).
 # Run from the project root:  .venv/bin/python python/examples/dask_sweep.py
 # %%
 from dask.distributed import Client, LocalCluster

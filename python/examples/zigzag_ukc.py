@@ -3,7 +3,8 @@
 # # Zigzag of the Q-Flex LNG carrier at four under-keel clearances
 # The 20/5 zigzag at 8 kn (thesis 7.3) in water of 100 %, 50 %, 35 % and 20 % UKC
 # (h = T (1 + UKC/100)): in shallower water this ship overshoots less
-# (first overshoot 5.5 deg at 100 % UKC, 3.5 deg at 20 %) and its period is shorter. Run from the project root:
+# (first overshoot 6.07 deg at 100 % UKC, 3.92 deg at 20 %, as printed below) and its period is
+# shorter. Needs matplotlib (pip install "ftsim-ship[plot]"). Run from the project root:
 #     .venv/bin/python python/examples/zigzag_ukc.py      -> out/python/zigzag_ukc.png
 # %%
 import os

@@ -13,15 +13,24 @@
 Bad inputs raise ftsim.InputError with the CLI's message (file:line: field: what is wrong).
 See docs/python.md.
 """
-from ._native import InputError, OutputError, SimulationError, Ship, Scenario
-from ._results import Result, RunWarning
+import os as _os
+
+# PROJ's database bundled with the package (python/CMakeLists.txt): a wheel's PROJ finds it here on
+# a machine without PROJ's data. An explicit PROJ_DATA (or the older PROJ_LIB) is left alone.
+_proj = _os.path.join(_os.path.dirname(__file__), "proj")
+if _os.path.isfile(_os.path.join(_proj, "proj.db")) and not (
+        _os.environ.get("PROJ_DATA") or _os.environ.get("PROJ_LIB")):
+    _os.environ["PROJ_DATA"] = _proj
+
+from ._native import Error, InputError, OutputError, SimulationError, Ship, Scenario  # noqa: E402
+from ._native import __version__  # noqa: E402  (CMakeLists.txt's project VERSION)
+from ._results import Interrupted, Result, RunWarning
 from ._api import accel, run, scenario_xml, step, stop, turn, zigzag
 from ._batch import batch
 from ._design import evaluate, identify, plan, tune
 
 __all__ = [
-    "InputError", "OutputError", "SimulationError", "RunWarning", "Ship", "Scenario", "Result",
+    "Error", "InputError", "OutputError", "SimulationError", "Interrupted", "RunWarning", "Ship", "Scenario", "Result",
     "zigzag", "turn", "step", "accel", "stop", "run", "scenario_xml", "batch",
     "identify", "tune", "evaluate", "plan",
 ]
-__version__ = "0.1.0"

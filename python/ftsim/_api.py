@@ -9,7 +9,9 @@ from typing import Any, Mapping, Optional, Union
 from xml.sax.saxutils import escape, quoteattr
 
 from . import _native
-from ._results import Result
+from ._docs import doc
+from ._errors import in_python_terms
+from ._results import Interrupted, Result
 
 Ship = _native.Ship
 PathLike = Union[str, "os.PathLike[str]"]
@@ -48,9 +50,22 @@ def _manoeuvre(kind: str, ship: ShipLike, speed_kn: float, out: Optional[PathLik
     sc = _native.manoeuvre_scenario(req, os.path.join(out_s, "autopilot.xml") if out_s else "")
     sh = _ship(ship)
     extra = [("autopilot.xml", sc.autopilot_xml())] if out_s else []
-    return Result(_native.run(sc, sh, out_s, extra))
+    return _run(sc, sh, out_s, extra)
 
 
+def _run(sc: _native.Scenario, ship: Optional[_native.Ship], out: Optional[str],
+         extra: list) -> Result:
+    """Run with Ctrl-C honoured within a tick (ftsim.Interrupted carries the run so far)."""
+    raw = _native.run_interruptible(sc, ship, out, extra)
+    r = Result(raw)
+    if raw["interrupted"]:
+        raise Interrupted(f"interrupted at t = {r.summary.get('sailed_time_s')} s (the run so "
+                          "far: .result)", r)
+    return r
+
+
+@in_python_terms
+@doc
 def zigzag(ship: ShipLike, speed_kn: float, rudder: float, heading: float, *,
            first: str = "starboard", executes: int = 5, ukc: Optional[float] = None,
            depth: Optional[float] = None, rps: Optional[float] = None,
@@ -68,6 +83,8 @@ def zigzag(ship: ShipLike, speed_kn: float, rudder: float, heading: float, *,
         output_period=output_period, duration=duration))
 
 
+@in_python_terms
+@doc
 def turn(ship: ShipLike, speed_kn: float, rudder: float = 35.0, *, side: str = "starboard",
          end_heading: float = 540.0, ukc: Optional[float] = None, depth: Optional[float] = None,
          rps: Optional[float] = None, rpm: Optional[float] = None, initial_heading: float = 0.0,
@@ -81,6 +98,8 @@ def turn(ship: ShipLike, speed_kn: float, rudder: float = 35.0, *, side: str = "
         output_period=output_period, duration=duration))
 
 
+@in_python_terms
+@doc
 def step(ship: ShipLike, speed_kn: float, rudder: float = 10.0, *, side: str = "starboard",
          ukc: Optional[float] = None, depth: Optional[float] = None, rps: Optional[float] = None,
          rpm: Optional[float] = None, initial_heading: float = 0.0, integrator: str = "rk4",
@@ -93,6 +112,8 @@ def step(ship: ShipLike, speed_kn: float, rudder: float = 10.0, *, side: str = "
         output_period=output_period, duration=duration))
 
 
+@in_python_terms
+@doc
 def accel(ship: ShipLike, speed_kn: float, *, rps: Optional[float] = None,
           rpm: Optional[float] = None, ukc: Optional[float] = None,
           depth: Optional[float] = None, initial_heading: float = 0.0, integrator: str = "rk4",
@@ -104,6 +125,8 @@ def accel(ship: ShipLike, speed_kn: float, *, rps: Optional[float] = None,
         integrator=integrator, dt=dt, output_period=output_period, duration=duration))
 
 
+@in_python_terms
+@doc
 def stop(ship: ShipLike, speed_kn: float, *, rps: Optional[float] = None,
          rpm: Optional[float] = None, end_speed: float = 0.1, ukc: Optional[float] = None,
          depth: Optional[float] = None, initial_heading: float = 0.0, integrator: str = "rk4",
@@ -148,6 +171,7 @@ def _section(tag: str, d: Mapping[str, Any]) -> str:
     return f"<{escape(tag)}{attrs}>\n" + "\n".join(body) + f"\n</{escape(tag)}>"
 
 
+@doc
 def scenario_xml(d: Mapping[str, Any]) -> str:
     """The scenario file (XML dialect of docs/scenario.md) of a dict: a key is a field, a value
     (value, unit) a field with its unit (e.g. "speed": (12, "kn")), a dict a section (e.g.
@@ -164,6 +188,8 @@ def _scenario(scenario: Union[PathLike, Mapping[str, Any]],
     return _native.load_scenario(os.fspath(scenario))
 
 
+@in_python_terms
+@doc
 def run(scenario: Union[PathLike, Mapping[str, Any]], *, duration: Optional[float] = None,
         ship: Optional[ShipLike] = None, out: Optional[PathLike] = None,
         base_dir: Optional[PathLike] = None) -> Result:
@@ -177,4 +203,52 @@ def run(scenario: Union[PathLike, Mapping[str, Any]], *, duration: Optional[floa
     sh = _ship(ship) if ship is not None else None
     if sh is not None and not os.path.samefile(sh.folder, sc.ship):
         raise _native.InputError(f"ship: the scenario's ship is '{sc.ship}', not '{sh.folder}'")
-    return Result(_native.run(sc, sh, os.fspath(out) if out is not None else None, []))
+    return _run(sc, sh, os.fspath(out) if out is not None else None, [])
+
+
+# ------------------------------------------------------------------ Ship pickles by content
+def _ship_files(ship: _native.Ship) -> tuple[str, str, dict[str, bytes]]:
+    folder = os.path.abspath(ship.folder)
+    root, entry = (folder, "") if os.path.isdir(folder) else os.path.split(folder)
+    files = {}
+    for dirpath, _, names in os.walk(root):
+        for n in sorted(names):
+            path = os.path.join(dirpath, n)
+            with open(path, "rb") as f:
+                files[os.path.relpath(path, root)] = f.read()
+    return os.path.basename(root), entry, files
+
+
+def _ship_from_files(name: str, entry: str, files: dict[str, bytes]) -> _native.Ship:
+    """The ship of a pickle: its files written once per content into the temporary folder
+    (ftsim-ships-<uid>/<sha256>/<name>), then loaded from there."""
+    import hashlib
+    import tempfile
+    h = hashlib.sha256()
+    for rel in sorted(files):
+        h.update(rel.encode() + b"\0" + hashlib.sha256(files[rel]).digest())
+    base = os.path.join(tempfile.gettempdir(), f"ftsim-ships-{os.getuid()}", h.hexdigest()[:20])
+    root = os.path.join(base, name)
+    if not os.path.isdir(root):
+        os.makedirs(os.path.dirname(base), exist_ok=True)
+        tmp = tempfile.mkdtemp(dir=os.path.dirname(base))
+        for rel, data in files.items():
+            path = os.path.join(tmp, name, rel)
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            with open(path, "wb") as f:
+                f.write(data)
+        try:
+            os.rename(tmp, base)
+        except OSError:  # another process wrote the same ship first
+            import shutil
+            shutil.rmtree(tmp, ignore_errors=True)
+    return _native.Ship.load(os.path.join(root, entry) if entry else root)
+
+
+def _reduce_ship(ship: _native.Ship):
+    return _ship_from_files, _ship_files(ship)
+
+
+import copyreg  # noqa: E402
+
+copyreg.pickle(_native.Ship, _reduce_ship)

@@ -12,11 +12,17 @@ import os
 import threading
 from typing import Any, Iterable, Mapping, Optional, Sequence
 
+import inspect
 import json
+
+import numpy as np
 import pandas as pd
 
-from . import _native
+from . import _api, _native
 from ._api import _request
+from ._docs import doc
+from ._errors import in_python_terms, python_terms
+from ._results import Interrupted, _unknown
 
 MANOEUVRES = ("zigzag", "turn", "step", "accel", "stop")
 _FIELDS = {"first": "side"}  # keyword of ftsim.zigzag() -> ManoeuvreRequest field
@@ -160,36 +166,207 @@ def table(rows: Sequence[Mapping[str, Any]]) -> pd.DataFrame:
     return pd.DataFrame(data)
 
 
-def batch(cases: Sequence[Mapping[str, Any]], client: Any = None,
-          jobs: Optional[int] = None) -> pd.DataFrame:
-    """Run many cases; the KPI table, one row per case in the given order (a failed case is a row
-    with status "failed" and its error; the batch goes on), as `ftsim batch`.
+# ------------------------------------------------------------------ inputs, checks, units
+_RUN_KEYS = ("kind", "id", "scenario", "speed_kn", "ukc", "duration")
+INPUT_UNITS = {"speed_kn": "kn", "rudder": "deg", "heading": "deg", "ukc": "%", "depth": "m",
+               "rps": "1/s", "rpm": "rpm", "initial_heading": "deg", "dt": "s",
+               "output_period": "s", "duration": "s", "end_heading": "deg", "end_speed": "m/s",
+               "executes": "", "first": "", "side": "", "integrator": "", "ship": "",
+               "scenario": "", "kind": ""}
+# KPI names end in their unit (summary.json: first_overshoot_deg, period_s, MTE_m, ...).
+_SUFFIX_UNITS = (("_deg_s", "deg/s"), ("_deg", "deg"), ("_m_s", "m/s"), ("_kn", "kn"),
+                 ("_pct", "%"), ("_rpm", "rpm"), ("_rps", "1/s"), ("_s", "s"), ("_m", "m"),
+                 ("_N", "N"), ("_Nm", "N m"))
 
-    A case is a dict: {"kind": "zigzag" | "turn" | "step" | "accel" | "stop", "ship": folder or
-    Ship, "speed_kn": ..., and the keyword arguments of ftsim.zigzag() ...}, or {"kind": "run",
-    "scenario": file, optionally "speed_kn", "ukc" (as `ftsim batch --speed-kn --ukc`) and
-    "duration"}; "id" names the row (default as `ftsim batch`: the scenario's name, _<speed>kn,
-    _ukc<pct>; a manoeuvre's kind).
 
-    client: a dask.distributed.Client (a LocalCluster, or a Slurm cluster of dask-jobqueue:
-    docs/python.md): every case is a task on the cluster. Without it the cases run on `jobs`
-    threads here (default: the CPU count)."""
+def _keys(kind: str) -> tuple[str, ...]:
+    if kind == "run":
+        return _RUN_KEYS
+    params = [p for p in inspect.signature(getattr(_api, kind)).parameters if p != "out"]
+    return ("kind", "id", *params)
+
+
+def check_cases(cases: Sequence[Any]) -> None:
+    """InputError for a case that is not a dict, has an unknown kind or an unknown key (with
+    the nearest known one), before anything runs."""
+    kinds = ("run", *MANOEUVRES)
+    for i, c in enumerate(cases):
+        if not isinstance(c, Mapping):
+            raise _native.InputError(f"case {i}: a dict, not {type(c).__name__}")
+        kind = c.get("kind")
+        if kind not in kinds:
+            raise _native.InputError(f"case {i}: " + _unknown("kind", str(kind), kinds))
+        known = _keys(kind)
+        for k in c:
+            if k not in known:
+                raise _native.InputError(f"case {i} ({kind}): " + _unknown("key", str(k), known))
+
+
+def _inputs(cases: Sequence[Mapping[str, Any]]) -> dict[str, list[Any]]:
+    """Every input of the cases as a column (first-seen order; None where a case lacks it)."""
+    names: list[str] = ["kind"]
+    for c in cases:
+        for k in c:
+            if k not in names and k != "id":
+                names.append(k)
+    cols: dict[str, list[Any]] = {}
+    for n in names:
+        col = []
+        for c in cases:
+            v = c.get(n)
+            col.append(v.folder if isinstance(v, _native.Ship) else
+                       os.fspath(v) if isinstance(v, os.PathLike) else v)
+        cols[n] = col
+    return cols
+
+
+def _units(columns: Sequence[str]) -> dict[str, str]:
+    out = {}
+    for c in columns:
+        if c in INPUT_UNITS:
+            out[c] = INPUT_UNITS[c]
+        elif c.endswith(" [s]"):
+            out[c] = "s"
+        else:
+            for suffix, unit in _SUFFIX_UNITS:
+                if c.endswith(suffix):
+                    out[c] = unit
+                    break
+    return out
+
+
+def _with_inputs(t: pd.DataFrame, cases: Sequence[Mapping[str, Any]]) -> pd.DataFrame:
+    cols = _inputs(cases)
+    for k, (name, col) in enumerate(cols.items()):
+        t.insert(1 + k, name, pd.array(col, dtype=object) if any(
+            isinstance(v, str) or v is None for v in col) else col)
+    t.attrs["inputs"] = list(cols)
+    t.attrs["units"] = _units(list(t.columns))
+    return t
+
+
+def _frames(rows: Sequence[Mapping[str, Any]], ids: Sequence[str]) -> dict[str, pd.DataFrame]:
+    out = {}
+    for r, cid in zip(rows, ids):
+        cols = r.get("columns") or []
+        names = [c[0] for c in cols]
+        df = pd.DataFrame(r["data"], columns=names, copy=False)
+        if "time" in names:
+            df.index = pd.Index(r["data"][:, names.index("time")], name="t")
+        df.attrs["units"] = {c[0]: c[1] for c in cols}
+        out[cid] = df
+    return out
+
+
+def _progress(progress: Any, total: int):
+    """(callback(done, total), close) of the progress argument."""
+    if progress is None or progress is False:
+        return None, lambda: None
+    if progress is True:
+        try:
+            from tqdm.auto import tqdm
+        except ImportError:
+            return None, lambda: None
+        bar = tqdm(total=total, unit="case")
+
+        def update(done: int, _total: int) -> None:
+            bar.update(done - bar.n)
+
+        return update, bar.close
+    return progress, lambda: None
+
+
+@in_python_terms
+@doc
+def batch(cases: Sequence[Mapping[str, Any]], client: Any = None, jobs: Optional[int] = None,
+          *, progress: Any = None, trajectories: bool = False, as_completed: bool = False):
+    """Run many cases; the KPI table, one row per case in the given order (as `ftsim batch`).
+
+    A failed case is a row with status "failed" and its error; the batch goes on. The table has
+    the columns of batch.csv (id, status, end_reason, sailed_time [s], events, the numeric KPIs,
+    error) and, after id, every input of the cases (kind, ship or scenario, speed_kn, ...; the
+    names in ``attrs["inputs"]``); units of the inputs and KPIs in ``attrs["units"]``.
+    Default ids as `ftsim batch`: the scenario's name, _<speed>kn, _ukc<pct>; a manoeuvre's kind.
+    With a client each case is a task on the Dask cluster (a LocalCluster, or a Slurm cluster
+    of dask-jobqueue: docs/python.md); else the cases run on `jobs` threads here.
+
+    Ctrl-C stops the running cases within a tick and raises `Interrupted`, whose ``result`` is
+    the table of the cases that finished (with trajectories=True: the pair).
+
+    Returns
+    -------
+    pandas.DataFrame, or (DataFrame, dict) with trajectories=True, or a list of futures with
+    as_completed=True.
+    """
     cases = list(cases)
-    if client is None:
-        prepared = [_prepare(c) for c in cases]
-        ships = {}
-        runnable = []
-        for cid, sc, err, key, ship_obj in prepared:
-            if sc is not None and not err:
-                runnable.append((cid, sc, err))
-                if ship_obj is not None:
-                    ships[key] = ship_obj
-        results = iter(_native.run_batch(runnable, ships, jobs or os.cpu_count() or 1))
-        rows = [next(results) if (sc is not None and not err) else _failed(cid, err)
-                for cid, sc, err, _, _ in prepared]
-        return table(rows)
+    check_cases(cases)
+    report, close = _progress(progress, len(cases))
+    try:
+        if client is None:
+            return _threaded(cases, jobs, report, trajectories)
+        if trajectories:
+            raise _native.InputError("trajectories: with threads only (not with a client)")
+        return _dask(cases, client, report, as_completed)
+    finally:
+        close()
+
+
+def _threaded(cases, jobs, report, trajectories):
+    prepared = [_prepare(c) for c in cases]
+    ships = {}
+    runnable = []
+    for cid, sc, err, key, ship_obj in prepared:
+        if sc is not None and not err:
+            runnable.append((cid, sc, err))
+            if ship_obj is not None:
+                ships[key] = ship_obj
+    out = _native.run_pool_cases(runnable, ships, jobs or os.cpu_count() or 1, report,
+                                 trajectories)
+    results = iter(out["rows"])
+    rows = [next(results) if (sc is not None and not err) else
+            {**_failed(cid, err), "finished": True, "columns": [], "data": np.zeros((0, 0))}
+            for cid, sc, err, _, _ in prepared]
+    for r in rows:
+        r["error"] = python_terms(r["error"])
+    t = _with_inputs(table(rows), cases)
+    result: Any = t
+    if trajectories:
+        result = (t, _frames(rows, list(t["id"])))
+    if out["interrupted"]:
+        keep = np.array([bool(r["finished"]) for r in rows])
+        part = t[keep]
+        part.attrs.update(t.attrs)
+        if trajectories:
+            part = (part, {k: v for k, v in result[1].items() if k in set(part["id"])})
+        raise Interrupted(f"interrupted: {int(keep.sum())} of {len(rows)} cases finished (their "
+                          "rows: .result)", part)
+    return result
+
+
+def _dask(cases, client, report, as_completed):
     # Ship objects travel as their folder; each worker loads it once.
     plain = [{k: (v.folder if isinstance(v, _native.Ship) else v) for k, v in c.items()}
              for c in cases]
     futures = client.map(_run_case, plain, [os.getcwd()] * len(plain), pure=False)
-    return table(client.gather(futures))
+    if as_completed:
+        return futures
+    try:
+        if report is not None:
+            import distributed
+            for n, _ in enumerate(distributed.as_completed(futures), 1):
+                report(n, len(futures))
+        rows = client.gather(futures)
+    except KeyboardInterrupt:
+        client.cancel([f for f in futures if not f.done()])
+        keep = [i for i, f in enumerate(futures) if f.status == "finished"]
+        done = client.gather([futures[i] for i in keep])
+        part = _with_inputs(table(done), [cases[i] for i in keep])
+        raise Interrupted(f"interrupted: {len(keep)} of {len(futures)} cases finished (their "
+                          "rows: .result)", part) from None
+    return _with_inputs(table(rows), cases)
+
+
+def futures_table(futures: Sequence[Any], cases: Sequence[Mapping[str, Any]]) -> pd.DataFrame:
+    """The batch table of the futures that ``batch(..., client=, as_completed=True)`` returned
+    (after they finished), as batch() gives it."""
+    return _with_inputs(table([f.result() for f in futures]), list(cases))

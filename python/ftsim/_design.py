@@ -13,6 +13,8 @@ import numpy as np
 import pandas as pd
 
 from . import _native
+from ._docs import doc
+from ._errors import in_python_terms
 from ._results import Result
 
 _DEG = math.pi / 180.0
@@ -30,6 +32,8 @@ def _series(df: pd.DataFrame, name: str, default_unit: str) -> np.ndarray:
     return np.asarray(df[name], dtype=float) * f
 
 
+@in_python_terms
+@doc
 def identify(record: Union[Result, pd.DataFrame, str, "os.PathLike[str]"], model: str = "nomoto1",
              method: str = "nls", *, time: str = "time", yaw_rate: str = "r",
              rudder: str = "rudder1", rudder_positive_port: bool = False,
@@ -81,6 +85,8 @@ def _params(model: str, p: dict[str, float]) -> dict[str, Any]:
     return j
 
 
+@in_python_terms
+@doc
 def tune(method: str = "imc", *, K: float, T: float, beta: Optional[float] = None,
          scale: Optional[float] = None, n: Optional[float] = None, zeta: float = 1.0,
          omega_n: Optional[float] = None, omega_b: Optional[float] = None) -> dict[str, Any]:
@@ -123,6 +129,8 @@ def tune(method: str = "imc", *, K: float, T: float, beta: Optional[float] = Non
     return j
 
 
+@in_python_terms
+@doc
 def evaluate(runs: Sequence[Union[Result, str, "os.PathLike[str]"]],
              names: Optional[Sequence[str]] = None, weights: Sequence[float] = (),
              *, rudder: str = "rudder1", t_from: float = -1e300,
@@ -171,6 +179,8 @@ def evaluate(runs: Sequence[Union[Result, str, "os.PathLike[str]"]],
     return out
 
 
+@in_python_terms
+@doc
 def plan(map: str, resolution: float, start: tuple[float, float], goal: tuple[float, float], *,
          method: str = "tfms", saturation: float = 0.8, heading: Optional[float] = None,
          turning_angle: float = 30.0, range: Optional[float] = None, threshold: int = 128,

@@ -13,10 +13,16 @@
 #include <nanobind/stl/vector.h>
 #include <time.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ftsim/analysis/grey_relational.hpp"
@@ -37,6 +43,7 @@
 #include "ftsim/scenario/scenario.hpp"
 #include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/study/batch.hpp"
+#include "ftsim/study/runner.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -130,6 +137,164 @@ nb::list run_batch(const std::vector<std::tuple<std::string, ftsim::Scenario, st
     rows.append(d);
   }
   return rows;
+}
+
+/// Run `work` on a thread of its own while Python's thread waits with the GIL released and, every
+/// 20 ms, runs Python's signal handlers (PyErr_CheckSignals; `tick`, if given, runs there too,
+/// with the GIL: progress callbacks). On KeyboardInterrupt (Ctrl-C) `cancel` is set: the runs,
+/// which test it once per tick (SimConfig::cancel), end within a tick and keep their rows so far.
+/// Returns whether it was interrupted; another exception of a handler is raised after the work
+/// has stopped.
+template <class Work>
+bool interruptible(std::atomic<bool>& cancel, Work&& work,
+                   const std::function<void()>* tick = nullptr) {
+  std::mutex mu;
+  std::condition_variable cv;
+  bool done = false;
+  std::exception_ptr failed;
+  std::thread worker([&] {
+    try {
+      work();
+    } catch (...) {
+      failed = std::current_exception();
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    done = true;
+    cv.notify_all();
+  });
+  std::optional<nb::python_error> raised;
+  for (;;) {
+    bool finished;
+    {
+      nb::gil_scoped_release unlocked;
+      std::unique_lock<std::mutex> lock(mu);
+      finished = cv.wait_for(lock, std::chrono::milliseconds(20), [&] { return done; });
+    }
+    if (finished) break;
+    if (raised) continue;
+    try {
+      if (PyErr_CheckSignals() != 0) throw nb::python_error();
+      if (tick) (*tick)();
+    } catch (nb::python_error& e) {
+      cancel = true;
+      raised.emplace(std::move(e));
+    }
+  }
+  {
+    nb::gil_scoped_release unlocked;
+    worker.join();
+  }
+  if (raised && !raised->matches(PyExc_KeyboardInterrupt)) throw std::move(*raised);
+  if (failed) std::rethrow_exception(failed);
+  return raised.has_value();
+}
+
+/// ftsim.run's Ctrl-C-aware run (as run(), with d["interrupted"]).
+nb::dict run_interruptible(const ftsim::Scenario& s, const std::optional<Ship>& ship,
+                           const std::optional<std::string>& out,
+                           const std::vector<std::pair<std::string, std::string>>& extra) {
+  ftsim::ArraySink rows;
+  ftsim::RunOutput o;
+  std::atomic<bool> cancel{false};
+  ftsim::Scenario sc = s;
+  sc.cancel = &cancel;
+  auto model = ship ? ship->model : nullptr;
+  const bool stopped = interruptible(cancel, [&] {
+    if (out)
+      o = ftsim::run_to_folder(sc, *out, model, &rows, extra);
+    else
+      o = ftsim::run_scenario(sc, model, ftsim::RunRecording{&rows, false});
+  });
+  nb::dict d = run_result(o, rows);
+  d["interrupted"] = stopped;
+  return d;
+}
+
+/// The batch of ftsim::run_batch (the same rows: its on_run and on_failure), on study::run_pool
+/// directly for what Python adds: Ctrl-C (the finished rows kept, the others marked), a progress
+/// callback progress(done, total) on Python's thread, and optionally each case's trajectory.
+nb::dict run_pool_cases(
+    const std::vector<std::tuple<std::string, ftsim::Scenario, std::string>>& cases,
+    const std::map<std::string, Ship>& ships, int jobs, std::optional<nb::callable> progress,
+    bool trajectories) {
+  std::atomic<bool> cancel{false};
+  std::vector<ftsim::Scenario> scen;
+  scen.reserve(cases.size());
+  std::vector<ftsim::study::PoolCase> pool;
+  std::vector<ftsim::BatchResult> res(cases.size());
+  std::vector<ftsim::Trajectory> traj(cases.size());
+  std::vector<char> finished(cases.size(), 0);
+  for (const auto& [id, s, err] : cases) {
+    scen.push_back(s);
+    scen.back().cancel = &cancel;
+  }
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    pool.push_back({std::get<0>(cases[i]), &scen[i], std::get<2>(cases[i])});
+    res[i].id = std::get<0>(cases[i]);
+  }
+  ftsim::ShipCache cache;
+  for (const auto& [k, v] : ships) cache[k] = v.model;
+  std::atomic<std::size_t> done{0};
+  ftsim::study::PoolHooks h;
+  h.keep_trajectory = trajectories;
+  h.on_run = [&](std::size_t i, const ftsim::RunOutput& out, const std::string&) {
+    ftsim::BatchResult& r = res[i];
+    r.ok = out.result.failure.empty();
+    r.error = out.result.failure;
+    if (trajectories) traj[i] = out.result.trajectory;
+    finished[i] = out.result.end_reason != "interrupted";
+    if (!r.ok) return;
+    r.end_reason = out.result.end_reason;
+    r.sailed_time = out.result.sailed_time;
+    r.kpis = out.kpis;
+    r.events = out.result.events.size();
+  };
+  h.on_failure = [&](std::size_t i, const std::string& error) {
+    res[i].ok = false;
+    res[i].error = error;
+    finished[i] = 1;  // a case that could not run (not the interruption's doing)
+  };
+  h.on_done = [&](std::size_t, bool) { ++done; };
+  std::size_t reported = 0;
+  const std::function<void()> tick = [&] {
+    const std::size_t n = done.load();
+    if (progress && n != reported) (*progress)(n, cases.size());
+    reported = n;
+  };
+  const bool stopped = interruptible(
+      cancel, [&] { ftsim::study::run_pool(pool, jobs, "", cache, h); }, &tick);
+  if (progress && reported != done.load()) (*progress)(done.load(), cases.size());
+  nb::list rows;
+  for (std::size_t i = 0; i < res.size(); ++i) {
+    const auto& r = res[i];
+    nb::dict d;
+    d["id"] = r.id;
+    d["ok"] = r.ok;
+    d["error"] = r.error;
+    d["end_reason"] = r.end_reason;
+    d["sailed_time"] = r.sailed_time;
+    d["events"] = r.events;
+    d["kpis"] = r.kpis.is_null() ? std::string("{}") : r.kpis.dump();
+    d["finished"] = finished[i] != 0;
+    if (trajectories) {
+      nb::list cols;
+      for (const auto& c : traj[i].columns) cols.append(nb::make_tuple(c.name, c.unit));
+      d["columns"] = cols;
+      auto* buf = new std::vector<double>();
+      for (const auto& row : traj[i].rows) buf->insert(buf->end(), row.begin(), row.end());
+      nb::capsule owner(buf, [](void* p) noexcept { delete static_cast<std::vector<double>*>(p); });
+      const std::size_t nc = traj[i].columns.size();
+      const std::size_t nr = nc ? buf->size() / nc : 0;
+      d["data"] =
+          nb::cast(nb::ndarray<nb::numpy, double, nb::ndim<2>>(buf->data(), {nr, nc}, owner),
+                   nb::rv_policy::reference);
+    }
+    rows.append(d);
+  }
+  nb::dict out;
+  out["rows"] = rows;
+  out["interrupted"] = stopped;
+  return out;
 }
 
 /// A Trajectory (rows) from the columns and the row-major array of a Result.
@@ -292,10 +457,20 @@ void bind_design(nb::module_& m) {
 
 NB_MODULE(_native, m) {
   m.doc() = "ftsim's C++ engine (use the ftsim package, not this module)";
+  m.attr("__version__") = FTSIM_VERSION;
   ftsim::stop_idle_blas_threads();  // (core/blas_threads.hpp: ~0.1 s of spinning per import)
-  nb::exception<ftsim::InputError>(m, "InputError", PyExc_ValueError);
-  nb::exception<ftsim::OutputError>(m, "OutputError", PyExc_OSError);
-  nb::exception<ftsim::SimulationError>(m, "SimulationError", PyExc_RuntimeError);
+  // ftsim.Error: the base of the three (each also a subclass of the builtin it always was).
+  const std::string error_name = nb::cast<std::string>(m.attr("__name__")) + ".Error";
+  nb::object error = nb::steal(PyErr_NewExceptionWithDoc(
+      error_name.c_str(), "The base of ftsim's errors (InputError, OutputError, SimulationError).",
+      PyExc_Exception, nullptr));
+  m.attr("Error") = error;
+  nb::exception<ftsim::InputError>(m, "InputError",
+                                   nb::make_tuple(error, nb::handle(PyExc_ValueError)));
+  nb::exception<ftsim::OutputError>(m, "OutputError",
+                                    nb::make_tuple(error, nb::handle(PyExc_OSError)));
+  nb::exception<ftsim::SimulationError>(m, "SimulationError",
+                                        nb::make_tuple(error, nb::handle(PyExc_RuntimeError)));
 
   nb::class_<Ship>(m, "Ship", "A ship model loaded from its folder (config/ships/<name>).")
       .def_static("load", &load, "folder"_a,
@@ -385,6 +560,10 @@ NB_MODULE(_native, m) {
       "The cases of `ftsim batch FILES --speed-kn ... --ukc ...`: (id, scenario, load error).");
   m.def("run", &run, "scenario"_a, "ship"_a.none(), "out"_a.none(), "extra"_a);
   m.def("run_batch", &run_batch, "cases"_a, "ships"_a, "jobs"_a);
+  m.def("run_interruptible", &run_interruptible, "scenario"_a, "ship"_a.none(), "out"_a.none(),
+        "extra"_a);
+  m.def("run_pool_cases", &run_pool_cases, "cases"_a, "ships"_a, "jobs"_a, "progress"_a.none(),
+        "trajectories"_a);
   m.def(
       "time_runs",
       [](const std::string& path, int repeats) {

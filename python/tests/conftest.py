@@ -35,3 +35,9 @@ def cli():
 def read_json(path):
     with open(path) as f:
         return json.load(f)
+
+
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "wheel: builds the wheel and installs it into a fresh venv (1-3 min; "
+        "python/tests/test_wheel.py)")

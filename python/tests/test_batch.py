@@ -29,6 +29,7 @@ def cell(v):
 
 
 def assert_table_is_cli_csv(df, path):
+    df = df.drop(columns=df.attrs["inputs"])  # the inputs: columns the CLI's table lacks
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     assert list(df.columns) == rows[0]

@@ -1,5 +1,6 @@
 """Bad inputs raise ftsim.InputError carrying the CLI's message (the text after
-'ftsim: input error: ', with the file:line and field where there is one), and the CLI exits 2."""
+'ftsim: input error: ', with the file:line and field where there is one) in Python's terms (the
+keyword for the CLI's option: python_terms), and the CLI exits 2."""
 import math
 import re
 from pathlib import Path
@@ -7,6 +8,7 @@ from pathlib import Path
 import pytest
 
 import ftsim
+from ftsim._errors import python_terms
 
 PREFIX = "ftsim: input error: "
 
@@ -16,7 +18,7 @@ def cli_message(cli, *args):
     assert p.returncode == 2, p.stderr
     line = p.stderr.strip().splitlines()[-1]
     assert line.startswith(PREFIX), line
-    return line[len(PREFIX):]
+    return python_terms(line[len(PREFIX):])
 
 
 def test_missing_ship_folder(cli, tmp_path):
@@ -47,7 +49,7 @@ def test_bad_manoeuvre_values(cli, tmp_path, args, kw):
 
 
 def test_nan_is_not_a_number():
-    with pytest.raises(ftsim.InputError, match=r"^--rudder must be a finite number$"):
+    with pytest.raises(ftsim.InputError, match=r"^rudder must be a finite number$"):
         ftsim.zigzag("config/ships/kvlcc2", speed_kn=8, rudder=math.nan, heading=5)
 
 

@@ -1,17 +1,50 @@
 #include "ftsim/core/shared_library.hpp"
 
 #include <dlfcn.h>
+#include <link.h>
 
 #include "ftsim/core/error.hpp"
 
 namespace ftsim {
+
+namespace {
+
+/// The path of an already loaded object that is `soname` renamed by a wheel repair tool
+/// (auditwheel: libnetcdf.so.19 -> libnetcdf-<hash>.so.19, loaded by the Python module from the
+/// wheel's own folder, where dlopen by the soname does not look); empty if none is loaded.
+std::string loaded_renamed(const std::string& soname) {
+  const auto dot = soname.find(".so");
+  if (dot == std::string::npos) return {};
+  struct Search {
+    std::string stem, suffix, found;
+  } s{soname.substr(0, dot) + "-", soname.substr(dot), {}};
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void* data) {
+        auto* q = static_cast<Search*>(data);
+        const std::string path = info->dlpi_name ? info->dlpi_name : "";
+        const std::string base = path.substr(path.find_last_of('/') + 1);
+        if (base.size() > q->stem.size() + q->suffix.size() && base.starts_with(q->stem) &&
+            base.ends_with(q->suffix)) {
+          q->found = path;
+          return 1;
+        }
+        return 0;
+      },
+      &s);
+  return s.found;
+}
+
+}  // namespace
 
 SharedLibrary::SharedLibrary(std::string file, std::string what)
     : file_(std::move(file)), what_(std::move(what)) {}
 
 void* SharedLibrary::symbol(const char* name) const {
   std::call_once(once_, [this] {
-    handle_ = dlopen(file_.c_str(), RTLD_NOW | RTLD_LOCAL);
+    // A copy bundled with the Python module comes first: it is the one the module was built
+    // for, and a machine with the wheel may have no such library (or another build of it).
+    const std::string renamed = loaded_renamed(file_);
+    handle_ = dlopen((renamed.empty() ? file_ : renamed).c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle_) {
       const char* e = dlerror();
       error_ = e ? e : "unknown error";

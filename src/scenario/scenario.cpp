@@ -384,6 +384,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
   const auto env = make_environment(env_spec, m.particulars);
 
   SimConfig& cfg = o.config;
+  cfg.cancel = s.cancel;
   // Default step: the largest step <= default_dt(ship) that divides 1 s, so the default output
   // (every 1 s) falls on whole ticks (0.0833 s for a 320 m ship instead of 0.0894 s).
   // The autopilot's RunFreq (thesis Table 7.8) sets the control period unless the scenario does

@@ -372,6 +372,11 @@ RunResult Simulation::run(const InitialCondition& init, Pilot& pilot, RowSink& s
       if (!last_recorded) record(t0, bd);
       break;
     }
+    if (cfg_.cancel && cfg_.cancel->load(std::memory_order_relaxed)) {
+      res.end_reason = res.failure = "interrupted";
+      if (!last_recorded) record(t0, bd);
+      break;
+    }
     if (cmd.rudder.size() != nr || cmd.rps.size() != np || (pitched && cmd.pitch.size() != np))
       throw SimulationError("pilot gave orders for a different number of rudders/propellers");
     // Actuator motion over this tick (sim/actuators.hpp: clamp, status, dead time, rates).

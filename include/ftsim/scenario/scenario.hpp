@@ -49,6 +49,8 @@ struct Scenario {
   int pilot_jobs = 1;  // threads the pilot may use (command line --jobs; not in XML)
   // SimConfig::bank_sampling; `bank_sampling` in the file (docs/scenario.md, docs/environment.md).
   BankSampling bank_sampling = BankSampling::stage;
+  /// SimConfig::cancel of the run (not in XML: set by the Python module for Ctrl-C).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// Read a scenario file; relative paths resolve against the scenario's folder. Every field is

@@ -3,6 +3,7 @@
 // `control_every` ticks (zero-order hold), a row is recorded every `output_every` ticks, actuators
 // follow their orders with rate limits (linearly within a tick), and events (grounding, bank
 // contact, leaving the domain, non-finite state) are checked every tick.
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,9 @@ struct SimConfig {
   /// Starting aground / in bank contact / outside the domain: an InputError unless this is set,
   /// in which case it is a warning in the result.
   bool allow_unsafe_start = false;
+  /// Set by another thread to stop the run at the next tick (Ctrl-C in Python): the run ends
+  /// with end_reason and failure "interrupted", its rows so far kept. Null: never.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// The largest RK4 step that is stable for the ship's fastest free mode (heave, roll or pitch):
