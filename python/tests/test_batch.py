@@ -66,8 +66,16 @@ def test_dask_local_cluster_batch_is_the_cli_table(threaded, cli_table):
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
-        df = ftsim.batch(cases(), client=client)
+        seen = []
+        df = ftsim.batch(cases(), client=client, progress=lambda d, n: seen.append((d, n)))
         loads = client.run(_batch.ship_loads)
+        # The futures themselves, for distributed's progress / as_completed.
+        futures = ftsim.batch(cases(), client=client, as_completed=True)
+        assert len(futures) == 4 and all(isinstance(f, distributed.Future) for f in futures)
+        distributed.wait(futures)
+        from_futures = _batch.futures_table(futures, cases())
+    assert seen == [(1, 4), (2, 4), (3, 4), (4, 4)]
+    pd.testing.assert_frame_equal(from_futures, threaded, check_exact=True)
     assert_table_is_cli_csv(df, cli_table)
     pd.testing.assert_frame_equal(df, threaded, check_exact=True)  # full precision too
     assert len(loads) == 2

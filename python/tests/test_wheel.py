@@ -69,7 +69,10 @@ def test_wheel_installs_in_a_clean_venv_and_runs_the_readme(tmp_path):
     assert not any(n.startswith(("config/", "tests/", "build")) for n in names)
 
     show = (ROOT / "build-wheel" / "show.txt").read_text()  # auditwheel show of the raw wheel
-    tag = re.search(r'platform tag:\s*"(manylinux_[0-9_]+x86_64)"', " ".join(show.split()))
+    # auditwheel show: the libraries it lists constrain the tag to manylinux_2_X (the repair
+    # bundles them and gives the wheel that tag).
+    tag = re.search(r'constrains the platform tag to "(manylinux_[0-9_]+x86_64)"',
+                    " ".join(show.split()))
     assert tag, show
     assert tag.group(1) in wheel.name
 
