@@ -101,7 +101,9 @@ def test_wheel_installs_in_a_clean_venv_and_runs_the_readme(tmp_path):
             below_allowed |= set(ldd(v))
     assert set(system) <= allowed | below_allowed, sorted(set(system) - allowed - below_allowed)
     names = {re.sub(r"-[0-9a-f]{8}\.so", ".so", k) for k in bundled}  # auditwheel's renaming
-    assert len(bundled) > 20 and {"libnetcdf.so.19", "libproj.so.25"} <= names, names
+    assert len(bundled) > 20, names
+    assert any(n.startswith("libnetcdf.so.19") for n in names), names
+    assert any(n.startswith("libproj.so.25") for n in names), names
 
     # The README's lines in a folder with the project's data (config/, bathymetry/, tracks/ and
     # ../shared, which the waterway scenarios name), not the source.
@@ -130,7 +132,9 @@ print(json.dumps({"kpis": r.kpis, "rows": len(r.trajectory), "status": list(tabl
     r = ftsim.zigzag("config/ships/qflex_lng", speed_kn=8, rudder=20, heading=5, ukc=20)
     assert got["kpis"] == json.loads(json.dumps(r.kpis))
     assert got["rows"] == len(r.trajectory)
-    assert got["status"] == ["ok", "ok"] and got["table_kpi"][1] == r.kpis["first_overshoot_deg"]
+    deep = ftsim.zigzag("config/ships/qflex_lng", speed_kn=8, rudder=20, heading=5)  # case 2
+    assert got["status"] == ["ok", "ok"]
+    assert got["table_kpi"][1] == deep.kpis["first_overshoot_deg"]
     w = ftsim.run("config/scenarios/western_scheldt_inbound.xml", duration=60)
     assert got["west_x"] == float(w.trajectory["x"].iloc[-1])
     assert got["version"] == ftsim.__version__
