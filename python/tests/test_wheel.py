@@ -6,9 +6,9 @@ lines run there, in a folder holding copies of the project's data only. The numb
 of the package built from the checkout (this process), and a waterway run (NetCDF mesh, PROJ)
 uses the NetCDF and PROJ bundled in the wheel, not the system's.
 
-Marked `wheel` (pytest -m "not wheel" leaves it out): it takes 1-3 minutes, most of it in
-auditwheel's copy of the bundled libraries and pip's install; the C++ objects come from ccache
-(tools/build_wheel.sh)."""
+Marked `wheel` (pytest -m "not wheel" leaves it out): it takes 3.5-9 minutes on the shared
+2-core machine, most of it in auditwheel (show, and the copy of the 77 bundled libraries) and
+pip's install; the C++ objects come from ccache (tools/build_wheel.sh)."""
 import json
 import os
 import re

@@ -23,8 +23,12 @@ std::string loaded_renamed(const std::string& soname) {
         auto* q = static_cast<Search*>(data);
         const std::string path = info->dlpi_name ? info->dlpi_name : "";
         const std::string base = path.substr(path.find_last_of('/') + 1);
-        if (base.size() > q->stem.size() + q->suffix.size() && base.starts_with(q->stem) &&
-            base.ends_with(q->suffix)) {
+        // libproj.so.25 -> libproj-<hash>.so.25.9.1.1: the soname's suffix, then the end or
+        // more of the version.
+        const auto at =
+            base.starts_with(q->stem) ? base.find(q->suffix, q->stem.size()) : std::string::npos;
+        const auto end = at + q->suffix.size();
+        if (at != std::string::npos && (end == base.size() || base[end] == '.')) {
           q->found = path;
           return 1;
         }
