@@ -77,6 +77,7 @@ SimConfig run_config(const Scenario& s, const ShipModel& m) {
   cfg.integrator = s.integrator;
   cfg.stop_on_bank_contact = s.stop_on_bank_contact;
   cfg.bank_sampling = s.bank_sampling;
+  cfg.cancel = s.cancel;
   return cfg;
 }
 

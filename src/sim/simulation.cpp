@@ -411,6 +411,12 @@ struct SimulationRun::Impl {
       ended = true;
       return false;
     }
+    if (cfg.cancel && cfg.cancel->load(std::memory_order_relaxed)) {
+      res.end_reason = res.failure = "interrupted";
+      if (!last_recorded) record(t0);
+      ended = true;
+      return false;
+    }
     if (cmd.rudder.size() != nr || cmd.rps.size() != np || (pitched && cmd.pitch.size() != np))
       throw SimulationError("pilot gave orders for a different number of rudders/propellers");
     // Actuator motion over this tick (sim/actuators.hpp: clamp, status, dead time, rates).
