@@ -29,6 +29,7 @@
     </bathymetry>
     <water_level type="gauge" file="../../../shared/data/waterways/western_scheldt/vlissingen_waterlevel_2018q1.noos">
       <coeff name="celerity" unit="m/s" type="real" value="15"/>
+      <coeff name="channel_axis" type="string" value="../../tracks/western_scheldt_inbound.csv" comment="the lag is measured along the planned track (docs/environment.md, Tide gauges)"/>
     </water_level>
   </environment>
 </scenario>

@@ -1,42 +1,211 @@
-// ftsim mesh FILE [--crs CRS] [--origin-lat DEG --origin-lon DEG] [--nodes CSV] [--at LON,LAT]
-// Reads a mesh (UGRID / D-Flow FM / FVCOM / SELAFIN), prints its size, frame and time axis, and
-// optionally writes its nodes in the local frame (x north, y east, bed depth) or converts a
-// lon/lat point into the frame (for writing tracks and start positions).
+// ftsim mesh FILE [--crs CRS] [--origin-lat DEG --origin-lon DEG] [--nodes CSV]
+//                 [--at X,Y[,TIME]]... [--at-crs CRS] [--json]
+//                 [--bed-var V --bed-positive up|down --level-var V --total-depth-var V
+//                  --u-var V --v-var V --bedlevtype N --reference-date UTC --format F]
+// Reads a mesh (UGRID / D-Flow FM / FVCOM / SELAFIN), prints its size, frame, the PROJ operation
+// that placed it, its time axis and warnings; optionally writes its nodes in the local frame
+// (x north, y east, bed depth) and samples points (--at): bed depth, water level, water depth,
+// current with the interpolation rule, inside/outside and dry. docs/environment.md ("ftsim mesh").
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "command.hpp"
 #include "ftsim/core/datetime.hpp"
+#include "ftsim/core/text.hpp"
 #include "ftsim/environment/mesh_data.hpp"
+#include "ftsim/environment/mesh_fields.hpp"
 #include "ftsim/io/csv.hpp"
 
 namespace {
 struct MeshArgs {
-  std::string file, crs, nodes;
+  std::string file, crs, nodes, at_crs, reference_date;
+  ftsim::MeshReadOptions o;
+  std::vector<std::string> at;
+  bool json = false;
   double lat = 1e9, lon = 1e9;
 };
 
+/// "x,y[,time]": time as UTC ("2024-05-23T03:00:00Z") or, for an undated file, seconds.
+struct AtPoint {
+  double x = 0, y = 0;
+  std::optional<double> t;
+};
+AtPoint parse_at(const std::string& s, const ftsim::MeshData& d) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : s) {
+    if (c == ',') {
+      parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  parts.push_back(cur);
+  const ftsim::SourceLocation w{"--at", 0, s};
+  if (parts.size() < 2 || parts.size() > 3)
+    throw ftsim::InputError(w, "--at takes X,Y or X,Y,TIME (found '" + s + "')");
+  AtPoint p;
+  auto num = [&](const std::string& v, const char* what) {
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0' || !std::isfinite(x))
+      throw ftsim::InputError(w, std::string(what) + " '" + v + "' is not a number");
+    return x;
+  };
+  p.x = num(parts[0], "X");
+  p.y = num(parts[1], "Y");
+  if (parts.size() == 3) {
+    if (d.undated) {
+      p.t = num(parts[2], "TIME (seconds: the file has no date)");
+    } else {
+      p.t = ftsim::parse_utc(parts[2], w);
+    }
+  }
+  return p;
+}
+
+nlohmann::json sample(const ftsim::MeshData& d, const std::shared_ptr<const ftsim::MeshData>& sd,
+                      const MeshArgs& a, const std::string& text) {
+  const AtPoint p = parse_at(text, d);
+  const ftsim::SourceLocation w{"--at", 0, text};
+  double north = p.y, east = p.x;
+  const std::string pcrs = a.at_crs.empty() ? d.crs : a.at_crs;
+  if (ftsim::text::lower(pcrs) != "local") {
+    if (ftsim::text::lower(d.crs) == "local")
+      throw ftsim::InputError(w, "the mesh's coordinates are local: give --at-crs local");
+    std::vector<double> n, e;
+    d.frame.to_local(pcrs, {p.x}, {p.y}, n, e, w);
+    north = n[0];
+    east = e[0];
+  }
+  nlohmann::json j;
+  j["at"] = text;
+  j["crs"] = pcrs;
+  j["x_north_m"] = north;
+  j["y_east_m"] = east;
+  const ftsim::MeshHit h = d.mesh->locate(north, east);
+  j["inside"] = h.inside;
+  if (!h.inside) return j;
+  j["cell"] = h.cell;
+  j["cell_nodes"] = h.count;
+  j["rule"] = ftsim::cell_rule_name(h.rule);
+  double t = 0;
+  if (!d.times.empty()) {
+    t = p.t.value_or(d.times.front());
+    j["time"] = d.undated ? nlohmann::json(t) : nlohmann::json(ftsim::format_utc(t));
+  }
+  double bed = NAN, level = NAN;
+  if (d.has_bed()) {
+    bed = ftsim::MeshBathymetry(sd).bed(north, east).depth;
+    j["bed_depth_m"] = bed;
+    j["bed_rule"] = d.bed_rule;
+  }
+  if (d.has_level() && !d.undated) {
+    level = ftsim::MeshWaterLevel(sd).at(t, north, east).level;
+    j["water_level_m"] = level;
+  }
+  if (d.has_current() && !d.undated) {
+    const ftsim::CurrentQuery q = ftsim::MeshCurrent(sd, 0.0).at(t, north, east);
+    j["current_north_ms"] = q.velocity[0];
+    j["current_east_ms"] = q.velocity[1];
+    j["current_speed_ms"] = std::hypot(q.velocity[0], q.velocity[1]);
+    j["current_method"] =
+        d.current_method + (d.current_on_faces ? "; constant over the cell (face values)"
+                                               : std::string("; ") + ftsim::cell_rule_name(h.rule));
+  }
+  if (d.undated && (d.has_level() || d.has_current()))
+    j["note"] = "levels and currents not sampled: " + ftsim::undated_message();
+  if (std::isfinite(bed) && std::isfinite(level)) {
+    j["water_depth_m"] = bed + level;
+    j["dry"] = !(bed + level > 0.0);
+  }
+  return j;
+}
+
 const ftsim::cli::Registrar reg("mesh", [](CLI::App& app) {
   auto a = std::make_shared<MeshArgs>();
-  auto* s = app.add_subcommand("mesh", "Describe a mesh file and its local frame");
+  auto* s = app.add_subcommand("mesh", "Describe a mesh file and its local frame; sample points");
   s->add_option("file", a->file, "mesh file")->required();
-  s->add_option("--crs", a->crs, "CRS of the file's coordinates (when it states none)");
+  s->add_option("--crs", a->o.crs, "CRS of the file's coordinates (when it states none)");
+  s->add_option("--format", a->o.format, "auto | dflowfm_net | ugrid | fvcom | selafin");
   s->add_option("--origin-lat", a->lat, "frame origin latitude (deg)");
   s->add_option("--origin-lon", a->lon, "frame origin longitude (deg)");
+  s->add_option("--bed-var", a->o.bed_variable, "UGRID: bed level or depth variable");
+  s->add_option("--bed-positive", a->o.bed_positive, "UGRID: the bed variable is positive up|down");
+  s->add_option("--level-var", a->o.level_variable, "UGRID: water level variable");
+  s->add_option("--total-depth-var", a->o.total_depth_variable,
+                "UGRID: total water depth variable (level = depth - bed depth)");
+  s->add_option("--u-var", a->o.u_variable, "UGRID: east velocity variable");
+  s->add_option("--v-var", a->o.v_variable, "UGRID: north velocity variable");
+  s->add_option("--bedlevtype", a->o.bedlevtype, "D-Flow FM BedlevType (1, 3, 4, 5, 6)");
+  s->add_option("--reference-date", a->reference_date,
+                "SELAFIN: UTC time of time 0 for a file without a date");
   s->add_option("--nodes", a->nodes, "write the nodes (x north, y east, bed depth) to this CSV");
+  s->add_option("--at", a->at,
+                "sample X,Y[,TIME] (X, Y in --at-crs, default the file's CRS; TIME UTC, default "
+                "the first frame); repeatable");
+  s->add_option("--at-crs", a->at_crs,
+                "CRS of the --at points (e.g. EPSG:4326: lon,lat; local: x east, y north m)");
+  s->add_flag("--json", a->json, "print one JSON object on stdout");
   s->callback([a] {
-    ftsim::MeshReadOptions o;
-    o.crs = a->crs;
+    ftsim::MeshReadOptions o = a->o;
     if (a->lat < 1e8 && a->lon < 1e8) o.origin = ftsim::GeoPoint{a->lat, a->lon};
+    if (!a->reference_date.empty())
+      o.reference_time = ftsim::parse_utc(a->reference_date, {"--reference-date", 0, ""});
     const auto d = ftsim::load_mesh(a->file, o);
-    std::cout << d->format << ": " << d->mesh->nodes() << " nodes, " << d->mesh->cells()
-              << " cells, " << d->mesh->triangles() << " triangles; CRS " << d->crs
-              << "; frame origin " << d->frame.origin().lat << " N " << d->frame.origin().lon
-              << " E; extent x " << d->mesh->min_x() << " .. " << d->mesh->max_x() << " m, y "
-              << d->mesh->min_y() << " .. " << d->mesh->max_y() << " m\n";
-    if (!d->times.empty())
-      std::cout << d->times.size() << " frames " << ftsim::format_utc(d->times.front()) << " .. "
-                << ftsim::format_utc(d->times.back()) << "\n";
+    nlohmann::json j;
+    j["file"] = a->file;
+    j["format"] = d->format;
+    j["nodes"] = d->mesh->nodes();
+    j["cells"] = d->mesh->cells();
+    j["triangles"] = d->mesh->triangles();
+    j["crs"] = d->crs;
+    j["crs_operation"] = d->crs_operation;
+    j["frame_origin"] = {{"lat_deg", d->frame.origin().lat}, {"lon_deg", d->frame.origin().lon}};
+    if (d->has_bed()) j["bed_rule"] = d->bed_rule;
+    if (!d->times.empty()) {
+      j["frames"] = d->times.size();
+      if (d->undated) {
+        j["undated"] = true;
+      } else {
+        j["first_frame"] = ftsim::format_utc(d->times.front());
+        j["last_frame"] = ftsim::format_utc(d->times.back());
+      }
+    }
+    j["warnings"] = d->warnings;
+    nlohmann::json pts = nlohmann::json::array();
+    for (const auto& at : a->at) pts.push_back(sample(*d, d, *a, at));
+    if (!a->at.empty()) j["points"] = pts;
+    if (a->json) {
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << d->format << ": " << d->mesh->nodes() << " nodes, " << d->mesh->cells()
+                << " cells, " << d->mesh->triangles() << " triangles; CRS " << d->crs
+                << "; frame origin " << d->frame.origin().lat << " N " << d->frame.origin().lon
+                << " E; extent x " << d->mesh->min_x() << " .. " << d->mesh->max_x() << " m, y "
+                << d->mesh->min_y() << " .. " << d->mesh->max_y() << " m\n";
+      std::cout << "coordinate operation: " << d->crs_operation << "\n";
+      if (d->has_bed()) std::cout << "bed: " << d->bed_rule << "\n";
+      if (!d->times.empty()) {
+        if (d->undated)
+          std::cout << d->times.size() << " frames, undated (" << d->times.front() << " .. "
+                    << d->times.back() << " s)\n";
+        else
+          std::cout << d->times.size() << " frames " << ftsim::format_utc(d->times.front())
+                    << " .. " << ftsim::format_utc(d->times.back()) << "\n";
+      }
+      for (const auto& w : d->warnings) std::cout << "warning: " << w << "\n";
+      for (const auto& p : pts) {
+        std::cout << "at " << p["at"].get<std::string>() << ":";
+        for (const auto& [k, v] : p.items())
+          if (k != "at")
+            std::cout << " " << k << "=" << (v.is_string() ? v.get<std::string>() : v.dump());
+        std::cout << "\n";
+      }
+    }
     if (!a->nodes.empty()) {
       std::string csv = "x [m],y [m],bed_depth [m],cells\n";
       // cell-membership: a node is wet/used if any active triangle touches it
@@ -46,7 +215,7 @@ const ftsim::cli::Registrar reg("mesh", [](CLI::App& app) {
       char buf[128];
       for (std::size_t i = 0; i < d->mesh->nodes(); ++i) {
         std::snprintf(buf, sizeof buf, "%.3f,%.3f,%.3f,%d\n", d->mesh->x()[i], d->mesh->y()[i],
-                      d->has_bed() ? d->bed[i] : 0.0, used[i]);
+                      d->has_bed() && !d->bed_on_faces ? d->bed[i] : 0.0, used[i]);
         csv += buf;
       }
       ftsim::io::write_file_atomic(a->nodes, csv);

@@ -1,13 +1,16 @@
 #include "ftsim/environment/environment_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 
+#include "ftsim/core/datetime.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/environment/confined_environment.hpp"
 #include "ftsim/environment/mesh_fields.hpp"
 #include "ftsim/environment/tide_gauge.hpp"
+#include "ftsim/io/csv.hpp"
 
 namespace ftsim {
 
@@ -73,6 +76,14 @@ MeshSourceSpec read_mesh_source(const io::XmlSection& s, const std::string& base
   o.total_depth_variable = text_field(s, "total_depth_variable");
   o.u_variable = text_field(s, "u_variable");
   o.v_variable = text_field(s, "v_variable");
+  if (s.has("bedlevtype")) {
+    const double b = s.real("bedlevtype");
+    if (b != std::round(b))
+      throw InputError(s.where(*s.find("bedlevtype")), "bedlevtype is an integer");
+    o.bedlevtype = static_cast<int>(b);
+  }
+  if (const std::string rd = text_field(s, "reference_date"); !rd.empty())
+    o.reference_time = parse_utc(rd, s.where());
   return m;
 }
 
@@ -98,6 +109,35 @@ WaterLevelFieldSpec read_level_field(const io::XmlSection& s, const std::string&
   if (s.has("gauge_lat"))
     w.gauge_position = GeoPoint{s.real("gauge_lat", "rad", "deg") * 180.0 / std::numbers::pi,
                                 s.real("gauge_lon", "rad", "deg") * 180.0 / std::numbers::pi};
+  // The lag's distance: along a channel axis (a table channel_axis x, y or a CSV file with
+  // columns "x [m]", "y [m]", e.g. the track), or the straight line when lag="straight".
+  w.lag_rule = text_field(s, "lag", "channel");
+  if (w.lag_rule != "channel" && w.lag_rule != "straight")
+    throw InputError(s.where(), "lag='" + w.lag_rule + "' (known: channel, straight)");
+  const io::XmlTable* axis = s.find_table("channel_axis");
+  const std::string axis_file = text_field(s, "channel_axis");
+  if (axis && !axis_file.empty())
+    throw InputError(s.where(), "give the channel axis as a table or as a file, not both");
+  if (axis) {
+    axis->used = true;
+    w.axis_x = axis->column("x", "m");
+    w.axis_y = axis->column("y", "m");
+    w.axis_source = "table channel_axis (" + s.where().file + ")";
+  } else if (!axis_file.empty()) {
+    const io::CsvTable t = io::read_csv(resolve(base_dir, axis_file));
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+      w.axis_x.push_back(t.number(r, "x [m]"));
+      w.axis_y.push_back(t.number(r, "y [m]"));
+    }
+    w.axis_source = axis_file;
+  }
+  if (w.celerity > 0 && w.lag_rule == "channel" && w.axis_x.empty())
+    throw InputError(s.where(),
+                     "a tidal lag (celerity > 0) is measured along the channel: give "
+                     "channel_axis (a CSV file with columns x [m], y [m], e.g. the track, or a "
+                     "table), or lag=\"straight\" for the straight line to the gauge");
+  if (w.lag_rule == "straight" && !w.axis_x.empty())
+    throw InputError(s.where(), "lag=\"straight\" and a channel_axis: give one of them");
   return w;
 }
 
@@ -362,10 +402,35 @@ std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec,
         gn = n[0];
         ge = e[0];
       }
-      env->level_field =
-          std::make_shared<GaugeWaterLevel>(std::move(rec), gn, ge, wf->celerity, wf->max_gap);
+      ChannelAxis axis;
+      if (!wf->axis_x.empty()) axis = ChannelAxis(wf->axis_x, wf->axis_y, wf->where);
+      env->notes.emplace_back(
+          "tidal_lag",
+          wf->celerity > 0
+              ? (axis.empty() ? "straight-line distance to the gauge / celerity (lag=\"straight\")"
+                              : "distance along the channel axis " + wf->axis_source + " (" +
+                                    std::to_string(axis.length()) + " m) / celerity")
+              : "none (celerity 0)");
+      env->level_field = std::make_shared<GaugeWaterLevel>(std::move(rec), gn, ge, wf->celerity,
+                                                           wf->max_gap, std::move(axis));
     }
   }
+  // What the summary reports about the mesh data the run uses.
+  auto note_mesh = [&](const MeshData& d, const std::string& role) {
+    env->notes.emplace_back(role + "_file", d.file);
+    env->notes.emplace_back(role + "_crs_operation", d.crs_operation);
+    if (role == "bathymetry") env->notes.emplace_back("bed_rule", d.bed_rule);
+    if (role == "current") env->notes.emplace_back("current_method", d.current_method);
+    for (const auto& w : d.warnings)
+      if (std::find(env->warnings.begin(), env->warnings.end(), w) == env->warnings.end())
+        env->warnings.push_back(w);
+  };
+  if (const auto* mb = dynamic_cast<const MeshBathymetry*>(env->depth.get()))
+    note_mesh(mb->data(), "bathymetry");
+  if (const auto* ml = dynamic_cast<const MeshWaterLevel*>(env->level_field.get()))
+    note_mesh(ml->data(), "water_level");
+  if (const auto* mc = dynamic_cast<const MeshCurrent*>(env->current.get()))
+    note_mesh(mc->data(), "current");
   env->wind_speed = spec.wind_speed;
   env->wind_from = spec.wind_from;
   return env;

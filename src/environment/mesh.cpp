@@ -25,6 +25,22 @@ double cross(double ax, double ay, double bx, double by) { return ax * by - ay *
 
 }  // namespace
 
+const char* cell_rule_name(CellRule r) {
+  switch (r) {
+    case CellRule::barycentric:
+      return "barycentric (triangle)";
+    case CellRule::bilinear:
+      return "bilinear (quad, inverse isoparametric map)";
+    case CellRule::split_quad:
+      return "linear on the split at the reflex node (non-convex cell)";
+    case CellRule::centre_fan:
+      return "linear on the fan from the vertex mean (polygon)";
+    case CellRule::none:
+      break;
+  }
+  return "none (outside)";
+}
+
 TriMesh::TriMesh(std::vector<double> x, std::vector<double> y,
                  const std::vector<std::int32_t>& cell_nodes,
                  const std::vector<std::int32_t>& cell_offsets, const SourceLocation& where,
@@ -44,6 +60,8 @@ TriMesh::TriMesh(std::vector<double> x, std::vector<double> y,
   if (!active.empty() && active.size() != n_cells_)
     throw InputError(where, "mesh activity mask does not match the cells");
   const auto n_nodes = static_cast<std::int32_t>(x_.size());
+  cell_start_.assign(1, 0);
+  cell_rule_.assign(n_cells_, CellRule::none);
   for (std::size_t c = 0; c < n_cells_; ++c) {
     const std::int32_t b = cell_offsets[c], e = cell_offsets[c + 1];
     const std::int32_t k = e - b;
@@ -71,6 +89,20 @@ TriMesh::TriMesh(std::vector<double> x, std::vector<double> y,
     }
     if (!(std::abs(area2) > 0)) throw InputError(where, cname + " has zero area");
     if (area2 < 0) std::reverse(poly.begin(), poly.end());
+    cell_node_.insert(cell_node_.end(), poly.begin(), poly.end());
+    cell_start_.push_back(static_cast<std::int32_t>(cell_node_.size()));
+    // The cell's rule: strictly convex (every corner turns left) or not.
+    bool convex = true;
+    for (std::size_t i = 0; i < poly.size() && convex; ++i) {
+      const std::int32_t a = poly[i], bb = poly[(i + 1) % poly.size()],
+                         cc = poly[(i + 2) % poly.size()];
+      convex = cross(px(bb) - px(a), py(bb) - py(a), px(cc) - px(bb), py(cc) - py(bb)) >
+               1e-12 * std::abs(area2);
+    }
+    cell_rule_[c] = k == 3    ? CellRule::barycentric
+                    : !convex ? CellRule::split_quad
+                    : k == 4  ? CellRule::bilinear
+                              : CellRule::centre_fan;
     if (!active.empty() && !active[c]) continue;
     // Fan from a node such that every triangle has positive area (a convex cell: any node; a
     // non-convex quad: its reflex node).
@@ -159,32 +191,156 @@ TriMesh::TriMesh(std::vector<double> x, std::vector<double> y,
   }
 }
 
-bool TriMesh::weights(std::size_t t, double x, double y, MeshHit& hit) const {
+bool TriMesh::in_triangle(std::size_t t, double x, double y, double& l1, double& l2) const {
   const auto& a = affine_[t];
-  const double l1 = a[0] * x + a[1] * y + a[2];
-  const double l2 = a[3] * x + a[4] * y + a[5];
+  l1 = a[0] * x + a[1] * y + a[2];
+  l2 = a[3] * x + a[4] * y + a[5];
   const double l0 = 1.0 - l1 - l2;
   constexpr double eps = -1e-12;
-  if (l0 < eps || l1 < eps || l2 < eps) return false;
+  return l0 >= eps && l1 >= eps && l2 >= eps;
+}
+
+void TriMesh::cell_weights(std::size_t t, double x, double y, double l1, double l2,
+                           MeshHit& hit) const {
+  const auto c = static_cast<std::size_t>(tri_cell_[t]);
   hit.inside = true;
   hit.triangle = static_cast<std::int32_t>(t);
-  hit.cell = tri_cell_[t];
-  hit.nodes = tri_[t];
-  hit.weights = {l0, l1, l2};
-  return true;
+  hit.cell = static_cast<std::int32_t>(c);
+  hit.rule = cell_rule_[c];
+  const std::int32_t* cn = cell_node_.data() + cell_start_[c];
+  const int k = cell_start_[c + 1] - cell_start_[c];
+  if (hit.rule == CellRule::barycentric || hit.rule == CellRule::split_quad) {
+    // Linear on the location triangle (for a triangle cell: the cell itself).
+    const auto& a = affine_[t];
+    hit.count = 3;
+    for (int i = 0; i < 3; ++i)
+      hit.nodes[static_cast<std::size_t>(i)] = tri_[t][static_cast<std::size_t>(i)];
+    hit.weights[0] = 1.0 - l1 - l2;
+    hit.weights[1] = l1;
+    hit.weights[2] = l2;
+    hit.ddx[0] = -(a[0] + a[3]);
+    hit.ddx[1] = a[0];
+    hit.ddx[2] = a[3];
+    hit.ddy[0] = -(a[1] + a[4]);
+    hit.ddy[1] = a[1];
+    hit.ddy[2] = a[4];
+    return;
+  }
+  hit.count = k;
+  for (int i = 0; i < k; ++i) hit.nodes[static_cast<std::size_t>(i)] = cn[i];
+  if (hit.rule == CellRule::bilinear) {
+    // p(xi, eta) = (1-xi)(1-eta) p0 + xi (1-eta) p1 + xi eta p2 + (1-xi) eta p3; Newton on
+    // p(xi, eta) = (x, y) from the centre. A strictly convex quad has a positive Jacobian
+    // everywhere in [0, 1]^2, so the root is unique and Newton converges from the centre.
+    double X[4], Y[4];
+    for (int i = 0; i < 4; ++i) {
+      X[i] = x_[static_cast<std::size_t>(cn[i])];
+      Y[i] = y_[static_cast<std::size_t>(cn[i])];
+    }
+    double xi = 0.5, eta = 0.5;
+    double j11 = 0, j12 = 0, j21 = 0, j22 = 0;
+    const double scale = std::abs(X[2] - X[0]) + std::abs(Y[2] - Y[0]) + std::abs(X[3] - X[1]) +
+                         std::abs(Y[3] - Y[1]);
+    for (int it = 0; it < 30; ++it) {
+      const double n0 = (1 - xi) * (1 - eta), n1 = xi * (1 - eta), n2 = xi * eta,
+                   n3 = (1 - xi) * eta;
+      const double rx = n0 * X[0] + n1 * X[1] + n2 * X[2] + n3 * X[3] - x;
+      const double ry = n0 * Y[0] + n1 * Y[1] + n2 * Y[2] + n3 * Y[3] - y;
+      // dp/dxi, dp/deta
+      j11 = (1 - eta) * (X[1] - X[0]) + eta * (X[2] - X[3]);
+      j12 = (1 - xi) * (X[3] - X[0]) + xi * (X[2] - X[1]);
+      j21 = (1 - eta) * (Y[1] - Y[0]) + eta * (Y[2] - Y[3]);
+      j22 = (1 - xi) * (Y[3] - Y[0]) + xi * (Y[2] - Y[1]);
+      const double det = j11 * j22 - j12 * j21;
+      const double dxi = (j22 * rx - j12 * ry) / det, deta = (-j21 * rx + j11 * ry) / det;
+      xi -= dxi;
+      eta -= deta;
+      if (std::abs(dxi) + std::abs(deta) < 1e-14 && std::abs(rx) + std::abs(ry) < 1e-11 * scale)
+        break;
+    }
+    xi = std::clamp(xi, 0.0, 1.0);
+    eta = std::clamp(eta, 0.0, 1.0);
+    j11 = (1 - eta) * (X[1] - X[0]) + eta * (X[2] - X[3]);
+    j12 = (1 - xi) * (X[3] - X[0]) + xi * (X[2] - X[1]);
+    j21 = (1 - eta) * (Y[1] - Y[0]) + eta * (Y[2] - Y[3]);
+    j22 = (1 - xi) * (Y[3] - Y[0]) + xi * (Y[2] - Y[1]);
+    const double det = j11 * j22 - j12 * j21;
+    const double N[4] = {(1 - xi) * (1 - eta), xi * (1 - eta), xi * eta, (1 - xi) * eta};
+    const double dNxi[4] = {-(1 - eta), 1 - eta, eta, -eta};
+    const double dNeta[4] = {-(1 - xi), -xi, xi, 1 - xi};
+    for (std::size_t i = 0; i < 4; ++i) {
+      hit.weights[i] = N[i];
+      // [dN/dx, dN/dy] = J^-T [dN/dxi, dN/deta], J = [[j11, j12], [j21, j22]]
+      hit.ddx[i] = (j22 * dNxi[i] - j21 * dNeta[i]) / det;
+      hit.ddy[i] = (-j12 * dNxi[i] + j11 * dNeta[i]) / det;
+    }
+    return;
+  }
+  // centre_fan: the sub-triangle (m, v_i, v_i+1) with m the vertex mean.
+  double mx = 0, my = 0;
+  for (int i = 0; i < k; ++i) {
+    mx += x_[static_cast<std::size_t>(cn[i])];
+    my += y_[static_cast<std::size_t>(cn[i])];
+  }
+  mx /= k;
+  my /= k;
+  int best = 0;
+  double best_min = -std::numeric_limits<double>::infinity();
+  double bl[3] = {1, 0, 0}, gx[3] = {0, 0, 0}, gy[3] = {0, 0, 0};
+  for (int i = 0; i < k; ++i) {
+    const auto a = static_cast<std::size_t>(cn[i]), b = static_cast<std::size_t>(cn[(i + 1) % k]);
+    const double xa = x_[a], ya = y_[a], xb = x_[b], yb = y_[b];
+    const double det = (xa - mx) * (yb - my) - (xb - mx) * (ya - my);
+    // barycentric of (x, y) in (m, a, b): la, lb
+    const double a0 = (yb - my) / det, a1 = -(xb - mx) / det;
+    const double b0 = -(ya - my) / det, b1 = (xa - mx) / det;
+    const double la = a0 * (x - mx) + a1 * (y - my), lb = b0 * (x - mx) + b1 * (y - my);
+    const double lm = 1 - la - lb;
+    const double mn = std::min({la, lb, lm});
+    if (mn > best_min) {
+      best_min = mn;
+      best = i;
+      bl[0] = lm;
+      bl[1] = la;
+      bl[2] = lb;
+      gx[1] = a0;
+      gy[1] = a1;
+      gx[2] = b0;
+      gy[2] = b1;
+      gx[0] = -(a0 + b0);
+      gy[0] = -(a1 + b1);
+    }
+  }
+  for (int i = 0; i < k; ++i) {
+    hit.weights[static_cast<std::size_t>(i)] = bl[0] / k;
+    hit.ddx[static_cast<std::size_t>(i)] = gx[0] / k;
+    hit.ddy[static_cast<std::size_t>(i)] = gy[0] / k;
+  }
+  const auto ia = static_cast<std::size_t>(best), ib = static_cast<std::size_t>((best + 1) % k);
+  hit.weights[ia] += bl[1];
+  hit.ddx[ia] += gx[1];
+  hit.ddy[ia] += gy[1];
+  hit.weights[ib] += bl[2];
+  hit.ddx[ib] += gx[2];
+  hit.ddy[ib] += gy[2];
 }
 
 MeshHit TriMesh::locate(double x, double y) const {
   MeshHit hit;
   if (!(x >= x0_ && x <= x1_ && y >= y0_ && y <= y1_)) return hit;  // NaN lands here too
+  double l1, l2;
   for (const auto& c : t_cache)
-    if (c.mesh == id_ && weights(static_cast<std::size_t>(c.tri), x, y, hit)) return hit;
+    if (c.mesh == id_ && in_triangle(static_cast<std::size_t>(c.tri), x, y, l1, l2)) {
+      cell_weights(static_cast<std::size_t>(c.tri), x, y, l1, l2, hit);
+      return hit;
+    }
   const auto i = std::min(static_cast<std::int32_t>((x - x0_) / bs_), nbx_ - 1);
   const auto j = std::min(static_cast<std::int32_t>((y - y0_) / bs_), nby_ - 1);
   const auto b = static_cast<std::size_t>(i * nby_ + j);
   for (auto k = bucket_start_[b]; k < bucket_start_[b + 1]; ++k) {
     const auto t = static_cast<std::size_t>(bucket_tri_[static_cast<std::size_t>(k)]);
-    if (weights(t, x, y, hit)) {
+    if (in_triangle(t, x, y, l1, l2)) {
+      cell_weights(t, x, y, l1, l2, hit);
       t_cache[static_cast<std::size_t>(t_cache_next)] = {id_, static_cast<std::int32_t>(t)};
       t_cache_next = (t_cache_next + 1) % kCacheSize;
       return hit;
@@ -193,17 +349,14 @@ MeshHit TriMesh::locate(double x, double y) const {
   return hit;
 }
 
-void TriMesh::weight_gradients(std::int32_t t, std::array<double, 3>& ddx,
-                               std::array<double, 3>& ddy) const {
-  const auto& a = affine_[static_cast<std::size_t>(t)];
-  ddx = {-(a[0] + a[3]), a[0], a[3]};
-  ddy = {-(a[1] + a[4]), a[1], a[4]};
-}
-
 MeshHit TriMesh::locate_brute_force(double x, double y) const {
   MeshHit hit;
+  double l1, l2;
   for (std::size_t t = 0; t < tri_.size(); ++t)
-    if (weights(t, x, y, hit)) return hit;
+    if (in_triangle(t, x, y, l1, l2)) {
+      cell_weights(t, x, y, l1, l2, hit);
+      return hit;
+    }
   return hit;
 }
 

@@ -1,6 +1,8 @@
 #include "ftsim/environment/mesh_data.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <mutex>
 
@@ -40,44 +42,96 @@ std::shared_ptr<const MeshData> build_mesh_data(RawMesh raw, const MeshReadOptio
                      "the file states no coordinate reference system: give crs=\"EPSG:...\" "
                      "(or crs=\"local\" for coordinates already in metres, x east y north)");
   const std::size_t nn = raw.x.size();
-  auto check_frames = [&](const std::vector<std::vector<double>>& fr, const char* what) {
+  const std::size_t nc = raw.cell_offsets.empty() ? 0 : raw.cell_offsets.size() - 1;
+  auto check_frames = [&](const std::vector<std::vector<double>>& fr, bool faces,
+                          const char* what) {
     if (fr.empty()) return;
     if (fr.size() != raw.times.size())
       throw InputError(w, std::string(what) + ": " + std::to_string(fr.size()) + " frames but " +
                               std::to_string(raw.times.size()) + " times");
     for (const auto& f : fr)
-      if (f.size() != nn) throw InputError(w, std::string(what) + ": a frame has the wrong size");
+      if (f.size() != (faces ? nc : nn))
+        throw InputError(w, std::string(what) + ": a frame has the wrong size");
   };
-  check_frames(raw.level, "water level");
-  check_frames(raw.u_east, "current");
+  check_frames(raw.level, raw.level_on_faces, "water level");
+  check_frames(raw.u_east, raw.current_on_faces, "current");
   for (std::size_t k = 1; k < raw.times.size(); ++k)
     if (!(raw.times[k] > raw.times[k - 1]))
       throw InputError(w, "time axis not increasing at frame " + std::to_string(k));
-  if (!raw.bed.empty() && raw.bed.size() != nn) throw InputError(w, "bed has the wrong size");
+  if (!raw.bed.empty() && raw.bed.size() != (raw.bed_on_faces ? nc : nn))
+    throw InputError(w, "bed has the wrong size");
   if (raw.bed.empty() && raw.level.empty() && raw.u_east.empty())
     throw InputError(w, "the file has no bed, water level or current ftsim can read");
+
+  // D-Flow FM's BedlevType: which of the file's bed values the model uses, and how.
+  d->bed_rule = raw.bed_on_faces ? "tiles (bed given at the faces)" : "interpolated in the cell";
+  if (opt.bedlevtype != 0) {
+    const int b = opt.bedlevtype;
+    if (b == 2 || b < 1 || b > 6)
+      throw InputError(w, "bedlevtype " + std::to_string(b) +
+                              " (ftsim reads 1: cell centres, 3/4/5: mean/min/max of the cell's "
+                              "nodes, 6: nodes interpolated)");
+    if (raw.bed.empty()) throw InputError(w, "bedlevtype given but the file has no bed");
+    if (b == 1 && !raw.bed_on_faces)
+      throw InputError(
+          w,
+          "bedlevtype 1 takes the bed at the cell centres, but the file's bed is at "
+          "the nodes (give the face variable, e.g. bed_variable=\"mesh2d_flowelem_bl\")");
+    if (b >= 3 && raw.bed_on_faces)
+      throw InputError(w, "bedlevtype " + std::to_string(b) +
+                              " takes the bed at the nodes, but the file's bed is at the faces");
+    if (b >= 3 && b <= 5) {
+      std::vector<double> tile(nc);
+      for (std::size_t c = 0; c < nc; ++c) {
+        double acc = b == 3 ? 0.0
+                            : raw.bed[static_cast<std::size_t>(
+                                  raw.cell_nodes[static_cast<std::size_t>(raw.cell_offsets[c])])];
+        const auto k0 = raw.cell_offsets[c], k1 = raw.cell_offsets[c + 1];
+        for (auto k = k0; k < k1; ++k) {
+          const double z =
+              raw.bed[static_cast<std::size_t>(raw.cell_nodes[static_cast<std::size_t>(k)])];
+          // bed as depth (positive down): the min LEVEL is the max depth
+          acc = b == 3 ? acc + z : (b == 4 ? std::max(acc, z) : std::min(acc, z));
+        }
+        tile[c] = b == 3 ? acc / (k1 - k0) : acc;
+      }
+      raw.bed = std::move(tile);
+      raw.bed_on_faces = true;
+    }
+    static const char* names[] = {"",
+                                  "tiles at the cell centres (bedlevtype 1)",
+                                  "",
+                                  "tiles of the mean of the cell's nodes (bedlevtype 3)",
+                                  "tiles of the lowest of the cell's nodes (bedlevtype 4)",
+                                  "tiles of the highest of the cell's nodes (bedlevtype 5)",
+                                  "nodes interpolated in the cell (bedlevtype 6)"};
+    d->bed_rule = names[b];
+  }
 
   // Projection into the local frame (x north, y east).
   std::vector<double> north, east;
   if (text::lower(d->crs) == "local") {
     north = raw.y;
     east = raw.x;
+    d->crs_operation = "none (crs=\"local\": coordinates taken as metres, x east, y north)";
   } else {
     const GeoPoint origin = opt.origin ? *opt.origin : centroid_lonlat(d->crs, raw.x, raw.y, w);
     d->frame = LocalFrame(origin.lat, origin.lon);
-    d->frame.to_local(d->crs, raw.x, raw.y, north, east, w);
+    d->crs_operation = d->frame.to_local(d->crs, raw.x, raw.y, north, east, w);
   }
-  // Active cells: every node has the data the mesh serves (bed; level and current in every frame).
-  const std::size_t nc = raw.cell_offsets.empty() ? 0 : raw.cell_offsets.size() - 1;
-  std::vector<bool> node_ok(nn, true);
-  for (std::size_t n = 0; n < nn; ++n) {
-    if (!raw.bed.empty() && !std::isfinite(raw.bed[n])) node_ok[n] = false;
-    for (const auto& f : raw.level) node_ok[n] = node_ok[n] && std::isfinite(f[n]);
-    for (std::size_t k = 0; k < raw.u_east.size(); ++k)
-      node_ok[n] =
-          node_ok[n] && std::isfinite(raw.u_east[k][n]) && std::isfinite(raw.v_north[k][n]);
+  // Active cells: every node (or the cell itself, for fields on faces) has the data the mesh
+  // serves (bed; level and current in every frame).
+  std::vector<bool> node_ok(nn, true), active(nc, true);
+  auto need = [&](const std::vector<double>& f, bool faces) {
+    auto& ok = faces ? active : node_ok;
+    for (std::size_t i = 0; i < ok.size(); ++i) ok[i] = ok[i] && std::isfinite(f[i]);
+  };
+  if (!raw.bed.empty()) need(raw.bed, raw.bed_on_faces);
+  for (const auto& f : raw.level) need(f, raw.level_on_faces);
+  for (std::size_t k = 0; k < raw.u_east.size(); ++k) {
+    need(raw.u_east[k], raw.current_on_faces);
+    need(raw.v_north[k], raw.current_on_faces);
   }
-  std::vector<bool> active(nc, true);
   for (std::size_t c = 0; c < nc; ++c)
     for (auto k = raw.cell_offsets[c]; k < raw.cell_offsets[c + 1]; ++k)
       if (!node_ok[static_cast<std::size_t>(raw.cell_nodes[static_cast<std::size_t>(k)])])
@@ -93,6 +147,24 @@ std::shared_ptr<const MeshData> build_mesh_data(RawMesh raw, const MeshReadOptio
   d->times = std::move(raw.times);
   d->level = std::move(raw.level);
   for (auto& f : d->level) zero_nan(f);
+  d->bed_on_faces = raw.bed_on_faces;
+  d->undated = raw.undated;
+  d->current_method = raw.current_method;
+  // Frames too far apart for the tide: linear in time between them is not the tide's curve.
+  double gap = 0;
+  for (std::size_t k = 1; k < d->times.size(); ++k)
+    gap = std::max(gap, d->times[k] - d->times[k - 1]);
+  if (gap > 3600.0 + 1e-6) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%s: frames up to %.2f h apart; levels and currents between frames are "
+                  "interpolated linearly in time, which does not follow the tide (M2 period 12.42 "
+                  "h) over more than 1 h",
+                  file.c_str(), gap / 3600.0);
+    d->warnings.emplace_back(buf);
+  }
+  d->level_on_faces = raw.level_on_faces;
+  d->current_on_faces = raw.current_on_faces;
   d->u_north = std::move(raw.v_north);
   d->v_east = std::move(raw.u_east);
   for (auto& f : d->u_north) zero_nan(f);
@@ -108,7 +180,8 @@ std::shared_ptr<const MeshData> load_mesh(const std::string& path, const MeshRea
   const std::string key = path + "|" + opt.format + "|" + opt.crs + "|" + org + "|" +
                           opt.bed_variable + "|" + opt.bed_positive + "|" + opt.level_variable +
                           "|" + opt.total_depth_variable + "|" + opt.u_variable + "|" +
-                          opt.v_variable;
+                          opt.v_variable + "|" + std::to_string(opt.bedlevtype) + "|" +
+                          std::to_string(opt.reference_time);
   std::lock_guard<std::mutex> lock(mu);
   if (auto it = cache.find(key); it != cache.end()) return it->second;
   auto d = build_mesh_data(read_raw_mesh(path, opt), opt, path);

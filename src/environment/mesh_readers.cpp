@@ -330,9 +330,11 @@ std::vector<double> time_axis(const NcFile& f, const std::string& var) {
   return t;
 }
 
-/// A UGRID data variable on nodes or faces, static (node) or (time, node): frames of node values.
+/// A UGRID data variable on nodes or faces, static (node) or (time, node): frames of node or face
+/// values as the variable's `location` says (*on_faces; face values are not moved to the nodes).
 std::vector<std::vector<double>> node_frames(const NcFile& f, const std::string& var,
-                                             const RawMesh& m, std::vector<double>* times) {
+                                             const RawMesh& m, std::vector<double>* times,
+                                             bool* on_faces) {
   const auto sh = f.shape(var);
   const std::size_t n_nodes = m.x.size(), n_faces = m.cell_offsets.size() - 1;
   const std::size_t n = sh.back();
@@ -358,8 +360,7 @@ std::vector<std::vector<double>> node_frames(const NcFile& f, const std::string&
   } else {
     throw InputError(f.where(var), "expected (node|face) or (time, node|face) dimensions");
   }
-  if (loc == "face")
-    for (auto& fr : frames) fr = faces_to_nodes(fr, m);
+  *on_faces = loc == "face";
   return frames;
 }
 
@@ -409,7 +410,7 @@ RawMesh read_ugrid(const NcFile& f, const std::string& topo, const MeshReadOptio
   const std::string u = pick(opt.u_variable, {"mesh2d_ucx"});
   const std::string v = pick(opt.v_variable, {"mesh2d_ucy"});
   if (!bed.empty()) {
-    const auto fr = node_frames(f, bed, m, nullptr);
+    const auto fr = node_frames(f, bed, m, nullptr, &m.bed_on_faces);
     if (fr.size() != 1) throw InputError(f.where(bed), "bed must be static (no time dimension)");
     std::string pos = opt.bed_positive;
     if (pos.empty()) pos = f.text_att(bed, "positive").value_or("");
@@ -425,18 +426,26 @@ RawMesh read_ugrid(const NcFile& f, const std::string& topo, const MeshReadOptio
   }
   if (!level.empty() && !total.empty())
     throw InputError(f.where(), "give either a water-level or a total-depth variable, not both");
-  if (!level.empty()) m.level = node_frames(f, level, m, &m.times);
+  if (!level.empty()) m.level = node_frames(f, level, m, &m.times, &m.level_on_faces);
   if (!total.empty()) {
     if (m.bed.empty()) throw InputError(f.where(total), "total depth needs the bed variable too");
-    m.level = node_frames(f, total, m, &m.times);
+    m.level = node_frames(f, total, m, &m.times, &m.level_on_faces);
+    if (m.level_on_faces != m.bed_on_faces)
+      throw InputError(f.where(total), "total depth and bed are at different locations (" +
+                                           std::string(m.level_on_faces ? "face" : "node") +
+                                           " vs " + (m.bed_on_faces ? "face" : "node") + ")");
     for (auto& fr : m.level)
       for (std::size_t i = 0; i < fr.size(); ++i) fr[i] -= m.bed[i];  // level = depth - bed depth
   }
   if (u.empty() != v.empty())
     throw InputError(f.where(), "give both velocity components (u east, v north) or neither");
   if (!u.empty()) {
-    m.u_east = node_frames(f, u, m, &m.times);
-    m.v_north = node_frames(f, v, m, &m.times);
+    bool v_faces = false;
+    m.u_east = node_frames(f, u, m, &m.times, &m.current_on_faces);
+    m.current_method = "as in the file (" + u + ", " + v + ")";
+    m.v_north = node_frames(f, v, m, &m.times, &v_faces);
+    if (v_faces != m.current_on_faces)
+      throw InputError(f.where(v), "velocity components at different locations");
   }
   if (m.level.size() == 1 && m.times.empty()) m.times = {0.0};
   if (m.u_east.size() == 1 && m.times.empty()) m.times = {0.0};
@@ -475,6 +484,7 @@ RawMesh read_fvcom(const NcFile& f) {
                            z.begin() + static_cast<long>((k + 1) * nn));
   }
   if (f.has("ua") && f.has("va")) {  // depth-averaged velocities written by FVCOM
+    m.current_method = "depth mean (FVCOM ua, va), element values averaged onto the nodes";
     const auto ua = f.doubles("ua"), va = f.doubles("va");
     for (std::size_t k = 0; k < nt; ++k) {
       std::vector<double> fu(ua.begin() + static_cast<long>(k * ne),
@@ -513,6 +523,8 @@ RawMesh read_fvcom(const NcFile& f) {
         for (std::size_t l = 0; l < nl; ++l) wts[l * ne + e] /= tot;
       }
     }
+    m.current_method = "depth mean of the " + std::to_string(nl) +
+                       " sigma layers (thickness-weighted), element values averaged onto the nodes";
     const auto u = f.doubles("u"), v = f.doubles("v");
     for (std::size_t k = 0; k < nt; ++k) {
       std::vector<double> fu(ne, 0.0), fv(ne, 0.0);

@@ -109,7 +109,7 @@ std::string trim(std::string s) {
 
 }  // namespace
 
-RawMesh read_selafin(const std::string& path, const MeshReadOptions&) {
+RawMesh read_selafin(const std::string& path, const MeshReadOptions& opt) {
   RecordReader r(path);
   RawMesh m;
   m.format = "selafin";
@@ -127,10 +127,21 @@ RawMesh read_selafin(const std::string& path, const MeshReadOptions&) {
     names.push_back(text::upper(trim(std::string(rec.begin(), rec.begin() + 16))));
   }
   const auto ip = r.ints("IPARAM", 10);
+  // Time 0: the file's date record (IPARAM(10) = 1), else the reference date given. A file
+  // with neither is undated: its bed can be used, its frames cannot (RawMesh::undated).
   double epoch = 0;
+  bool dated = false;
   if (ip[9] == 1) {
     const auto d = r.ints("date", 6);
     epoch = utc_seconds(d[0], d[1], d[2], d[3], d[4], d[5], r.where("date"));
+    dated = true;
+    if (std::isfinite(opt.reference_time) && opt.reference_time != epoch)
+      throw InputError(r.where("date"),
+                       "the file's date " + format_utc(epoch) + " differs from reference_date " +
+                           format_utc(opt.reference_time) + " (drop reference_date)");
+  } else if (std::isfinite(opt.reference_time)) {
+    epoch = opt.reference_time;
+    dated = true;
   }
   const auto dims = r.ints("NELEM, NPOIN, NDP, 1", 4);
   const std::int32_t nelem = dims[0], npoin = dims[1], ndp = dims[2];
@@ -194,7 +205,9 @@ RawMesh read_selafin(const std::string& path, const MeshReadOptions&) {
       m.v_north.push_back(fr[static_cast<std::size_t>(i_v)]);
     }
   }
+  if (i_u >= 0 && i_v >= 0) m.current_method = "depth mean (TELEMAC-2D VELOCITY U, V)";
   if (!levels && !(i_u >= 0 && i_v >= 0)) m.times.clear();  // geometry only: no time axis
+  m.undated = !dated && !m.times.empty();
   return m;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "ftsim/core/datetime.hpp"
@@ -118,17 +119,60 @@ GaugeRecord read_gauge(const std::string& path) {
   throw InputError({path, 0, ""}, "unknown tide-gauge format '" + ext + "' (known: .noos, .csv)");
 }
 
+ChannelAxis::ChannelAxis(std::vector<double> x, std::vector<double> y, const SourceLocation& where)
+    : x_(std::move(x)), y_(std::move(y)) {
+  if (x_.size() != y_.size() || x_.size() < 2)
+    throw InputError(where, "a channel axis needs at least 2 points (x, y)");
+  s_.assign(1, 0.0);
+  for (std::size_t i = 1; i < x_.size(); ++i) {
+    const double d = std::hypot(x_[i] - x_[i - 1], y_[i] - y_[i - 1]);
+    if (!(d > 0) || !std::isfinite(d))
+      throw InputError(where, "channel axis: points " + std::to_string(i) + " and " +
+                                  std::to_string(i + 1) + " coincide (or are not numbers)");
+    s_.push_back(s_.back() + d);
+  }
+}
+
+double ChannelAxis::chainage(double x, double y) const {
+  double best = std::numeric_limits<double>::infinity(), s = 0;
+  for (std::size_t i = 0; i + 1 < x_.size(); ++i) {
+    const double dx = x_[i + 1] - x_[i], dy = y_[i + 1] - y_[i];
+    const double len2 = dx * dx + dy * dy;
+    const double u = std::clamp(((x - x_[i]) * dx + (y - y_[i]) * dy) / len2, 0.0, 1.0);
+    const double px = x_[i] + u * dx - x, py = y_[i] + u * dy - y;
+    const double d2 = px * px + py * py;
+    if (d2 < best) {
+      best = d2;
+      s = s_[i] + u * (s_[i + 1] - s_[i]);
+    }
+  }
+  return s;
+}
+
 GaugeWaterLevel::GaugeWaterLevel(GaugeRecord record, double gauge_north, double gauge_east,
-                                 double celerity, double max_gap)
-    : r_(std::move(record)), gx_(gauge_north), gy_(gauge_east), c_(celerity), max_gap_(max_gap) {
+                                 double celerity, double max_gap, ChannelAxis axis)
+    : r_(std::move(record)),
+      gx_(gauge_north),
+      gy_(gauge_east),
+      c_(celerity),
+      max_gap_(max_gap),
+      axis_(std::move(axis)) {
+  if (!axis_.empty()) gauge_s_ = axis_.chainage(gx_, gy_);
   if (!(celerity >= 0) || !std::isfinite(celerity))
     throw InputError({r_.file, 0, ""}, "tidal celerity must be >= 0 m/s (0 = no lag)");
   if (!(max_gap > 0)) throw InputError({r_.file, 0, ""}, "max_gap must be positive");
 }
 
+double GaugeWaterLevel::lag(double x, double y) const {
+  if (!(c_ > 0)) return 0.0;
+  const double dist =
+      axis_.empty() ? std::hypot(x - gx_, y - gy_) : std::abs(axis_.chainage(x, y) - gauge_s_);
+  return dist / c_;
+}
+
 LevelQuery GaugeWaterLevel::at(double t_abs, double x, double y) const {
   // A progressive tidal wave: the level here is the gauge's of lag = distance / celerity ago.
-  const double lag = c_ > 0 ? std::hypot(x - gx_, y - gy_) / c_ : 0.0;
+  const double lag = this->lag(x, y);
   const double t = t_abs - lag;
   const auto& ts = r_.times;
   if (!(t >= ts.front()) || !(t <= ts.back()))

@@ -13,6 +13,7 @@
 #include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
+#include "ftsim/environment/confined_environment.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/manoeuvres/imo_criteria.hpp"
@@ -326,6 +327,7 @@ nlohmann::json build_summary(const Scenario& s, const RunOutput& o) {
   j["status"] = o.result.failure.empty() ? "ok" : "failed";
   if (!o.result.failure.empty()) j["failure"] = o.result.failure;
   j["warnings"] = o.result.warnings;
+  for (const auto& [k, v] : o.environment_notes) j["environment"][k] = v;
   j["end_reason"] = o.result.end_reason;
   j["sailed_time_s"] = o.result.sailed_time;
   j["ticks"] = o.result.ticks;
@@ -382,6 +384,11 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
   env_spec.start_time = s.start_time;
   env_spec.water_level_offset += s.water_level_offset;
   const auto env = make_environment(env_spec, m.particulars);
+  std::vector<std::string> env_warnings;
+  if (const auto* ce = dynamic_cast<const ConfinedEnvironment*>(env.get())) {
+    o.environment_notes = ce->notes;
+    env_warnings = ce->warnings;
+  }
 
   SimConfig& cfg = o.config;
   // Default step: the largest step <= default_dt(ship) that divides 1 s, so the default output
@@ -470,6 +477,7 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
     o.kpis = o.result.failure.empty() ? kpi->kpis() : nlohmann::json::object();
   }
   for (const auto& w : pilot->warnings()) o.result.warnings.push_back(w);
+  for (const auto& w : env_warnings) o.result.warnings.push_back(w);
   o.summary = build_summary(s, o);
   return o;
 }

@@ -52,7 +52,7 @@ TEST(EnvMesh, LinearFieldsAreReproducedExactlyOnMixedCells) {
   std::vector<double> xs, ys;
   const TriMesh m = mixed_mesh(xs, ys);
   EXPECT_EQ(m.cells(), 6u);
-  EXPECT_EQ(m.triangles(), 8u);  // quads split in two
+  EXPECT_EQ(m.triangles(), 8u);  // quads split in two for the point location
   std::vector<double> f(xs.size());
   auto lin = [](double x, double y) { return 3.0 + 0.5 * x - 0.25 * y; };
   for (std::size_t i = 0; i < xs.size(); ++i) f[i] = lin(xs[i], ys[i]);
@@ -63,7 +63,9 @@ TEST(EnvMesh, LinearFieldsAreReproducedExactlyOnMixedCells) {
     const MeshHit h = m.locate(x, y);
     ASSERT_TRUE(h.inside) << x << " " << y;
     EXPECT_NEAR(h.interpolate(f.data()), lin(x, y), 1e-12);
-    EXPECT_NEAR(h.weights[0] + h.weights[1] + h.weights[2], 1.0, 1e-12);
+    double sum = 0;
+    for (int i = 0; i < h.count; ++i) sum += h.weights[static_cast<std::size_t>(i)];
+    EXPECT_NEAR(sum, 1.0, 1e-12);
   }
   EXPECT_FALSE(m.locate(-0.1, 5).inside);
   EXPECT_FALSE(m.locate(5, 20.01).inside);
@@ -185,7 +187,24 @@ TEST(EnvMesh, FrameAxisOrderAndProjection) {
   const auto back = g.from_local("EPSG:32631", n[0], e[0]);
   EXPECT_NEAR(back.first, 500000.0, 1e-6);
   EXPECT_NEAR(back.second, 5700000.0, 1e-6);
-  EXPECT_THROW(f.to_local("EPSG:999999", {0.0}, {0.0}, n, e, {}), InputError);
+  try {
+    f.to_local("EPSG:999999", {0.0}, {0.0}, n, e, {});
+    ADD_FAILURE();
+  } catch (const InputError& err) {  // the code in the message
+    EXPECT_NE(std::string(err.what()).find("EPSG:999999"), std::string::npos) << err.what();
+  }
+  // The operation used is named: RD New's datum shift to WGS 84, not a ballpark.
+  const std::string op = f.to_local("EPSG:28992", {155000.0}, {463000.0}, n, e, {});
+  EXPECT_NE(op.find("Amersfoort to WGS 84"), std::string::npos) << op;
+  EXPECT_EQ(op.find("allpark"), std::string::npos) << op;
+  // A CRS without a datum PROJ can relate to WGS 84 (a sphere of its own) gets only a ballpark
+  // transformation: refused, not placed ~100 m off silently.
+  try {
+    f.to_local("+proj=longlat +a=6370000 +b=6370000 +type=crs", {5.0}, {52.0}, n, e, {});
+    ADD_FAILURE();
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("ballpark"), std::string::npos) << err.what();
+  }
 }
 
 TEST(EnvMesh, FvcomSanFranciscoBay) {
@@ -257,8 +276,20 @@ TEST(EnvMesh, SelafinBothPrecisionsAndEndiannesses) {
   EXPECT_TRUE(g->times.empty());  // geometry only
   EXPECT_NEAR(MeshBathymetry(g).bed(g->mesh->x()[0], g->mesh->y()[0]).depth, 10.954493522644043,
               1e-9);  // struct: -BOTTOM[0]
+  // The results file has no date record: its bed can be used, its frames only with a date.
+  const auto undated = load_mesh(data("selafin/f2d_mersey.slf"), o);
+  EXPECT_TRUE(undated->undated);
+  EXPECT_THROW(MeshWaterLevel{undated}, InputError);
+  EXPECT_THROW(MeshCurrent(undated, 0.0), InputError);
+  EXPECT_NO_THROW(MeshBathymetry{undated});
+  // Its 2 frames are 44,700 s (12.4 h) apart: a warning.
+  ASSERT_EQ(undated->warnings.size(), 1u);
+  EXPECT_NE(undated->warnings[0].find("12.42 h"), std::string::npos) << undated->warnings[0];
+  o.reference_time = parse_utc("2020-01-01T00:00:00Z");
   const auto r = load_mesh(data("selafin/f2d_mersey.slf"), o);
+  EXPECT_FALSE(r->undated);
   ASSERT_EQ(r->times.size(), 2u);
+  EXPECT_EQ(format_utc(r->times[0]), "2020-01-01T00:00:00Z");
   EXPECT_DOUBLE_EQ(r->times[1] - r->times[0], 44700.0);
   const double x100 = r->mesh->x()[100], y100 = r->mesh->y()[100];
   EXPECT_NEAR(MeshWaterLevel(r).at(r->times[1], x100, y100).level, 9.332526206970215, 1e-9);
@@ -324,6 +355,18 @@ TEST(EnvMesh, NoosTideGaugeAndLag) {
   const GaugeWaterLevel lagged(r, 0, 0, 15.0, 3600);
   EXPECT_DOUBLE_EQ(lagged.at(parse_utc("2018-01-01T00:20Z"), 9000, 0).level, 2.46);
   EXPECT_THROW(at_gauge.at(parse_utc("2018-05-01T00:00Z"), 0, 0), SimulationError);
+  // Along a channel axis: an L from the gauge 6 km north, then 8 km east. A point 1 km beside
+  // the far end is 14 km along (not the 10.05 km straight line): 14000 / 15 s of lag.
+  const ChannelAxis l({0, 6000, 6000}, {0, 0, 8000}, {});
+  EXPECT_DOUBLE_EQ(l.length(), 14000.0);
+  EXPECT_NEAR(l.chainage(7000, 8000), 14000.0, 1e-9);  // beyond the end: clamped to it
+  EXPECT_NEAR(l.chainage(5000, 3000), 6000.0 + 3000.0, 1e-9);
+  EXPECT_NEAR(l.chainage(3000, -500), 3000.0, 1e-9);
+  const GaugeWaterLevel along(r, 0, 0, 15.0, 3600, l);
+  const GaugeWaterLevel straight(r, 0, 0, 15.0, 3600);
+  EXPECT_NEAR(along.lag(6500, 8000), 14000.0 / 15.0, 1e-9);
+  EXPECT_NEAR(straight.lag(6500, 8000), std::hypot(6500.0, 8000.0) / 15.0, 1e-9);
+  EXPECT_THROW(ChannelAxis({0, 0}, {5, 5}, {}), InputError);  // a zero-length segment
 
   const fs::path dir = fs::temp_directory_path() / "ftsim_noos_bad";
   fs::create_directories(dir);
@@ -404,6 +447,29 @@ TEST(EnvMesh, EnvironmentFromMeshAndGauge) {
       </environment>)"),
                                 dir),
                InputError);
+  // A lag needs its distance rule: a channel axis, or lag="straight" said explicitly.
+  try {
+    read_environment(io::parse_xml(R"(<environment>
+      <water_level type="gauge" file="vlissingen_waterlevel_2018q1.noos">
+        <coeff name="celerity" unit="m/s" value="15"/></water_level></environment>)"),
+                     dir);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("channel_axis"), std::string::npos) << e.what();
+  }
+  const EnvironmentSpec st = read_environment(io::parse_xml(R"(<environment>
+      <water_level type="gauge" file="vlissingen_waterlevel_2018q1.noos" lag="straight">
+        <coeff name="celerity" unit="m/s" value="15"/></water_level></environment>)"),
+                                              dir);
+  EXPECT_EQ(st.water_level_field->lag_rule, "straight");
+  const EnvironmentSpec ax = read_environment(io::parse_xml(R"(<environment>
+      <water_level type="gauge" file="vlissingen_waterlevel_2018q1.noos">
+        <coeff name="celerity" unit="m/s" value="15"/>
+        <table name="channel_axis"><col name="x" unit="m"/><col name="y" unit="m"/>
+          <row>0; 0</row><row>6000; 0</row><row>6000; 8000</row></table>
+      </water_level></environment>)"),
+                                              dir);
+  EXPECT_EQ(ax.water_level_field->axis_x.size(), 3u);
 }
 
 TEST(EnvMesh, DflowfmMapFileWithMixedCellsAndFaceData) {
@@ -453,10 +519,16 @@ data:
   const auto& x = d->mesh->x();
   const auto& y = d->mesh->y();
   const MeshWaterLevel wl(d);
-  // Face levels averaged onto the nodes: node 1 (quad only) 2, node 3 (both faces) 2.5, node 5
-  // (triangle only) 3 at the second frame; half of that in time at 30 min.
+  // Face levels (location = "face") are the cells' values, constant over each cell (not moved
+  // to the nodes): the quad 2, the triangle 3 at the second frame; linear in time between.
+  EXPECT_TRUE(d->level_on_faces);
+  EXPECT_TRUE(d->current_on_faces);
+  EXPECT_FALSE(d->bed_on_faces);
+  const double xq = 0.25 * (x[0] + x[1] + x[2] + x[3]), yq = 0.25 * (y[0] + y[1] + y[2] + y[3]);
+  const double xt = (x[1] + x[4] + x[2]) / 3, yt = (y[1] + y[4] + y[2]) / 3;
   EXPECT_NEAR(wl.at(t0 + 3600, x[0], y[0]).level, 2.0, 1e-9);
-  EXPECT_NEAR(wl.at(t0 + 3600, x[2], y[2]).level, 2.5, 1e-9);
+  EXPECT_NEAR(wl.at(t0 + 3600, xq, yq).level, 2.0, 1e-9);
+  EXPECT_NEAR(wl.at(t0 + 3600, xt, yt).level, 3.0, 1e-9);
   EXPECT_NEAR(wl.at(t0 + 3600, x[4], y[4]).level, 3.0, 1e-9);
   EXPECT_NEAR(wl.at(t0 + 1800, x[4], y[4]).level, 2.0, 1e-9);
   const MeshBathymetry b(d);
@@ -467,5 +539,175 @@ data:
   const CurrentQuery q = MeshCurrent(d, t0).at(3600, x[0], y[0]);
   EXPECT_NEAR(q.velocity[1], 1.0, 1e-12);   // ucx = east
   EXPECT_NEAR(q.velocity[0], -1.0, 1e-12);  // ucy = north
+  fs::remove_all(dir);
+}
+
+namespace {
+// The forward bilinear (isoparametric) map of a quad p0..p3 at (xi, eta): the closed form the
+// inverse map in TriMesh must undo.
+std::array<double, 4> shape4(double xi, double eta) {
+  return {(1 - xi) * (1 - eta), xi * (1 - eta), xi * eta, (1 - xi) * eta};
+}
+}  // namespace
+
+TEST(EnvMesh, QuadsAreBilinearThroughTheInverseIsoparametricMap) {
+  // A general convex quad (no two sides parallel), given clockwise in (east, north).
+  const std::vector<double> x = {0, 3, 40, 30}, y = {0, 50, 47, 5};  // north, east
+  const TriMesh m(x, y, {0, 1, 2, 3}, {0, 4}, {"quad", 0, ""});
+  // Node values and the bilinear field they define.
+  const std::vector<double> f = {1.0, -4.0, 7.5, 2.0};
+  const std::vector<std::int32_t> cn = m.cell_nodes(0);  // oriented anticlockwise
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 500; ++k) {
+    const double xi = u(rng), eta = u(rng);
+    const auto nw = shape4(xi, eta);
+    double px = 0, py = 0, fv = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      const auto n = static_cast<std::size_t>(cn[i]);
+      px += nw[i] * x[n];
+      py += nw[i] * y[n];
+      fv += nw[i] * f[n];
+    }
+    const MeshHit h = m.locate(px, py);
+    ASSERT_TRUE(h.inside);
+    EXPECT_EQ(h.rule, CellRule::bilinear);
+    ASSERT_EQ(h.count, 4);
+    EXPECT_NEAR(h.interpolate(f.data()), fv, 1e-10);
+    // The gradient against central differences of the interpolant.
+    double gx, gy;
+    h.gradient(f.data(), gx, gy);
+    const double d = 1e-5;
+    if (xi > 0.01 && xi < 0.99 && eta > 0.01 && eta < 0.99) {
+      const double fx = (m.locate(px + d, py).interpolate(f.data()) -
+                         m.locate(px - d, py).interpolate(f.data())) /
+                        (2 * d);
+      const double fy = (m.locate(px, py + d).interpolate(f.data()) -
+                         m.locate(px, py - d).interpolate(f.data())) /
+                        (2 * d);
+      EXPECT_NEAR(gx, fx, 1e-6);
+      EXPECT_NEAR(gy, fy, 1e-6);
+    }
+  }
+  // No arbitrary diagonal: the same quad listed from another node interpolates identically
+  // (a split into two triangles would change the value by the diagonal taken).
+  const TriMesh m2(x, y, {2, 3, 0, 1}, {0, 4}, {"quad", 0, ""});
+  for (int k = 0; k < 200; ++k) {
+    const auto nw = shape4(u(rng), u(rng));
+    double px = 0, py = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      px += nw[i] * x[static_cast<std::size_t>(cn[i])];
+      py += nw[i] * y[static_cast<std::size_t>(cn[i])];
+    }
+    EXPECT_NEAR(m.locate(px, py).interpolate(f.data()), m2.locate(px, py).interpolate(f.data()),
+                1e-10);
+  }
+  // At the quad's parametric centre: the mean of the four node values (a split by a diagonal
+  // gives the mean of that diagonal's two nodes instead).
+  double cx = 0, cy = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    cx += 0.25 * x[static_cast<std::size_t>(cn[i])];
+    cy += 0.25 * y[static_cast<std::size_t>(cn[i])];
+  }
+  EXPECT_NEAR(m.locate(cx, cy).interpolate(f.data()), 0.25 * (1.0 - 4.0 + 7.5 + 2.0), 1e-10);
+}
+
+TEST(EnvMesh, PolygonsUseTheFanFromTheVertexMeanAndNonConvexQuadsTheirReflexSplit) {
+  // A convex hexagon: linear fields exact, the vertex mean gets the mean of the node values, an
+  // edge point only its edge's two nodes.
+  std::vector<double> x, y;
+  for (int i = 0; i < 6; ++i) {
+    const double a = 2 * M_PI * i / 6 + 0.1 * (i % 2);
+    x.push_back(10 * std::cos(a));
+    y.push_back(8 * std::sin(a));
+  }
+  const TriMesh m(x, y, {0, 1, 2, 3, 4, 5}, {0, 6}, {"hex", 0, ""});
+  std::vector<double> lin(6), g(6);
+  for (std::size_t i = 0; i < 6; ++i) {
+    lin[i] = 2 + 0.3 * x[i] - 0.7 * y[i];
+    g[i] = static_cast<double>(i * i);
+  }
+  double mx = 0, my = 0, mg = 0;
+  for (std::size_t i = 0; i < 6; ++i) {
+    mx += x[i] / 6;
+    my += y[i] / 6;
+    mg += g[i] / 6;
+  }
+  const MeshHit hc = m.locate(mx, my);
+  EXPECT_EQ(hc.rule, CellRule::centre_fan);
+  EXPECT_NEAR(hc.interpolate(g.data()), mg, 1e-12);
+  EXPECT_NEAR(hc.interpolate(lin.data()), 2 + 0.3 * mx - 0.7 * my, 1e-12);
+  const double ex = 0.3 * x[1] + 0.7 * x[2], ey = 0.3 * y[1] + 0.7 * y[2];
+  EXPECT_NEAR(m.locate(ex, ey).interpolate(g.data()), 0.3 * g[1] + 0.7 * g[2], 1e-9);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-9, 9);
+  for (int k = 0; k < 300; ++k) {
+    const double px = u(rng), py = u(rng);
+    const MeshHit h = m.locate(px, py);
+    if (!h.inside) continue;
+    EXPECT_NEAR(h.interpolate(lin.data()), 2 + 0.3 * px - 0.7 * py, 1e-10);
+  }
+  // A non-convex quad (a dart, reflex node 3): the split at node 3 is the only one inside it.
+  const std::vector<double> qx = {0, 10, 0, 3}, qy = {0, 5, 10, 5};
+  const TriMesh q(qx, qy, {0, 1, 2, 3}, {0, 4}, {"dart", 0, ""});
+  const std::vector<double> qf = {0, 10, 0, 3};  // = x: linear, reproduced
+  const MeshHit hq = q.locate(5, 4);
+  ASSERT_TRUE(hq.inside);
+  EXPECT_EQ(hq.rule, CellRule::split_quad);
+  EXPECT_NEAR(hq.interpolate(qf.data()), 5.0, 1e-12);
+  EXPECT_FALSE(q.locate(1, 5).inside);  // the notch is outside
+}
+
+TEST(EnvMesh, BedLevelTypesOfDflowfm) {
+  // A 2-cell D-Flow FM network (a quad and a triangle), bed levels at the nodes; BedlevType 3,
+  // 4, 5 make tiles of the mean / lowest / highest node level, 6 interpolates, 1 needs faces.
+  const fs::path dir = fs::temp_directory_path() / "ftsim_bedlevtype";
+  fs::create_directories(dir);
+  std::ofstream(dir / "net.cdl") << R"(netcdf net {
+dimensions: nNetNode = 5 ; nNetElem = 2 ; nNetElemMaxNode = 4 ;
+variables:
+  int projected_coordinate_system ; projected_coordinate_system:epsg = 28992 ;
+  double NetNode_x(nNetNode) ; double NetNode_y(nNetNode) ;
+  double NetNode_z(nNetNode) ; NetNode_z:positive = "up" ;
+  int NetElemNode(nNetElem, nNetElemMaxNode) ; NetElemNode:_FillValue = -2147483647 ;
+data:
+  NetNode_x = 155000, 155100, 155100, 155000, 155200 ;
+  NetNode_y = 463000, 463000, 463100, 463100, 463050 ;
+  NetNode_z = -10, -12, -16, -10, -14 ;
+  NetElemNode = 1, 2, 3, 4,  2, 5, 3, _ ;
+}
+)";
+  const std::string nc = (dir / "net.nc").string();
+  ASSERT_EQ(std::system(("ncgen -o " + nc + " " + (dir / "net.cdl").string()).c_str()), 0);
+  auto bed_at_quad = [&](int type, double xi, double eta) {
+    MeshReadOptions o;
+    o.bedlevtype = type;
+    const auto d = load_mesh(nc, o);
+    const auto cn = d->mesh->cell_nodes(0);
+    const auto nw = shape4(xi, eta);
+    double px = 0, py = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      px += nw[i] * d->mesh->x()[static_cast<std::size_t>(cn[i])];
+      py += nw[i] * d->mesh->y()[static_cast<std::size_t>(cn[i])];
+    }
+    return MeshBathymetry(d).bed(px, py).depth;
+  };
+  EXPECT_NEAR(bed_at_quad(3, 0.2, 0.7), (10 + 12 + 16 + 10) / 4.0, 1e-9);
+  EXPECT_NEAR(bed_at_quad(3, 0.9, 0.1), (10 + 12 + 16 + 10) / 4.0, 1e-9);
+  EXPECT_NEAR(bed_at_quad(4, 0.2, 0.7), 16.0, 1e-9);  // the lowest level = the deepest
+  EXPECT_NEAR(bed_at_quad(5, 0.2, 0.7), 10.0, 1e-9);
+  // 6 and the default: bilinear in the quad; at its centre the mean of the four nodes.
+  EXPECT_NEAR(bed_at_quad(6, 0.5, 0.5), 12.0, 1e-6);
+  EXPECT_NEAR(bed_at_quad(0, 0.5, 0.5), 12.0, 1e-6);
+  MeshReadOptions one;
+  one.bedlevtype = 1;
+  try {
+    load_mesh(nc, one);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cell centres"), std::string::npos) << e.what();
+  }
+  one.bedlevtype = 2;
+  EXPECT_THROW(load_mesh(nc, one), InputError);
   fs::remove_all(dir);
 }

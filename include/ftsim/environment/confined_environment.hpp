@@ -4,6 +4,9 @@
 // water density. Samples the depth at midship, bow and stern, the banks (keel-level bank lines,
 // toes and a lateral depth profile for bank-force models) and the current with its material rate.
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "ftsim/environment/current_field.hpp"
 #include "ftsim/environment/depth_field.hpp"
@@ -31,6 +34,11 @@ class ConfinedEnvironment : public Environment {
   std::shared_ptr<const WaterLevelField> level_field;
   double epoch = 0.0;         // absolute time (UTC s since 1970) of simulation time 0
   double level_offset = 0.0;  // added to every water level (m), e.g. a study's sweep
+
+  /// What the run's summary must say about the waterway data (e.g. "crs_operation", the PROJ
+  /// operations that placed a mesh; "bed_rule"), and warnings about it (frames too far apart).
+  std::vector<std::pair<std::string, std::string>> notes;
+  std::vector<std::string> warnings;
 
   double level(double t) const;
   void sample_into(double t, const Vec6& eta, const Vec6& nu, const Particulars& ship,

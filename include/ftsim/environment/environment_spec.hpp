@@ -50,6 +50,11 @@ struct WaterLevelFieldSpec {
   double celerity = 0;                     // gauge: m/s of the tidal wave (0 = no lag)
   double max_gap = 3600;                   // gauge: s
   std::optional<GeoPoint> gauge_position;  // gauge: overrides the NOOS header's
+  /// gauge, celerity > 0: the lag's distance "channel" (along channel_axis, the default) or
+  /// "straight" (the straight line to the gauge; only when asked for).
+  std::string lag_rule = "channel";
+  std::vector<double> axis_x, axis_y;  // the channel axis (local frame, m)
+  std::string axis_source;             // where it came from (for the summary)
   SourceLocation where;
 };
 

@@ -2,12 +2,15 @@
 // An unstructured 2-D mesh in ftsim's local metric frame (x north, y east, m): nodes, cells
 // (triangles, quads, mixed polygons) and a spatial index for point location.
 //
-// Interpolation is linear on triangles: a triangle is interpolated barycentrically; a quad (or any
-// convex polygon) is split into a fan of triangles from its first node (a quad 0-1-2-3 into 0-1-2
-// and 0-2-3), so a field that is linear in space is reproduced exactly on every cell kind and the
-// interpolant is continuous across cells (bilinear quads would not be continuous with their
-// triangle neighbours in a mixed mesh). Orientation in the file is not trusted: each triangle is
-// oriented anticlockwise in (east, north) on load.
+// Interpolation follows the cell: a triangle is interpolated barycentrically (linear); a convex
+// quad bilinearly, through the inverse of its isoparametric map (the (xi, eta) in [0, 1]^2 whose
+// bilinear image is the point, by Newton's method); a non-convex quad (no bilinear map onto it)
+// linearly on the two triangles that split it at its reflex node (the only split inside it); a
+// polygon of 5..8 nodes linearly on the fan of triangles from its vertex mean, whose value is the
+// mean of the node values. Each rule reproduces a linear field exactly and reduces to linear
+// interpolation between the two nodes along a cell edge, so the interpolant is continuous across
+// cells of every kind. Orientation in the file is not trusted: each cell is oriented
+// anticlockwise in (east, north) on load. docs/environment.md ("Cells").
 //
 // Point location: a bucket grid over the triangles' bounding boxes (about two triangles per
 // bucket), plus a small per-thread cache of the last triangles found, so consecutive queries of
@@ -23,17 +26,36 @@
 
 namespace ftsim {
 
-/// Where a point fell: the triangle, its three nodes and their barycentric weights.
+/// How a point's value was interpolated in its cell.
+enum class CellRule : std::uint8_t { none, barycentric, bilinear, split_quad, centre_fan };
+const char* cell_rule_name(CellRule r);
+
+/// Where a point fell: the cell, its nodes and their interpolation weights at the point, and the
+/// weights' gradients d/dx, d/dy there.
 struct MeshHit {
+  static constexpr int kMaxNodes = 8;
   bool inside = false;
-  std::int32_t triangle = -1;
-  std::int32_t cell = -1;  // the source cell of the triangle
-  std::array<std::int32_t, 3> nodes{};
-  std::array<double, 3> weights{};
+  std::int32_t triangle = -1;  // the location triangle
+  std::int32_t cell = -1;      // the source cell
+  CellRule rule = CellRule::none;
+  int count = 0;  // nodes of the cell
+  std::array<std::int32_t, kMaxNodes> nodes{};
+  std::array<double, kMaxNodes> weights{}, ddx{}, ddy{};
   /// Weighted sum of node values.
   double interpolate(const double* node_values) const {
-    return weights[0] * node_values[nodes[0]] + weights[1] * node_values[nodes[1]] +
-           weights[2] * node_values[nodes[2]];
+    double v = 0;
+    for (int i = 0; i < count; ++i)
+      v += weights[static_cast<std::size_t>(i)] * node_values[nodes[static_cast<std::size_t>(i)]];
+    return v;
+  }
+  /// d/dx and d/dy of the interpolant of node values at the point.
+  void gradient(const double* node_values, double& gx, double& gy) const {
+    gx = gy = 0;
+    for (int i = 0; i < count; ++i) {
+      const double v = node_values[nodes[static_cast<std::size_t>(i)]];
+      gx += ddx[static_cast<std::size_t>(i)] * v;
+      gy += ddy[static_cast<std::size_t>(i)] * v;
+    }
   }
 };
 
@@ -53,7 +75,11 @@ class TriMesh {
   std::size_t triangles() const { return tri_.size(); }
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }
-  /// Node indices of triangle t.
+  /// Node indices of cell c (oriented anticlockwise in east, north) and its rule.
+  std::vector<std::int32_t> cell_nodes(std::size_t c) const {
+    return {cell_node_.begin() + cell_start_[c], cell_node_.begin() + cell_start_[c + 1]};
+  }
+  /// Node indices of location triangle t.
   const std::array<std::int32_t, 3>& triangle_nodes(std::size_t t) const { return tri_[t]; }
 
   /// The triangle containing (x, y) (edges and vertices count as inside), using the per-thread
@@ -61,9 +87,6 @@ class TriMesh {
   MeshHit locate(double x, double y) const;
   /// Same by testing every triangle (the oracle for the tests).
   MeshHit locate_brute_force(double x, double y) const;
-  /// d(weight_i)/dx and d(weight_i)/dy on triangle t (constant on a triangle).
-  void weight_gradients(std::int32_t t, std::array<double, 3>& ddx,
-                        std::array<double, 3>& ddy) const;
 
   double min_x() const { return x0_; }
   double min_y() const { return y0_; }
@@ -71,12 +94,16 @@ class TriMesh {
   double max_y() const { return y1_; }
 
  private:
-  bool weights(std::size_t t, double x, double y, MeshHit& hit) const;
+  bool in_triangle(std::size_t t, double x, double y, double& l1, double& l2) const;
+  /// The cell's weights at (x, y), a point of its location triangle t (barycentric l1, l2).
+  void cell_weights(std::size_t t, double x, double y, double l1, double l2, MeshHit& hit) const;
   std::vector<double> x_, y_;
   std::vector<std::array<std::int32_t, 3>> tri_;
   std::vector<std::int32_t> tri_cell_;
   std::vector<std::array<double, 6>> affine_;  // l1 = a0 x + a1 y + a2, l2 = a3 x + a4 y + a5
   std::size_t n_cells_ = 0;
+  std::vector<std::int32_t> cell_start_, cell_node_;  // every cell, oriented (CSR)
+  std::vector<CellRule> cell_rule_;
   // Bucket grid: nbx x nby buckets of size bs, from (x0_, y0_); CSR lists of triangles.
   double x0_ = 0, y0_ = 0, x1_ = 0, y1_ = 0, bs_ = 1;
   std::int32_t nbx_ = 1, nby_ = 1;

@@ -3,6 +3,7 @@
 // depth at the nodes, and per time frame the water level and the depth-averaged current at the
 // nodes. Read from UGRID-1.0 NetCDF (D-Flow FM map files included), the D-Flow FM network file,
 // FVCOM NetCDF and TELEMAC SELAFIN (mesh_readers.cpp). docs/environment.md ("Meshes").
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,7 +16,10 @@
 namespace ftsim {
 
 /// A mesh as a file gives it, before projection: coordinates in the file's CRS (GIS order),
-/// cells 0-based, node values with NaN where the file has none (fill values, dry).
+/// cells 0-based, node (or face) values with NaN where the file has none (fill values, dry).
+/// A field on faces (UGRID location = "face", a D-Flow FM bed at cell centres) holds one value
+/// per cell, constant over the cell (the finite-volume cell value, a "tile"); a field on nodes is
+/// interpolated in each cell by the cell's rule (mesh.hpp).
 struct RawMesh {
   std::string format;  // "dflowfm_net", "ugrid", "fvcom", "selafin"
   std::string crs;     // from the file ("" = unknown)
@@ -25,6 +29,11 @@ struct RawMesh {
   std::vector<double> times;               // frames, s since 1970-01-01 UTC
   std::vector<std::vector<double>> level;  // [frame][node] above datum (m)
   std::vector<std::vector<double>> u_east, v_north;  // [frame][node] m/s, flowing towards
+  bool bed_on_faces = false, level_on_faces = false, current_on_faces = false;
+  /// Frames whose times are relative to an unknown date (a SELAFIN file without a date record
+  /// and no reference_date): the times are seconds from 0, and levels and currents refuse them.
+  bool undated = false;
+  std::string current_method;  // MeshData::current_method
   SourceLocation where;
 };
 
@@ -38,15 +47,34 @@ struct MeshReadOptions {
   std::string level_variable;  // water level at nodes or faces
   std::string total_depth_variable;    // total water depth (level = depth - bed depth)
   std::string u_variable, v_variable;  // east / north velocity at nodes or faces
+  // D-Flow FM's BedlevType (the .mdu's, 0 = not given): 1 the bed at cell centres (a face
+  // variable, tiles); 3, 4, 5 tiles of the mean, min, max of the cell's node values; 6 the node
+  // values interpolated in each cell. Not given: by the bed variable's location (node:
+  // interpolated, face: tiles). docs/environment.md ("Cells").
+  int bedlevtype = 0;
+  // SELAFIN: the date of time 0 when the file has none (UTC s since 1970; NaN = not given).
+  double reference_time = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct MeshData {
   std::shared_ptr<const TriMesh> mesh;
   LocalFrame frame;
   std::string crs, format, file;
+  /// The PROJ operations that placed the nodes in the frame (LocalFrame::to_local), or "none"
+  /// for crs="local".
+  std::string crs_operation;
+  /// Things a user must know about the data (e.g. frames too far apart for the tide): into the
+  /// run's summary warnings and `ftsim mesh`'s output.
+  std::vector<std::string> warnings;
   std::vector<double> bed;  // per node, depth below datum (m), finite on active cells
   std::vector<double> times;
-  std::vector<std::vector<double>> level, u_north, v_east;  // [frame][node]
+  std::vector<std::vector<double>> level, u_north, v_east;  // [frame][node or cell]
+  bool bed_on_faces = false, level_on_faces = false, current_on_faces = false;
+  bool undated = false;  // RawMesh::undated
+  /// What the current is (e.g. the depth mean of the sigma layers) for output descriptions.
+  std::string current_method;
+  /// How the bed is defined in a cell (for `ftsim mesh`, summary.json).
+  std::string bed_rule;
   bool has_bed() const { return !bed.empty(); }
   bool has_level() const { return !level.empty(); }
   bool has_current() const { return !u_north.empty(); }

@@ -4,6 +4,7 @@
 // between frames. They share one MeshData read-only. A point outside the mesh (or on a dry / no
 // data cell) is `inside = false` (the run's outside_domain event), never NaN.
 #include <memory>
+#include <string>
 
 #include "ftsim/environment/current_field.hpp"
 #include "ftsim/environment/depth_field.hpp"
@@ -11,6 +12,9 @@
 #include "ftsim/environment/water_level.hpp"
 
 namespace ftsim {
+
+/// The message of a level or current asked of undated frames (MeshData::undated).
+std::string undated_message();
 
 class MeshBathymetry : public DepthField {
  public:
@@ -28,6 +32,7 @@ class MeshWaterLevel : public WaterLevelField {
  public:
   explicit MeshWaterLevel(std::shared_ptr<const MeshData> d);
   LevelQuery at(double t_abs, double x, double y) const override;
+  const MeshData& data() const { return *d_; }
 
  private:
   std::shared_ptr<const MeshData> d_;
@@ -39,6 +44,7 @@ class MeshCurrent : public CurrentField {
  public:
   MeshCurrent(std::shared_ptr<const MeshData> d, double epoch);
   CurrentQuery at(double t, double x, double y) const override;
+  const MeshData& data() const { return *d_; }
 
  private:
   std::shared_ptr<const MeshData> d_;

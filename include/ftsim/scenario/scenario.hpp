@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "ftsim/environment/environment_spec.hpp"
 #include "ftsim/io/xml_dialect.hpp"
@@ -89,6 +91,9 @@ struct RunOutput {
   std::string manoeuvre;  // type_auto
   nlohmann::json kpis;
   nlohmann::json summary;  // the whole summary (summary.json)
+  /// ConfinedEnvironment::notes (e.g. the PROJ operation that placed the mesh): summary.json's
+  /// "environment".
+  std::vector<std::pair<std::string, std::string>> environment_notes;
 };
 
 /// Where a scenario run's rows go. By default every row is kept in RunOutput::result.trajectory;
