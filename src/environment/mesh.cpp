@@ -239,8 +239,8 @@ void TriMesh::cell_weights(std::size_t t, double x, double y, double l1, double 
     }
     double xi = 0.5, eta = 0.5;
     double j11 = 0, j12 = 0, j21 = 0, j22 = 0;
-    const double scale = std::abs(X[2] - X[0]) + std::abs(Y[2] - Y[0]) + std::abs(X[3] - X[1]) +
-                         std::abs(Y[3] - Y[1]);
+    // Quadratic convergence: once a step is below 1e-10 (of the unit square), the next one would
+    // be ~1e-20; 3-5 iterations on real cells.
     for (int it = 0; it < 30; ++it) {
       const double n0 = (1 - xi) * (1 - eta), n1 = xi * (1 - eta), n2 = xi * eta,
                    n3 = (1 - xi) * eta;
@@ -255,8 +255,7 @@ void TriMesh::cell_weights(std::size_t t, double x, double y, double l1, double 
       const double dxi = (j22 * rx - j12 * ry) / det, deta = (-j21 * rx + j11 * ry) / det;
       xi -= dxi;
       eta -= deta;
-      if (std::abs(dxi) + std::abs(deta) < 1e-14 && std::abs(rx) + std::abs(ry) < 1e-11 * scale)
-        break;
+      if (std::abs(dxi) + std::abs(deta) < 1e-10) break;
     }
     xi = std::clamp(xi, 0.0, 1.0);
     eta = std::clamp(eta, 0.0, 1.0);
