@@ -108,7 +108,7 @@ class Transform {
     (proj_destroy)(op);
     if (name.find("Ballpark") != std::string::npos || name.find("ballpark") != std::string::npos)
       throw InputError(where, "PROJ knows no datum transformation from CRS '" + from_ + "' to '" +
-                                  to_ + "' (only \"" + name +
+                                  to_ + "', only a ballpark one (\"" + name +
                                   "\": no datum shift, errors of 100 m and more); give the CRS "
                                   "with its datum (an EPSG code)");
     if (acc >= 0) {

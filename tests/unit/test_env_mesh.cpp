@@ -551,7 +551,7 @@ std::array<double, 4> shape4(double xi, double eta) {
 }  // namespace
 
 TEST(EnvMesh, QuadsAreBilinearThroughTheInverseIsoparametricMap) {
-  // A general convex quad (no two sides parallel), given clockwise in (east, north).
+  // A general convex quad (no two sides parallel).
   const std::vector<double> x = {0, 3, 40, 30}, y = {0, 50, 47, 5};  // north, east
   const TriMesh m(x, y, {0, 1, 2, 3}, {0, 4}, {"quad", 0, ""});
   // Node values and the bilinear field they define.
