@@ -75,7 +75,8 @@ std::shared_ptr<const MeshData> Resources::mesh(const std::string& path,
   const std::string key = "mesh|" + canonical_key(path) + "|" + opt.format + "|" + opt.crs + "|" +
                           org + "|" + opt.bed_variable + "|" + opt.bed_positive + "|" +
                           opt.level_variable + "|" + opt.total_depth_variable + "|" +
-                          opt.u_variable + "|" + opt.v_variable;
+                          opt.u_variable + "|" + opt.v_variable + "|" +
+                          std::to_string(opt.bedlevtype) + "|" + std::to_string(opt.reference_time);
   return std::static_pointer_cast<const MeshData>(
       get(key, &Loads::meshes, [&] { return load_mesh(path, opt); }));
 }

@@ -5,6 +5,7 @@
 
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/units.hpp"
+#include "ftsim/environment/confined_environment.hpp"
 #include "ftsim/environment/environment_checks.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/manoeuvres/kpi_registry.hpp"
@@ -168,6 +169,10 @@ RunOutput execute(const RunPlan& p, const RunRecording& rec) {
   }
   for (const auto& w : pilot->warnings()) o.result.warnings.push_back(w);
   for (const auto& w : implausible_values(*p.ship)) o.result.warnings.push_back(w);  // accepted
+  if (const auto* ce = dynamic_cast<const ConfinedEnvironment*>(p.environment.get())) {
+    o.environment_notes = ce->notes;  // e.g. the PROJ operation that placed a mesh
+    for (const auto& w : ce->warnings) o.result.warnings.push_back(w);
+  }
   o.summary = summarize(p, o);
   return o;
 }

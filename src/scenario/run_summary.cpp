@@ -56,6 +56,7 @@ nlohmann::json summarize(const RunPlan& plan, const RunOutput& o) {
   j["status"] = o.result.failure.empty() ? "ok" : "failed";
   if (!o.result.failure.empty()) j["failure"] = o.result.failure;
   j["warnings"] = o.result.warnings;
+  for (const auto& [k, v] : o.environment_notes) j["environment"][k] = v;
   j["end_reason"] = o.result.end_reason;
   j["sailed_time_s"] = o.result.sailed_time;
   j["ticks"] = o.result.ticks;

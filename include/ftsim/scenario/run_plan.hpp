@@ -10,6 +10,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "ftsim/environment/environment.hpp"
 #include "ftsim/record/record.hpp"
@@ -46,6 +48,9 @@ struct RunOutput {
   std::string manoeuvre;  // type_auto
   nlohmann::json kpis;
   nlohmann::json summary;  // the whole summary (summary.json)
+  /// ConfinedEnvironment::notes (e.g. the PROJ operation that placed the mesh): summary.json's
+  /// "environment".
+  std::vector<std::pair<std::string, std::string>> environment_notes;
 };
 
 /// Where a run's rows go. By default every row is kept in RunOutput::result.trajectory; with

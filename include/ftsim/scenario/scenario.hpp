@@ -7,6 +7,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "ftsim/environment/environment_spec.hpp"
 #include "ftsim/io/xml_dialect.hpp"
