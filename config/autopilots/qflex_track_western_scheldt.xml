@@ -7,7 +7,7 @@
      with the speed table at 12 kn. -->
 <autopilot>
   <coeff name="type_auto" unit="-" type="string" value="TRACKCONTROL"/>
-  <coeff name="vaarlengte" unit="-" type="real" value="73450" comment="baanafstand (m): the planned track (73.56 km) ends before the shallow approach to the Deurganckdok entrance, where the 2012 net is 8-10 m deep"/>
+  <coeff name="vaarlengte" unit="-" type="real" value="73450" comment="baanafstand (m): the planned track (73.55 km since its datum move, docs/environment.md) ends before the shallow approach to the Deurganckdok entrance, where the 2012 net is 8-10 m deep"/>
   <coeff name="track" unit="-" type="string" value="../../tracks/western_scheldt_inbound.csv"/>
   <coeff name="cLookAhead" unit="-" type="real" value="1.5"/>
   <coeff name="WaypointSelect" unit="-" type="real" value="0.5"/>

@@ -13,8 +13,8 @@
   <coeff name="ship" type="string" value="../ships/qflex_lng"/>
   <coeff name="autopilot" type="string" value="../autopilots/qflex_track_western_scheldt.xml"/>
   <coeff name="speed" unit="kn" type="real" value="12"/>
-  <coeff name="x0" unit="m" type="real" value="-769.6" comment="first waypoint"/>
-  <coeff name="y0" unit="m" type="real" value="2893.1"/>
+  <coeff name="x0" unit="m" type="real" value="-869.7" comment="first waypoint"/>
+  <coeff name="y0" unit="m" type="real" value="2880.3"/>
   <coeff name="heading" unit="deg" type="real" value="27.49" comment="along the first leg"/>
   <coeff name="start_time" type="string" value="2018-01-03T05:20:00Z"/>
   <coeff name="stop_on_bank_contact" type="integer" value="0" comment="on a mesh a bank contact (water shallower than the draft within half a beam of the centreline) is recorded, making the departure inadmissible, and the transit goes on; grounding ends it (docs/studies.md)"/>
