@@ -98,7 +98,12 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/capi/ftsim_c.cpp PROPERTIE
 if(FTSIM_PYTHON)
   add_subdirectory(python)
 endif()
-if(NOT FTSIM_PYTHON OR FTSIM_PROGRAMS)
+# The shared library is for hosts built without sanitizers: a sanitized .so needs the sanitizer
+# runtime of the host program (the sanitizer build tests the interface through ftsim_capi_tests,
+# which links the objects, and fuzz_capi).
+set(FTSIM_SHARED_C OFF)
+if((NOT FTSIM_PYTHON OR FTSIM_PROGRAMS) AND NOT FTSIM_SANITIZE AND NOT FTSIM_FUZZ)
+  set(FTSIM_SHARED_C ON)
   include(cmake/ftsim_c.cmake)  # libftsim.so.0, the C interface, and its install rules
 endif()
 if(NOT FTSIM_PROGRAMS)
@@ -144,9 +149,11 @@ target_compile_options(ftsim_capi_tests PRIVATE ${FTSIM_WARNINGS})
 target_link_libraries(ftsim_capi_tests PRIVATE ftsim_lib GTest::gtest GTest::gtest_main)
 gtest_discover_tests(ftsim_capi_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DISCOVERY_TIMEOUT 60)
-add_test(NAME Embed.InstalledPackageKeepsTheFoldingLine
-  COMMAND ${PROJECT_SOURCE_DIR}/tools/test_embed.sh ${PROJECT_BINARY_DIR}
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+if(FTSIM_SHARED_C)
+  add_test(NAME Embed.InstalledPackageKeepsTheFoldingLine
+    COMMAND ${PROJECT_SOURCE_DIR}/tools/test_embed.sh ${PROJECT_BINARY_DIR}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
 # Style: every C++ source is clang-formatted (.clang-format); fails when clang-format is missing.
 add_test(NAME Style.ClangFormat COMMAND ${PROJECT_SOURCE_DIR}/tools/format_check.sh)
 

@@ -18,6 +18,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/model/ship_loader.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 #include "ftsim/scenario/scenario.hpp"
 #include "ftsim/sim/pilot_registry.hpp"
 #include "ftsim/sim/simulation.hpp"
@@ -343,7 +344,7 @@ struct ftsim_ship {
   std::string message;
   Scenario scenario;
   std::shared_ptr<const ShipModel> ship;
-  capi::RunSetup setup;
+  RunPlan setup;  // as `ftsim run` prepares the scenario
   std::unique_ptr<Simulation> sim;
   std::unique_ptr<SimulationRun> run;
   std::size_t events_seen = 0;
@@ -626,9 +627,10 @@ ftsim_status ftsim_ship_open_scenario(const char* scenario_file, ftsim_ship** ou
     need(scenario_file, "scenario_file");
     h = std::make_unique<ftsim_ship>();
     h->scenario = load_scenario(scenario_file);
-    h->ship = load_ship(h->scenario.ship);
+    Resources resources;
+    h->setup = prepare(h->scenario, resources);
+    h->ship = h->setup.ship;
     ship_limit(*h->ship);
-    h->setup = capi::prepare_run(h->scenario, *h->ship);
     // External orders: no time limit of the run's own, no rows.
     SimConfig cfg = h->setup.config;
     cfg.t_max = 1e15 * cfg.dt;

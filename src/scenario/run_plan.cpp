@@ -46,7 +46,8 @@ void check_approach(const Scenario& s, const ShipModel& m) {
   }
 }
 
-/// Step, control and output periods, duration and integrator of the run.
+}  // namespace
+
 SimConfig run_config(const Scenario& s, const ShipModel& m) {
   SimConfig cfg;
   // Default step: the largest step <= default_dt(ship) that divides 1 s, so the default output
@@ -81,8 +82,6 @@ SimConfig run_config(const Scenario& s, const ShipModel& m) {
   cfg.cancel = s.cancel;
   return cfg;
 }
-
-}  // namespace
 
 RunPlan prepare(const Scenario& s, Resources& resources) {
   RunPlan p;

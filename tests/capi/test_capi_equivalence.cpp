@@ -15,7 +15,7 @@
 
 #include "ftsim/c/ftsim.h"
 #include "ftsim/core/units.hpp"
-#include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/run_plan.hpp"
 
 namespace {
 

@@ -35,6 +35,11 @@ struct RunPlan {
   std::string manoeuvre;       // type_auto
 };
 
+/// The step, control and output periods, duration and integrator of a run of `s` with ship `m`:
+/// the default step is the largest <= default_dt(ship) that divides the control period (the
+/// autopilot's RunFreq, or the scenario's control_period; both: they must agree) or 1 s.
+SimConfig run_config(const Scenario& s, const ShipModel& m);
+
 /// Load (through `resources`) and check everything a run of `s` needs. InputError on a bad
 /// scenario, ship, environment or autopilot (with file:line where one is known).
 RunPlan prepare(const Scenario& s, Resources& resources);
