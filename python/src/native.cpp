@@ -1,5 +1,5 @@
 // ftsim._native: the C++ engine in-process for the Python package (python/ftsim). A thin layer:
-// every function calls the library entry points the CLI uses (scenario/scenario.hpp,
+// every function calls the library entry points the CLI uses (scenario/run_plan.hpp,
 // scenario/manoeuvre_scenario.hpp, study/batch.hpp); the Python modules turn the results into
 // pandas objects. Runs release the GIL. The trajectory is one row-major buffer of doubles
 // (record/array_sink.hpp) handed to NumPy as is: the array owns the buffer, no value is copied.
@@ -232,8 +232,8 @@ nb::dict run_pool_cases(
     pool.push_back({std::get<0>(cases[i]), &scen[i], std::get<2>(cases[i])});
     res[i].id = std::get<0>(cases[i]);
   }
-  ftsim::ShipCache cache;
-  for (const auto& [k, v] : ships) cache[k] = v.model;
+  ftsim::Resources resources;
+  for (const auto& [k, v] : ships) resources.put_ship(k, v.model);
   std::atomic<std::size_t> done{0};
   ftsim::study::PoolHooks h;
   h.keep_trajectory = trajectories;
@@ -262,7 +262,7 @@ nb::dict run_pool_cases(
     reported = n;
   };
   const bool stopped = interruptible(
-      cancel, [&] { ftsim::study::run_pool(pool, jobs, "", cache, h); }, &tick);
+      cancel, [&] { ftsim::study::run_pool(pool, jobs, "", resources, h); }, &tick);
   if (progress && reported != done.load()) (*progress)(done.load(), cases.size());
   nb::list rows;
   for (std::size_t i = 0; i < res.size(); ++i) {
