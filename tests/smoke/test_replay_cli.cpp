@@ -12,38 +12,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../support/cli_runner.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int rc = -1;
-  std::string out, err;
-};
+using Result = ftsim::test::CliResult;
+using ftsim::test::slurp_file;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Result ftsim(const std::string& args) {
-  static int n = 0;
-  const fs::path err = fs::temp_directory_path() /
-                       ("ftsim_replay_err_" + std::to_string(getpid()) + "_" + std::to_string(++n));
-  const std::string cmd = std::string(FTSIM_BINARY_DIR) + "/ftsim " + args + " 2>" + err.string();
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  std::size_t k;
-  while ((k = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), k);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err);
-  fs::remove(err);
-  return r;
-}
+using ftsim::test::run_ftsim;
+std::string slurp(const fs::path& p) { return slurp_file(p); }
 
 fs::path tmp(const std::string& name) {
   return fs::temp_directory_path() / ("ftsim_replaycli_" + std::to_string(getpid()) + "_" + name);
@@ -70,8 +48,9 @@ int count(const std::string& s, const std::string& what) {
 
 TEST(ReplayCli, EssoRecordWritesComparisonSummaryAndPlot) {
   const fs::path out = tmp("out");
-  const Result r = ftsim("replay --ship " + kShip + " --record " + kRecord + " " + esso_options() +
-                         " --from 20 --to 120 --out " + out.string() + " --json");
+  const Result r =
+      run_ftsim("replay --ship " + kShip + " --record " + kRecord + " " + esso_options() +
+                " --from 20 --to 120 --out " + out.string() + " --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("samples").get<int>(), 1911);
@@ -82,8 +61,8 @@ TEST(ReplayCli, EssoRecordWritesComparisonSummaryAndPlot) {
     EXPECT_TRUE(j.at("window").at(k).is_number()) << k;
   }
   // The same numbers through the mapping file (+ wind, which this hull model has no forces for).
-  const Result m = ftsim("replay --ship " + kShip + " --record " + kRecord + " --mapping " +
-                         kMapping + " --out " + (out.string() + "m") + " --json --no-plot");
+  const Result m = run_ftsim("replay --ship " + kShip + " --record " + kRecord + " --mapping " +
+                             kMapping + " --out " + (out.string() + "m") + " --json --no-plot");
   ASSERT_EQ(m.rc, 0) << m.err;
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(m.out).at("rmse_r_deg_s").get<double>(),
                    j.at("rmse_r_deg_s").get<double>());
@@ -111,16 +90,16 @@ TEST(ReplayCli, BadMappingsExit2) {
   const fs::path out = tmp("bad");
   const std::string base = "replay --ship " + kShip + " --record " + kRecord + " --out " +
                            out.string() + " --mapping " + kMapping;
-  Result r = ftsim(base + " --heading 'psi_hat [rad]:degg'");
+  Result r = run_ftsim(base + " --heading 'psi_hat [rad]:degg'");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("did you mean 'deg'"), std::string::npos) << r.err;
-  r = ftsim(base + " --rps 'n_propp [rps]'");
+  r = run_ftsim(base + " --rps 'n_propp [rps]'");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("did you mean 'n_prop [rps]'"), std::string::npos) << r.err;
-  r = ftsim(base + " --from 500 --to 900");
+  r = run_ftsim(base + " --from 500 --to 900");
   EXPECT_EQ(r.rc, 2);
-  r = ftsim("replay --ship " + kShip + " --record " + kRecord + " --out " + out.string() +
-            " --time 't [s]'");
+  r = run_ftsim("replay --ship " + kShip + " --record " + kRecord + " --out " + out.string() +
+                " --time 't [s]'");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("--x"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
@@ -128,12 +107,12 @@ TEST(ReplayCli, BadMappingsExit2) {
   const fs::path env = tmp("env.xml");
   std::ofstream(env)
       << "<environment><coeff name=\"depht\" unit=\"m\" value=\"0.4\"/></environment>\n";
-  r = ftsim(base + " --environment " + env.string());
+  r = run_ftsim(base + " --environment " + env.string());
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("did you mean 'depth'"), std::string::npos) << r.err;
   std::ofstream(env)
       << "<environment><coeff name=\"depth\" unit=\"m\" value=\"0.4\"/></environment>\n";
-  r = ftsim(base + " --environment " + env.string() + " --no-plot");
+  r = run_ftsim(base + " --environment " + env.string() + " --no-plot");
   EXPECT_EQ(r.rc, 0) << r.err;
   fs::remove(env);
   fs::remove_all(out);
@@ -142,8 +121,8 @@ TEST(ReplayCli, BadMappingsExit2) {
 /// One Esso group as a CI regression: every record x 6 quantities, all within the guards.
 void esso_group(const std::string& group, int records) {
   const fs::path junit = tmp(group + ".xml");
-  const Result r = ftsim("regression --records config/records/esso_osaka/" + group + " --ship " +
-                         kShip + " --junit " + junit.string() + " --json");
+  const Result r = run_ftsim("regression --records config/records/esso_osaka/" + group +
+                             " --ship " + kShip + " --junit " + junit.string() + " --json");
   ASSERT_EQ(r.rc, 0) << r.err << r.out.substr(0, 2000);
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("cases").size(), static_cast<std::size_t>(6 * records));
@@ -164,7 +143,7 @@ TEST(ReplayCli, LngSummaryCasesRunAsRegression) {
   // command: one testcase per case; the known misses (tests/regression/test_qflex_recorded.cpp)
   // fail, so the exit code is 4 and the JUnit failures are exactly the JSON's.
   const fs::path junit = tmp("lng.xml");
-  const Result r = ftsim(
+  const Result r = run_ftsim(
       "regression --records config/calibration --ship config/ships/qflex_lng "
       "--junit " +
       junit.string() + " --json");
