@@ -11,7 +11,9 @@ namespace {
 
 /// The path of an already loaded object that is `soname` renamed by a wheel repair tool
 /// (auditwheel: libnetcdf.so.19 -> libnetcdf-<hash>.so.19, loaded by the Python module from the
-/// wheel's own folder, where dlopen by the soname does not look); empty if none is loaded.
+/// wheel's own folder ftsim_ship.libs/, where dlopen by the soname does not look); empty if none
+/// is loaded. Only ftsim's own folder counts: another package's renamed copy (pyproj.libs/ holds a
+/// newer PROJ whose database layout differs) is not the library ftsim was built against.
 std::string loaded_renamed(const std::string& soname) {
   const auto dot = soname.find(".so");
   if (dot == std::string::npos) return {};
@@ -23,6 +25,7 @@ std::string loaded_renamed(const std::string& soname) {
         auto* q = static_cast<Search*>(data);
         const std::string path = info->dlpi_name ? info->dlpi_name : "";
         const std::string base = path.substr(path.find_last_of('/') + 1);
+        if (path.find("/ftsim_ship.libs/") == std::string::npos) return 0;
         // libproj.so.25 -> libproj-<hash>.so.25.9.1.1: the soname's suffix, then the end or
         // more of the version.
         const auto at =
