@@ -27,6 +27,7 @@
 #include "ftsim/io/xml_writer.hpp"
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
 #include "ftsim/model/ship_loader.hpp"
+#include "ftsim/record/safe_output.hpp"
 #include "ftsim/scenario/run_plan.hpp"
 #include "ftsim/sim/steady_state.hpp"
 #include "ftsim/sim/unreachable_speed.hpp"
@@ -444,7 +445,7 @@ void apply_factors(ShipFiles& files, const std::vector<CalibrationParameter>& pa
 }
 
 void write_ship_files(const ShipFiles& files, const std::string& dir, const std::string& header) {
-  fs::create_directories(dir);
+  output::create_folders(dir);
   for (const auto& [name, sec] : files)
     io::write_file_atomic((fs::path(dir) / name).string(), io::xml_document(sec, header));
 }

@@ -38,9 +38,7 @@ CsvSink::~CsvSink() {
 void CsvSink::begin(const std::vector<Column>& columns) {
   namespace fs = std::filesystem;
   const fs::path p(output::file_target(path_));  // never through a device, FIFO or link
-  std::error_code ec;
-  if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
-  if (ec) throw OutputError(p.parent_path().string(), "cannot create folder: " + ec.message());
+  if (p.has_parent_path()) output::create_folders(p.parent_path().string());
   f_ = std::fopen(part_.c_str(), "wb");
   if (!f_) throw OutputError(path_, std::string("cannot write file: ") + std::strerror(errno));
   std::string header;

@@ -38,9 +38,7 @@ OutputFolder::OutputFolder(std::string target) {
   lock_ = std::make_unique<output::Lock>(target_);
   check_target(target_);  // at once, not after the run
   const fs::path t(target_);
-  std::error_code ec;
-  if (t.has_parent_path()) fs::create_directories(t.parent_path(), ec);
-  if (ec) throw OutputError(t.parent_path().string(), "cannot create folder: " + ec.message());
+  if (t.has_parent_path()) output::create_folders(t.parent_path().string());
   tmp_ = output::sibling(target_, "part");
   output::make_temp_dir(tmp_);
 }
@@ -55,6 +53,7 @@ OutputFolder::~OutputFolder() {
 std::string OutputFolder::file(const std::string& name) const { return output::inside(tmp_, name); }
 
 void OutputFolder::commit() {
+  const output::TempGuard whole;  // an interrupting signal waits until the commit is done
   std::error_code ec;
   const fs::path t(target_);
   const bool merge = check_target(target_);

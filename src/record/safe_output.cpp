@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -33,7 +34,7 @@ std::string reason(int err) { return std::strerror(err); }
 
 /// The registry of temporary paths and held locks (the signal thread empties it).
 struct Registry {
-  std::mutex mu;
+  std::recursive_mutex mu;               // recursive: forget_temp inside a TempGuard
   std::set<std::string> temps;           // files and folders to remove
   std::set<std::string> lock_files;      // lock files to unlink
   std::set<std::string> locked_targets;  // absolute, lexically normal
@@ -217,7 +218,7 @@ bool is_stale_temp(const std::string& name, bool include_own) {
 
 void make_temp_dir(const std::string& path) {
   auto& r = registry();
-  std::lock_guard<std::mutex> lock(r.mu);
+  std::lock_guard<std::recursive_mutex> lock(r.mu);
   if (::mkdir(path.c_str(), 0777) != 0)
     throw OutputError(path, "cannot create folder: " + reason(errno));
   r.temps.insert(path);
@@ -225,25 +226,33 @@ void make_temp_dir(const std::string& path) {
 
 int open_temp_file(const std::string& path) {
   auto& r = registry();
-  std::lock_guard<std::mutex> lock(r.mu);
+  std::lock_guard<std::recursive_mutex> lock(r.mu);
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) throw OutputError(path, "cannot write file: " + reason(errno));
   r.temps.insert(path);
   return fd;
 }
 
+TempGuard::TempGuard() { registry().mu.lock(); }
+TempGuard::~TempGuard() { registry().mu.unlock(); }
+
 void forget_temp(const std::string& path) {
   auto& r = registry();
-  std::lock_guard<std::mutex> lock(r.mu);
+  std::lock_guard<std::recursive_mutex> lock(r.mu);
   r.temps.erase(path);
+}
+
+void create_folders(const std::string& dir) {
+  if (dir.empty()) return;
+  const TempGuard hold;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputError(dir, "cannot create folder: " + ec.message());
 }
 
 namespace {
 void create_parent(const fs::path& p) {
-  if (!p.has_parent_path()) return;
-  std::error_code ec;
-  fs::create_directories(p.parent_path(), ec);
-  if (ec) throw OutputError(p.parent_path().string(), "cannot create folder: " + ec.message());
+  if (p.has_parent_path()) create_folders(p.parent_path().string());
 }
 }  // namespace
 
@@ -269,6 +278,7 @@ void write_file(const std::string& path, std::string_view text) {
     done += static_cast<std::size_t>(k);
   }
   if (::close(fd) != 0) fail("write failed", errno);
+  const TempGuard commit;
   if (::rename(tmp.c_str(), target.c_str()) != 0) fail("cannot rename into place", errno);
   forget_temp(tmp);
 }
@@ -313,7 +323,7 @@ Lock::Lock(const std::string& target) {
   auto& r = registry();
   const std::string key = absolute_key(target);
   {
-    std::lock_guard<std::mutex> lock(r.mu);
+    std::lock_guard<std::recursive_mutex> lock(r.mu);
     for (fs::path p = fs::path(key).parent_path(); !p.empty() && p != p.parent_path();
          p = p.parent_path())
       if (r.locked_targets.count(p.string())) return;  // inside a folder this process writes
@@ -352,7 +362,7 @@ Lock::Lock(const std::string& target) {
       ::close(fd);
       throw OutputError(file, "cannot write the lock file: " + reason(err));
     }
-    std::lock_guard<std::mutex> lock(r.mu);
+    std::lock_guard<std::recursive_mutex> lock(r.mu);
     r.locked_targets.insert(key);
     r.lock_files.insert(file);
     fd_ = fd;
@@ -366,7 +376,7 @@ Lock::Lock(const std::string& target) {
 Lock::~Lock() {
   if (fd_ < 0) return;
   auto& r = registry();
-  std::lock_guard<std::mutex> lock(r.mu);
+  std::lock_guard<std::recursive_mutex> lock(r.mu);
   ::unlink(file_.c_str());  // before the unlock: a waiting process then retries on a new file
   ::close(fd_);
   r.locked_targets.erase(key_);
@@ -404,6 +414,7 @@ OutputDir::OutputDir(const std::string& dir) {
     const std::string tmp = sibling(dir_, "part");
     make_temp_dir(tmp);
     write_file(inside(tmp, kMarker), text);
+    const TempGuard commit;
     if (::rename(tmp.c_str(), dir_.c_str()) != 0) {
       const int err = errno;
       std::error_code ec;
@@ -429,9 +440,19 @@ void install_signal_cleanup() {
     if (sigwait(&set, &sig) != 0) return;
     auto& r = registry();
     r.mu.lock();  // held until _exit: no thread makes a new temporary after this
-    std::error_code ec;
-    for (int pass = 0; pass < 3; ++pass)  // (a worker may be adding a file meanwhile)
-      for (const auto& p : r.temps) fs::remove_all(p, ec);
+    // Other threads may still be adding files inside a temporary folder (a sink's stream):
+    // remove until none of the registered paths exists (bounded, ~0.5 s).
+    for (int pass = 0; pass < 250; ++pass) {
+      bool left = false;
+      for (const auto& p : r.temps) {
+        std::error_code ec;
+        fs::remove_all(p, ec);
+        struct stat st {};
+        left = left || ::lstat(p.c_str(), &st) == 0;
+      }
+      if (!left) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
     for (const auto& f : r.lock_files) ::unlink(f.c_str());
     const std::string msg = "ftsim: interrupted by signal " + std::to_string(sig) +
                             ": temporary outputs removed, nothing half-written left\n";

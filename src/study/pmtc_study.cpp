@@ -13,6 +13,7 @@
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
+#include "ftsim/record/safe_output.hpp"
 #include "ftsim/scenario/run_plan.hpp"
 
 namespace ftsim::study {
@@ -47,7 +48,7 @@ StudyRun run_study_case(const std::string& scenario, int jobs, const std::string
   const double cpu = cpu_seconds() - c0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   if (!out_dir.empty()) {
-    fs::create_directories(out_dir);
+    output::create_folders(out_dir);
     write_run(o, out_dir);
   }
   return reduce_run(sc, o, cpu, wall);

@@ -12,6 +12,7 @@
 #include "ftsim/core/datetime.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/io/png.hpp"
+#include "ftsim/record/safe_output.hpp"
 
 namespace ftsim::study {
 
@@ -315,7 +316,7 @@ json case_record(const RunOutput& out, const Case& c, double bin) {
 json write_statistics(const std::string& dir, const json& plan, const std::vector<json>& records,
                       std::optional<double> rule) {
   const fs::path sd = fs::path(dir) / "stats";
-  fs::create_directories(sd);
+  output::create_folders(sd.string());
   const double bin = plan["bin_m"].get<double>();
   // ---- cases.csv
   std::vector<std::string> pnames;

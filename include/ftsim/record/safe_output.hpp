@@ -117,6 +117,18 @@ class OutputDir {
 void make_temp_dir(const std::string& path);  // OutputError
 int open_temp_file(const std::string& path);  // a write-only fd; OutputError
 void forget_temp(const std::string& path);
+/// create_directories under the TempGuard: never re-creates a temporary folder an interrupting
+/// signal has just removed (a writer's parent). OutputError.
+void create_folders(const std::string& dir);
+/// Held around a commit (renames of temporaries into place): an interrupting signal waits for
+/// it, so a commit is either whole or not begun when the temporaries are removed.
+class TempGuard {
+ public:
+  TempGuard();
+  ~TempGuard();
+  TempGuard(const TempGuard&) = delete;
+  TempGuard& operator=(const TempGuard&) = delete;
+};
 /// A temporary name beside `target`: "<parent>/.<name>.<tag>-<pid>-<n>".
 std::string sibling(const std::string& target, const std::string& tag);
 /// Whether a file name is one of the temporary names above of a process that is not running
