@@ -73,12 +73,7 @@ std::string columns_text(const CalibrationParameter& p) {
   return cols;
 }
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r\n");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r\n");
-  return s.substr(a, b - a + 1);
-}
+using text::trim;
 
 TargetKind parse_kind(const std::string& s, const SourceLocation& where) {
   const std::string k = lower(trim(s));

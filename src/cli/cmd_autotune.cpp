@@ -17,6 +17,7 @@
 #include "ftsim/autopilot/controllers/tuning.hpp"
 #include "ftsim/autopilot/io/autopilot_config.hpp"
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/input_file.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/record/safe_output.hpp"
@@ -39,13 +40,7 @@ struct AutotuneArgs {
   CLI::Option *o_K, *o_T, *o_zig, *o_beta, *o_scale, *o_n;
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string slurp(const std::string& path) { return paths::read_input_file(path); }
 
 /// The start values of the controller's fields: IMC gains for 0/10/20, the file's scalings for 30.
 std::vector<TunedField> start_fields(const AutotuneArgs& a, const Scenario& first,

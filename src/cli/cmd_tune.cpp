@@ -16,6 +16,7 @@
 #include "ftsim/autopilot/controllers/tuning.hpp"
 #include "ftsim/autopilot/io/autopilot_config.hpp"
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/input_file.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/record/safe_output.hpp"
@@ -44,11 +45,7 @@ struct TuneArgs {
 };
 
 std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("--write-autopilot: cannot read '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return paths::read_input_file(path, paths::kMaxTextInputBytes, "--write-autopilot");
 }
 
 /// Update the gain fields of an autopilot file in place (everything else byte for byte).

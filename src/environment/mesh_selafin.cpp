@@ -101,7 +101,8 @@ class RecordReader {
   bool big_ = true;
 };
 
-std::string trim(std::string s) {
+/// A fixed-width SELAFIN text field without its space and NUL padding.
+std::string trim_padding(std::string s) {
   while (!s.empty() && (s.back() == ' ' || s.back() == '\0')) s.pop_back();
   while (!s.empty() && s.front() == ' ') s.erase(0, 1);
   return s;
@@ -124,7 +125,7 @@ RawMesh read_selafin(const std::string& path, const MeshReadOptions& opt) {
   for (int i = 0; i < nbv[0] + nbv[1]; ++i) {
     const auto rec = r.record("variable name");
     if (rec.size() != 32) throw InputError(r.where("variable name"), "expected 32 characters");
-    names.push_back(text::upper(trim(std::string(rec.begin(), rec.begin() + 16))));
+    names.push_back(text::upper(trim_padding(std::string(rec.begin(), rec.begin() + 16))));
   }
   const auto ip = r.ints("IPARAM", 10);
   // Time 0: the file's date record (IPARAM(10) = 1), else the reference date given. A file

@@ -19,12 +19,7 @@ namespace {
 
 bool missing(double v) { return !std::isfinite(v) || v <= -999.0 || v >= 999.0; }
 
-std::string trim(const std::string& s) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-  while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-  return s.substr(a, b - a);
-}
+using text::trim;
 
 void push(GaugeRecord& r, double t, double v, const SourceLocation& w) {
   if (!r.times.empty() && !(t > r.times.back()))

@@ -25,12 +25,7 @@ constexpr std::size_t kXmlMaxElements = 2'000'000;
 using text::lower;
 bool iequal(const std::string& a, const std::string& b) { return lower(a) == lower(b); }
 
-std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return s.substr(b, e - b);
-}
+using text::trim;
 
 /// Maps byte offsets to 1-based line numbers.
 class LineIndex {

@@ -131,56 +131,6 @@ std::string slurp(const std::string& path) {
   return paths::read_input_file(path, paths::kMaxTextInputBytes, "--bathymetry");
 }
 
-/// Extent of an ESRI ASCII grid from its header (the cell rectangles, in ftsim axes).
-Extent esri_extent(const std::string& path) {
-  std::istringstream in(slurp(path));
-  double ncols = -1, nrows = -1, xll = 0, yll = 0, cell = -1;
-  bool x_centre = false, y_centre = false;
-  std::string key;
-  for (int k = 0; k < 6 && (in >> key); ++k) {
-    key = text::lower(key);
-    double value = 0;
-    if (!(in >> value)) break;
-    if (key == "ncols")
-      ncols = value;
-    else if (key == "nrows")
-      nrows = value;
-    else if (key == "xllcorner" || key == "xllcenter")
-      xll = value, x_centre = key == "xllcenter";
-    else if (key == "yllcorner" || key == "yllcenter")
-      yll = value, y_centre = key == "yllcenter";
-    else if (key == "cellsize")
-      cell = value;
-  }
-  if (ncols < 2 || nrows < 2 || !(cell > 0))
-    throw InputError({path, 1, "header"}, "ESRI grid header needs ncols, nrows and cellsize");
-  const double east0 = x_centre ? xll - 0.5 * cell : xll;
-  const double north0 = y_centre ? yll - 0.5 * cell : yll;
-  return {north0, north0 + nrows * cell, east0, east0 + ncols * cell};
-}
-
-/// Bounding box of a scattered-points file (x north, y east, depth per line).
-Extent points_extent(const std::string& path) {
-  std::istringstream in(slurp(path));
-  Extent e{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-           std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  std::string line;
-  while (std::getline(in, line)) {
-    if (const auto c = line.find('#'); c != std::string::npos) line.resize(c);
-    for (char& ch : line)
-      if (ch == ',' || ch == ';' || ch == '\t') ch = ' ';
-    std::istringstream ls(line);
-    double x, y;
-    if (!(ls >> x >> y)) continue;
-    e.x_min = std::min(e.x_min, x);
-    e.x_max = std::max(e.x_max, x);
-    e.y_min = std::min(e.y_min, y);
-    e.y_max = std::max(e.y_max, y);
-  }
-  if (!(e.x_max >= e.x_min)) throw InputError({path, 0, "--bathymetry"}, "no depth points");
-  return e;
-}
-
 Extent canal_extent(const CanalSection& c) {
   const CanalSectionSpec& s = c.spec();
   double half = 0;
@@ -216,7 +166,6 @@ GridMap load_bathymetry_map(const std::string& path, const BathymetryMapOptions&
   // scenario's <environment> through the environment module's (strict) reader.
   EnvironmentSpec spec;
   spec.where = {path, 0, "--bathymetry"};
-  std::string type, file = abs;
   const std::string text = slurp(path);
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '<') {
@@ -236,8 +185,6 @@ GridMap load_bathymetry_map(const std::string& path, const BathymetryMapOptions&
       env.sections.push_back(bathy);
       spec = read_environment(env, base);
     }
-    type = spec.bathymetry->type;
-    if (!spec.bathymetry->file.empty()) file = spec.bathymetry->file;
   } else {
     BathymetrySpec b;
     b.file = abs;
@@ -253,7 +200,6 @@ GridMap load_bathymetry_map(const std::string& path, const BathymetryMapOptions&
       b.cellsize = *opt.cell;
       b.radius = 3.0 * *opt.cell;  // the environment reader's default search radius
     }
-    type = b.type;
     spec.bathymetry = b;
   }
   Particulars ship;
@@ -274,18 +220,8 @@ GridMap load_bathymetry_map(const std::string& path, const BathymetryMapOptions&
               *std::min_element(s.profile_e.begin(), s.profile_e.end());
     cell = width / 12.0;
   } else if (const auto* grid = dynamic_cast<const DepthGrid*>(ce->depth.get())) {
-    cell = grid->cell();
-    extent = type == "grid" ? esri_extent(file) : points_extent(file);
-    if (type == "grid") {  // a scenario may move the grid into a local frame
-      extent.x_min -= spec.bathymetry->grid.origin_north;
-      extent.x_max -= spec.bathymetry->grid.origin_north;
-      extent.y_min -= spec.bathymetry->grid.origin_east;
-      extent.y_max -= spec.bathymetry->grid.origin_east;
-    }
-    if (type == "points") {  // nodes at the points' bounding box: cells centred on the nodes
-      extent.x_min -= 0.5 * cell, extent.x_max += 0.5 * cell;
-      extent.y_min -= 0.5 * cell, extent.y_max += 0.5 * cell;
-    }
+    cell = grid->cell();  // the grid's own domain (a scenario may have moved it into a local frame)
+    extent = {grid->north_min(), grid->north_max(), grid->east_min(), grid->east_max()};
   } else {
     if (!opt.extent)
       throw InputError({path, 0, "--extent"},

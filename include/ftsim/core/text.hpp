@@ -17,6 +17,14 @@ inline std::string upper(std::string s) {
   return s;
 }
 
+/// `s` without leading and trailing white space (std::isspace).
+inline std::string trim(const std::string& s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return s.substr(b, e - b);
+}
+
 /// A file name from an input file, relative to that file's folder `base` (absolute names and an
 /// empty base are kept as they are).
 inline std::string resolve(const std::string& base, const std::string& file) {

@@ -77,6 +77,11 @@ class DepthGrid : public DepthField {
   double cell() const { return cell_; }
   std::size_t rows() const { return nrows_; }
   std::size_t cols() const { return ncols_; }
+  /// The domain: the nodes' rectangle extended by half a cell (an ESRI grid's cell rectangles).
+  double north_min() const { return north0_ - 0.5 * cell_; }
+  double north_max() const { return north0_ + (static_cast<double>(nrows_) - 0.5) * cell_; }
+  double east_min() const { return east0_ - 0.5 * cell_; }
+  double east_max() const { return east0_ + (static_cast<double>(ncols_) - 0.5) * cell_; }
 
  private:
   double north0_, east0_, cell_;

@@ -16,12 +16,7 @@ namespace ftsim::autopilot {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  std::size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return s.substr(b, e - b);
-}
+using text::trim;
 using text::lower;
 using text::upper;
 std::string slurp(const std::string& path) { return paths::read_input_file(path); }
