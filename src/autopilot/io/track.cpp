@@ -16,8 +16,8 @@ namespace ftsim::autopilot {
 
 namespace {
 
-using text::trim;
 using text::lower;
+using text::trim;
 using text::upper;
 std::string slurp(const std::string& path) { return paths::read_input_file(path); }
 
