@@ -6,6 +6,7 @@
 
 #include "command.hpp"
 #include "ftsim/scenario/manoeuvre_scenario.hpp"
+#include "ftsim/sim/integrator.hpp"
 #include "run_output.hpp"
 
 namespace {
@@ -31,7 +32,7 @@ void add_common(CLI::App* s, Common& c, const char* rps_help) {
           ->excludes(c.o_depth);
   s->add_option("--initial-heading", c.req.initial_heading_deg, "initial heading (deg from north)");
   s->add_option("--integrator", c.req.integrator, "rk4 | cvode")
-      ->check(CLI::IsMember({"rk4", "cvode"}));
+      ->check(CLI::IsMember(ftsim::integrator_names()));
   c.o_dt = s->add_option(
       "--dt", c.dt,
       "integration step (s); default: the largest step <= 0.005 sqrt(Lpp) dividing 1 s");

@@ -256,11 +256,9 @@ Scenario read_scenario(const io::XmlSection& x, const std::string& path,
     if (x.has("start_time"))
       s.start_time = parse_utc(x.string("start_time"), x.where(x.require("start_time")));
     s.integrator = lower(x.string_or("integrator", "rk4"));
-    bool known = false;
-    for (const auto& n : integrator_names()) known = known || n == s.integrator;
-    if (!known)
-      throw InputError(x.where(x.require("integrator")),
-                       "unknown integrator '" + s.integrator + "'");
+    if (!IntegratorRegistry::instance().has(s.integrator))
+      IntegratorRegistry::instance().get(s.integrator, "integrator",
+                                         x.where(x.require("integrator")));  // throws
     io::check_consumed(x);
     return s;
   });

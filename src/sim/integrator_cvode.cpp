@@ -89,12 +89,10 @@ void CvodeIntegrator::advance(const Rhs& f, double t0, double t1, StateVector& x
   x_last_ = x;
 }
 
-std::vector<std::string> integrator_names() { return {"rk4", "cvode"}; }
-
-std::unique_ptr<Integrator> make_integrator(const std::string& name, const IntegratorOptions& opt) {
-  if (name == "rk4") return std::make_unique<Rk4Integrator>(opt);
-  if (name == "cvode") return std::make_unique<CvodeIntegrator>(opt);
-  throw InputError("unknown integrator '" + name + "' (known: rk4, cvode)");
-}
+namespace {
+const Registrar<IntegratorFactory> kCvode("cvode", [](const IntegratorOptions& opt) {
+  return std::unique_ptr<Integrator>(std::make_unique<CvodeIntegrator>(opt));
+});
+}  // namespace
 
 }  // namespace ftsim

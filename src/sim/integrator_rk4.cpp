@@ -36,4 +36,16 @@ void Rk4Integrator::steps(const Rhs& f, double t0, double t1, StateVector& x,
   evaluations_ += 3L * n;
 }
 
+namespace {
+const Registrar<IntegratorFactory> kRk4("rk4", [](const IntegratorOptions& opt) {
+  return std::unique_ptr<Integrator>(std::make_unique<Rk4Integrator>(opt));
+});
+}  // namespace
+
+std::vector<std::string> integrator_names() { return IntegratorRegistry::instance().keys(); }
+
+std::unique_ptr<Integrator> make_integrator(const std::string& name, const IntegratorOptions& opt) {
+  return IntegratorRegistry::instance().get(name, "integrator")(opt);
+}
+
 }  // namespace ftsim

@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <mutex>
 #include <set>
 #include <sstream>
 
 #include "ftsim/core/datetime.hpp"
 #include "ftsim/core/path_checks.hpp"
+#include "ftsim/core/registry.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
@@ -27,22 +29,74 @@ using nlohmann::json;
 
 namespace {
 
-const std::set<std::string> kAxisKinds = {"departure", "speed", "water_level_offset",
-                                          "autopilot", "ship",  "initial_offset",
-                                          "coeff",     "ukc"};
-
 std::string fmt(double v) {
   char b[64];
   std::snprintf(b, sizeof b, "%.10g", v);
   return b;
 }
 
-/// SI unit and default unit of a numeric axis.
-std::pair<std::string, std::string> axis_units(const std::string& kind) {
-  if (kind == "speed") return {"m/s", "kn"};
-  if (kind == "water_level_offset" || kind == "initial_offset") return {"m", "m"};
-  if (kind == "ukc") return {"-", "%"};  // a fraction of the draft inside, % in files
-  return {"-", ""};
+/// What a sweep axis of one kind holds and does: its values (numbers in SI from a unit of the
+/// files, UTC times or files) and how a case applies one of them to the base scenario. The kinds
+/// are chosen by name through the registry (core/registry.hpp), not an if-chain.
+struct AxisKind {
+  enum class Values { number, time, file } values = Values::number;
+  std::string si = "-", unit;  // number axes: SI and files' unit
+  std::function<double(double)> label = [](double v) { return v; };  // SI -> the label's unit
+  std::function<void(const Axis&, std::size_t, Scenario&)> apply;
+};
+using AxisKindRegistry = Registry<AxisKind>;
+
+void apply_coeff(const Axis& a, std::size_t k, Scenario& s) {
+  bool found = false;
+  for (auto& c : s.autopilot.coeffs)
+    if (text::lower(c.name) == text::lower(a.field)) {
+      c.value = fmt(a.numbers[k]);
+      found = true;
+    }
+  if (!found)
+    throw InputError({s.autopilot_file, 0, ""},
+                     "the autopilot has no coefficient '" + a.field + "' to sweep");
+}
+
+const bool kAxisKindsRegistered = [] {
+  using V = AxisKind::Values;
+  auto& r = AxisKindRegistry::instance();
+  r.add("departure", {V::time, "s", "", {}, [](const Axis& a, std::size_t k, Scenario& s) {
+                        s.start_time = a.numbers[k];
+                      }});
+  r.add("speed", {V::number, "m/s", "kn", [](double v) { return units::to_kn(v); },
+                  [](const Axis& a, std::size_t k, Scenario& s) { s.speed = a.numbers[k]; }});
+  r.add("water_level_offset",
+        {V::number, "m", "m", [](double v) { return v; },
+         [](const Axis& a, std::size_t k, Scenario& s) { s.water_level_offset = a.numbers[k]; }});
+  // A fraction of the draft inside, % in files; a uniform depth T (1 + ukc): refused on a
+  // bathymetry or canal.
+  r.add("ukc", {V::number, "-", "%", [](double v) { return 100.0 * v; },
+                [](const Axis& a, std::size_t k, Scenario& s) {
+                  s.environment.set_uniform_depth(std::nullopt, 100.0 * a.numbers[k],
+                                                  a.field.empty() ? "ukc axis" : a.field);
+                }});
+  r.add("ship", {V::file, "", "", {}, [](const Axis& a, std::size_t k, Scenario& s) {
+                   s.ship = a.texts[k];
+                 }});
+  r.add("autopilot", {V::file, "", "", {}, [](const Axis& a, std::size_t k, Scenario& s) {
+                        s.autopilot_file = a.texts[k];
+                        s.autopilot = io::load_xml(a.texts[k]);
+                        s.autopilot.require("type_auto");
+                      }});
+  // Lateral, > 0 to starboard of the initial heading.
+  r.add("initial_offset", {V::number, "m", "m", [](double v) { return v; },
+                           [](const Axis& a, std::size_t k, Scenario& s) {
+                             s.x0 -= a.numbers[k] * std::sin(s.heading);
+                             s.y0 += a.numbers[k] * std::cos(s.heading);
+                           }});
+  r.add("coeff", {V::number, "-", "", [](double v) { return v; }, apply_coeff});
+  return true;
+}();
+
+const AxisKind& axis_kind(const std::string& kind, const SourceLocation& where = {}) {
+  (void)kAxisKindsRegistered;
+  return AxisKindRegistry::instance().get(kind, "axis kind", where);
 }
 
 /// A from/to/step range: finite, step > 0, to >= from, and at most kMaxAxisValues values (a
@@ -60,11 +114,8 @@ void check_range(const io::XmlSection& s, double from, double to, double step) {
 Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
   Axis a;
   a.kind = text::lower(s.attribute("kind").value_or(""));
-  if (!kAxisKinds.count(a.kind)) {
-    std::string known;
-    for (const auto& k : kAxisKinds) known += (known.empty() ? "" : ", ") + k;
-    throw InputError(s.where(), "axis kind '" + a.kind + "' (known: " + known + ")");
-  }
+  const AxisKind& kind = axis_kind(a.kind, s.where());
+  using V = AxisKind::Values;
   if (a.kind == "coeff") {
     a.field = s.attribute("field").value_or("");
     if (a.field.empty()) throw InputError(s.where(), "a coeff axis needs field=\"<coefficient>\"");
@@ -86,9 +137,9 @@ Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
                      "give the axis values either as from/to/step or as a table "
                      "with a column 'value', not both or neither");
   if (range) {
-    if (a.kind == "autopilot" || a.kind == "ship")
+    if (kind.values == V::file)
       throw InputError(s.where(), "a " + a.kind + " axis needs a table of files");
-    if (a.kind == "departure") {
+    if (kind.values == V::time) {
       const double from = parse_utc(s.string("from"), s.where(s.require("from")));
       const double to = parse_utc(s.string("to"), s.where(s.require("to")));
       const double step = s.real("step", "s", "min");
@@ -99,16 +150,12 @@ Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
         a.labels.push_back(format_utc(t0));
       }
     } else {
-      const auto [si, def] = axis_units(a.kind);
-      const double from = s.real("from", si, def), to = s.real("to", si, def),
-                   step = s.real("step", si, def);
+      const double from = s.real("from", kind.si, kind.unit), to = s.real("to", kind.si, kind.unit),
+                   step = s.real("step", kind.si, kind.unit);
       check_range(s, from, to, step);
       for (long k = 0; from + static_cast<double>(k) * step <= to + 1e-9 * std::abs(step); ++k)
         a.numbers.push_back(from + static_cast<double>(k) * step);
-      for (double v : a.numbers)
-        a.labels.push_back(fmt(a.kind == "speed" ? units::to_kn(v)
-                               : a.kind == "ukc" ? 100.0 * v
-                                                 : v));
+      for (double v : a.numbers) a.labels.push_back(fmt(kind.label(v)));
     }
   } else {
     if (!t->find_col("value"))
@@ -117,16 +164,15 @@ Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
     for (std::size_t r = 0; r < t->rows(); ++r) {
       const std::string& cell = t->cells[r][c];
       a.labels.push_back(cell);
-      if (a.kind == "autopilot" || a.kind == "ship") {
+      if (kind.values == V::file) {
         const std::string p = text::resolve(base_dir, cell);
         if (!paths::exists(p))
           throw InputError(t->where(r), a.kind + " '" + p + "' does not exist");
         a.texts.push_back(p);
-      } else if (a.kind == "departure") {
+      } else if (kind.values == V::time) {
         a.numbers.push_back(parse_utc(cell, t->where(r)));
       } else {
-        const auto [si, def] = axis_units(a.kind);
-        a.numbers.push_back(t->number(r, "value", si, def));
+        a.numbers.push_back(t->number(r, "value", kind.si, kind.unit));
       }
     }
   }
@@ -134,35 +180,7 @@ Axis read_axis(const io::XmlSection& s, const std::string& base_dir) {
   return a;
 }
 
-void apply(const Axis& a, std::size_t k, Scenario& s) {
-  if (a.kind == "departure") s.start_time = a.numbers[k];
-  if (a.kind == "speed") s.speed = a.numbers[k];
-  if (a.kind == "water_level_offset") s.water_level_offset = a.numbers[k];
-  if (a.kind == "ukc")  // a uniform depth T (1 + ukc): refused on a bathymetry or canal
-    s.environment.set_uniform_depth(std::nullopt, 100.0 * a.numbers[k],
-                                    a.field.empty() ? "ukc axis" : a.field);
-  if (a.kind == "ship") s.ship = a.texts[k];
-  if (a.kind == "autopilot") {
-    s.autopilot_file = a.texts[k];
-    s.autopilot = io::load_xml(a.texts[k]);
-    s.autopilot.require("type_auto");
-  }
-  if (a.kind == "initial_offset") {  // lateral, > 0 to starboard of the initial heading
-    s.x0 -= a.numbers[k] * std::sin(s.heading);
-    s.y0 += a.numbers[k] * std::cos(s.heading);
-  }
-  if (a.kind == "coeff") {
-    bool found = false;
-    for (auto& c : s.autopilot.coeffs)
-      if (text::lower(c.name) == text::lower(a.field)) {
-        c.value = fmt(a.numbers[k]);
-        found = true;
-      }
-    if (!found)
-      throw InputError({s.autopilot_file, 0, ""},
-                       "the autopilot has no coefficient '" + a.field + "' to sweep");
-  }
-}
+void apply(const Axis& a, std::size_t k, Scenario& s) { axis_kind(a.kind).apply(a, k, s); }
 
 std::string axis_name(const Axis& a) { return a.kind == "coeff" ? a.field : a.kind; }
 
@@ -240,10 +258,10 @@ std::vector<Case> expand(const Manifest& m, SweepErrors errors) {
     try {
       // Files first (an autopilot axis replaces the section a coeff axis then edits).
       for (std::size_t a = 0; a < m.axes.size(); ++a)
-        if (m.axes[a].kind == "autopilot" || m.axes[a].kind == "ship")
+        if (axis_kind(m.axes[a].kind).values == AxisKind::Values::file)
           apply(m.axes[a], idx[a], c.scenario);
       for (std::size_t a = 0; a < m.axes.size(); ++a)
-        if (m.axes[a].kind != "autopilot" && m.axes[a].kind != "ship")
+        if (axis_kind(m.axes[a].kind).values != AxisKind::Values::file)
           apply(m.axes[a], idx[a], c.scenario);
     } catch (const std::exception& e) {
       if (errors == SweepErrors::fail) throw;

@@ -3,10 +3,12 @@
 // static Registrar object; ftsim_lib is an OBJECT library so every registration is linked.
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/nearest_name.hpp"
 
 namespace ftsim {
 
@@ -25,8 +27,13 @@ class Registry {
     auto it = table_.find(key);
     if (it == table_.end()) {
       std::string known;
-      for (const auto& [k, v] : table_) known += (known.empty() ? "" : ", ") + k;
-      throw InputError(where, "unknown " + what + " '" + key + "' (known: " + known + ")");
+      std::set<std::string> names;
+      for (const auto& [k, v] : table_) {
+        known += (known.empty() ? "" : ", ") + k;
+        names.insert(k);
+      }
+      throw InputError(where, "unknown " + what + " '" + key + "'" +
+                                  text::did_you_mean(key, names) + " (known: " + known + ")");
     }
     return it->second;
   }

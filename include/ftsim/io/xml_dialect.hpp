@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/core/nearest_name.hpp"
 
 namespace ftsim::io {
 
@@ -155,9 +156,8 @@ auto reading(const XmlSection& root, F&& read) -> decltype(read()) {
 /// The root element must be one of `tags` (case-insensitive); InputError naming the file otherwise.
 void expect_root(const XmlSection& root, const std::vector<std::string>& tags);
 
-/// The nearest of `candidates` to `name` (case-insensitive edit distance), if close enough to be
-/// a plausible misspelling; empty otherwise.
-std::string nearest_name(const std::string& name, const std::set<std::string>& candidates);
+/// The nearest of `candidates` to `name` if it is a plausible misspelling (core/nearest_name.hpp).
+using text::nearest_name;
 
 /// Parse a file / a string in the dialect. Malformed XML, rows that do not match their columns,
 /// unknown value types, values that do not parse as their declared type: InputError.

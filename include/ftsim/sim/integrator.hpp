@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ftsim/core/registry.hpp"
 #include "ftsim/sim/dynamics.hpp"
 
 namespace ftsim {
@@ -43,9 +44,13 @@ class Integrator {
   long evaluations_ = 0;
 };
 
-/// Names known to make_integrator().
+/// The integrators by name: each registers its factory (integrator_rk4.cpp, integrator_cvode.cpp).
+using IntegratorFactory = std::function<std::unique_ptr<Integrator>(const IntegratorOptions&)>;
+using IntegratorRegistry = Registry<IntegratorFactory>;
+
+/// Names known to make_integrator() (the registry's keys).
 std::vector<std::string> integrator_names();
-/// Create by name; unknown name -> InputError listing the known ones.
+/// Create by name; unknown name -> InputError (did-you-mean, the known ones).
 std::unique_ptr<Integrator> make_integrator(const std::string& name,
                                             const IntegratorOptions& opt = {});
 
