@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <optional>
 
 #include "ftsim/core/datetime.hpp"
+#include "ftsim/core/registry.hpp"
 #include "ftsim/core/shared_library.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/environment/mesh_data.hpp"
@@ -557,27 +559,76 @@ bool is_selafin(const std::string& path) {
                 (b[0] == 80 && b[1] == 0 && b[2] == 0 && b[3] == 0));
 }
 
+/// A mesh format by name (MeshReadOptions::format): how "auto" recognises it and how it is read.
+/// NetCDF formats see the opened file; the others only the path (probed before NetCDF opens it).
+struct MeshFormat {
+  bool netcdf = true;
+  std::function<bool(const std::string& path, const NcFile* f, const std::string& topo)> detect;
+  std::function<RawMesh(const std::string& path, const NcFile* f, const std::string& topo,
+                        const MeshReadOptions& opt)>
+      read;
+};
+using MeshFormatRegistry = Registry<MeshFormat>;
+
+const bool kMeshFormatsRegistered = [] {
+  auto& r = MeshFormatRegistry::instance();
+  r.add("selafin", {false,
+                    [](const std::string& path, const NcFile*, const std::string&) {
+                      return is_selafin(path);
+                    },
+                    [](const std::string& path, const NcFile*, const std::string&,
+                       const MeshReadOptions& opt) { return read_selafin(path, opt); }});
+  r.add("dflowfm_net", {true,
+                        [](const std::string&, const NcFile* f, const std::string&) {
+                          return f->has("NetNode_x") && f->has("NetElemNode");
+                        },
+                        [](const std::string&, const NcFile* f, const std::string&,
+                           const MeshReadOptions&) { return read_dflowfm_net(*f); }});
+  r.add("fvcom", {true,
+                  [](const std::string&, const NcFile* f, const std::string& topo) {
+                    return topo.empty() && f->has("nv") && f->has("lon");
+                  },
+                  [](const std::string&, const NcFile* f, const std::string&,
+                     const MeshReadOptions&) { return read_fvcom(*f); }});
+  r.add("ugrid",
+        {true,
+         [](const std::string&, const NcFile*, const std::string& topo) { return !topo.empty(); },
+         [](const std::string&, const NcFile* f, const std::string& topo,
+            const MeshReadOptions& opt) {
+           if (topo.empty())
+             throw InputError(f->where(),
+                              "no variable with cf_role = \"mesh_topology\" (not UGRID)");
+           return read_ugrid(*f, topo, opt);
+         }});
+  return true;
+}();
+
 }  // namespace
 
 RawMesh read_raw_mesh(const std::string& path, const MeshReadOptions& opt) {
+  (void)kMeshFormatsRegistered;
   std::ifstream probe(path, std::ios::binary);
   if (!probe) throw InputError({path, 0, ""}, "mesh file not found");
   const std::string fmt = text::lower(opt.format);
-  if (fmt == "selafin" || (fmt == "auto" && is_selafin(path))) return read_selafin(path, opt);
+  const auto& formats = MeshFormatRegistry::instance();
+  if (fmt != "auto") {
+    const MeshFormat& m = formats.get(fmt, "mesh format (or auto)", {path, 0, "format"});
+    if (!m.netcdf) return m.read(path, nullptr, "", opt);
+    const NcFile f(path);
+    return m.read(path, &f, find_topology(f), opt);
+  }
+  // auto: the non-NetCDF formats by their magic first, then the NetCDF ones by their variables
+  // (the conditions exclude each other).
+  for (const auto& name : formats.keys()) {
+    const MeshFormat& m = formats.get(name, "mesh format");
+    if (!m.netcdf && m.detect(path, nullptr, "")) return m.read(path, nullptr, "", opt);
+  }
   const NcFile f(path);
   const std::string topo = find_topology(f);
-  if (fmt == "dflowfm_net" || (fmt == "auto" && f.has("NetNode_x") && f.has("NetElemNode")))
-    return read_dflowfm_net(f);
-  if (fmt == "fvcom" || (fmt == "auto" && topo.empty() && f.has("nv") && f.has("lon")))
-    return read_fvcom(f);
-  if (fmt == "ugrid" || (fmt == "auto" && !topo.empty())) {
-    if (topo.empty())
-      throw InputError(f.where(), "no variable with cf_role = \"mesh_topology\" (not UGRID)");
-    return read_ugrid(f, topo, opt);
+  for (const auto& name : formats.keys()) {
+    const MeshFormat& m = formats.get(name, "mesh format");
+    if (m.netcdf && m.detect(path, &f, topo)) return m.read(path, &f, topo, opt);
   }
-  if (fmt != "auto")
-    throw InputError(f.where(), "unknown mesh format '" + opt.format +
-                                    "' (known: auto, dflowfm_net, ugrid, fvcom, selafin)");
   throw InputError(f.where(),
                    "not a mesh ftsim can read (no UGRID mesh_topology, no D-Flow FM "
                    "NetNode_x/NetElemNode, no FVCOM nv/lon/lat)");
