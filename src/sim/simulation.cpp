@@ -33,37 +33,64 @@ Simulation::Simulation(const ShipModel& model, const Environment& env, SimConfig
 
 namespace {
 
+/// What a row's ship columns are computed from.
+struct RowInputs {
+  double t;
+  const Vec6& eta;
+  const Vec6& nu;
+  const Vec6& nu_r;  // relative to the water
+  const EnvironmentSample& e;
+  double draft, lpp;
+  double z_bow() const { return eta[kHeave] - 0.5 * lpp * std::sin(eta[kPitch]); }
+  double z_stern() const { return eta[kHeave] + 0.5 * lpp * std::sin(eta[kPitch]); }
+};
+
+/// The ship columns of the trajectory: name, unit and value in one list (the header and every
+/// row are made from it). Units at the edge: degrees, knots (docs/conventions.md).
+struct ShipColumn {
+  const char* name;
+  const char* unit;
+  double (*value)(const RowInputs&);
+};
+using R = const RowInputs&;
+constexpr ShipColumn kShipColumns[] = {
+    {"time", "s", [](R r) { return r.t; }},
+    {"x", "m", [](R r) { return r.eta[0]; }},
+    {"y", "m", [](R r) { return r.eta[1]; }},
+    {"z", "m", [](R r) { return r.eta[2]; }},
+    {"roll", "deg", [](R r) { return units::to_deg(r.eta[3]); }},
+    {"pitch", "deg", [](R r) { return units::to_deg(r.eta[4]); }},
+    {"heading", "deg", [](R r) { return units::to_deg(units::wrap_2pi(r.eta[5])); }},
+    {"u", "m/s", [](R r) { return r.nu[0]; }},
+    {"v", "m/s", [](R r) { return r.nu[1]; }},
+    {"w", "m/s", [](R r) { return r.nu[2]; }},
+    {"p", "deg/s", [](R r) { return units::to_deg(r.nu[3]); }},
+    {"q", "deg/s", [](R r) { return units::to_deg(r.nu[4]); }},
+    {"r", "deg/s", [](R r) { return units::to_deg(r.nu[5]); }},
+    {"speed", "kn", [](R r) { return units::to_kn(std::hypot(r.nu[0], r.nu[1])); }},
+    {"u_water", "m/s", [](R r) { return r.nu_r[0]; }},
+    {"v_water", "m/s", [](R r) { return r.nu_r[1]; }},
+    {"drift", "deg", [](R r) { return units::to_deg(std::atan2(-r.nu_r[1], r.nu_r[0])); }},
+    {"depth", "m", [](R r) { return r.e.depth; }},
+    {"ukc", "m", [](R r) { return r.e.depth - r.draft - r.eta[kHeave]; }},
+    {"ukc_bow", "m", [](R r) { return r.e.depth_bow - r.draft - r.z_bow(); }},
+    {"ukc_stern", "m", [](R r) { return r.e.depth_stern - r.draft - r.z_stern(); }},
+    // Gross UKC, thesis (7.2): (bed depth + water level) - draft, in % of the draft (static: no
+    // squat; the ukc columns above include it).
+    {"ukc_gross", "%", [](R r) { return 100.0 * (r.e.depth - r.draft) / r.draft; }},
+    {"ukc_gross_bow", "%", [](R r) { return 100.0 * (r.e.depth_bow - r.draft) / r.draft; }},
+    {"ukc_gross_stern", "%", [](R r) { return 100.0 * (r.e.depth_stern - r.draft) / r.draft; }},
+    {"sinkage", "m", [](R r) { return r.eta[kHeave]; }},
+    {"trim", "m", [](R r) { return r.lpp * std::sin(r.eta[kPitch]); }},
+    {"current_north", "m/s", [](R r) { return r.e.current[0]; }},
+    {"current_east", "m/s", [](R r) { return r.e.current[1]; }},
+    {"wind_speed", "m/s", [](R r) { return r.e.wind_speed; }},
+    {"wind_from", "deg", [](R r) { return units::to_deg(r.e.wind_from); }},
+};
+
 std::vector<Column> base_columns(const ShipModel& m) {
-  std::vector<Column> c = {{"time", "s"},
-                           {"x", "m"},
-                           {"y", "m"},
-                           {"z", "m"},
-                           {"roll", "deg"},
-                           {"pitch", "deg"},
-                           {"heading", "deg"},
-                           {"u", "m/s"},
-                           {"v", "m/s"},
-                           {"w", "m/s"},
-                           {"p", "deg/s"},
-                           {"q", "deg/s"},
-                           {"r", "deg/s"},
-                           {"speed", "kn"},
-                           {"u_water", "m/s"},
-                           {"v_water", "m/s"},
-                           {"drift", "deg"},
-                           {"depth", "m"},
-                           {"ukc", "m"},
-                           {"ukc_bow", "m"},
-                           {"ukc_stern", "m"},
-                           {"ukc_gross", "%"},
-                           {"ukc_gross_bow", "%"},
-                           {"ukc_gross_stern", "%"},
-                           {"sinkage", "m"},
-                           {"trim", "m"},
-                           {"current_north", "m/s"},
-                           {"current_east", "m/s"},
-                           {"wind_speed", "m/s"},
-                           {"wind_from", "deg"}};
+  std::vector<Column> c;
+  for (const auto& col : kShipColumns) c.push_back({col.name, col.unit});
   for (const auto& r : m.rudders) c.push_back({"rudder" + std::to_string(r.id), "deg"});
   for (const auto& p : m.propellers) c.push_back({"n" + std::to_string(p.id), "rpm"});
   for (const auto& p : m.propellers) c.push_back({"thrust" + std::to_string(p.id), "N"});
@@ -276,22 +303,8 @@ struct SimulationRun::Impl {
     if (!sink) return;
     row.clear();
     const Vec6 eta = x.head<6>(), nu = x.tail<6>();
-    const auto& e = bd.env;
-    const double z_bow = eta[kHeave] - 0.5 * m.particulars.lpp * std::sin(eta[kPitch]);
-    const double z_stern = eta[kHeave] + 0.5 * m.particulars.lpp * std::sin(eta[kPitch]);
-    row.insert(row.end(),
-               {t, eta[0], eta[1], eta[2], units::to_deg(eta[3]), units::to_deg(eta[4]),
-                units::to_deg(units::wrap_2pi(eta[5])), nu[0], nu[1], nu[2], units::to_deg(nu[3]),
-                units::to_deg(nu[4]), units::to_deg(nu[5]), units::to_kn(std::hypot(nu[0], nu[1])),
-                bd.nu_r[0], bd.nu_r[1], units::to_deg(std::atan2(-bd.nu_r[1], bd.nu_r[0])), e.depth,
-                e.depth - draft - eta[kHeave], e.depth_bow - draft - z_bow,
-                e.depth_stern - draft - z_stern,
-                // Gross UKC, thesis (7.2): (bed depth + water level) - draft, in %
-                // of the draft (static: no squat; the ukc columns above include it).
-                100.0 * (e.depth - draft) / draft, 100.0 * (e.depth_bow - draft) / draft,
-                100.0 * (e.depth_stern - draft) / draft, eta[kHeave],
-                m.particulars.lpp * std::sin(eta[kPitch]), e.current[0], e.current[1], e.wind_speed,
-                units::to_deg(e.wind_from)});
+    const RowInputs in{t, eta, nu, bd.nu_r, bd.env, draft, m.particulars.lpp};
+    for (const auto& col : kShipColumns) row.push_back(col.value(in));
     for (double d : act.rudder) row.push_back(units::to_deg(d));
     for (double n : act.rps) row.push_back(units::to_rpm(n));
     for (double th : bd.scratch.thrust) row.push_back(th);
