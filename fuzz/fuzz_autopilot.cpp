@@ -3,7 +3,7 @@
 #include "ftsim/autopilot/io/autopilot_config.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_loader.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

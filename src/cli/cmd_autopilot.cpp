@@ -10,7 +10,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/model/ship_loader.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 
 namespace {
 

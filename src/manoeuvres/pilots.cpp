@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "ftsim/core/units.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 
 namespace ftsim::manoeuvres {
 

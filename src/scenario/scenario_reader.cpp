@@ -11,8 +11,8 @@
 #include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/environment/environment_loader.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 #include "ftsim/sim/integrator.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
 
 namespace ftsim {
 

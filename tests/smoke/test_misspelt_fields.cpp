@@ -14,8 +14,8 @@
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_loader.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 #include "ftsim/scenario/scenario.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
 
 namespace fs = std::filesystem;
 using namespace ftsim;

@@ -10,7 +10,7 @@
 #include "ftsim/environment/environment.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_loader.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 #include "ftsim/sim/simulation.hpp"
 #include "ftsim/sim/steady_state.hpp"
 

@@ -8,7 +8,7 @@
 #include "ftsim/autopilot/io/autopilot_config.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 
 using namespace ftsim;
 using namespace ftsim::autopilot;

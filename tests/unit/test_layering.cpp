@@ -14,9 +14,10 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Layers {
-  std::map<std::string, int> rank;                      // module -> position in the order
-  std::map<std::string, std::string> assigned;          // "module/header.hpp" -> module
-  std::set<std::pair<std::string, std::string>> known;  // ("io/csv.hpp", "sim") exceptions
+  std::map<std::string, int> rank;                          // module -> position in the order
+  std::map<std::string, std::string> assigned;              // "module/header.hpp" -> module
+  std::set<std::pair<std::string, std::string>> known;      // ("io/csv.hpp", "sim") exceptions
+  std::set<std::pair<std::string, std::string>> forbidden;  // ("sim", "io"): never included
 };
 
 Layers read_layers(const std::string& path) {
@@ -36,6 +37,11 @@ Layers read_layers(const std::string& path) {
       const std::string rest = line.substr(6);
       if (std::regex_search(rest, m, std::regex(R"(([\w/.]+)\s*->\s*(\w+))")))
         l.known.insert({m[1], m[2]});
+    } else if (line.rfind("forbid:", 0) == 0) {
+      std::smatch m;
+      const std::string rest = line.substr(7);
+      if (std::regex_search(rest, m, std::regex(R"((\w+)\s*->\s*(\w+))")))
+        l.forbidden.insert({m[1], m[2]});
     } else if (line.rfind("assign:", 0) == 0) {
       std::smatch m;
       const std::string rest = line.substr(7);
@@ -89,6 +95,10 @@ TEST(Layering, NoModuleIncludesOneAboveIt) {
         if (!l.rank.count(target)) {
           problems.push_back(e.path().string() + ":" + std::to_string(n) + ": includes module '" +
                              target + "' that is not in the order");
+        } else if (l.forbidden.count({mod, target})) {
+          problems.push_back(e.path().string() + ":" + std::to_string(n) + ": " + mod +
+                             " includes " + m[1].str() + ": " + mod + " reads no " + target +
+                             " format (a forbid: line of docs/architecture.md)");
         } else if (l.rank.at(target) > l.rank.at(mod) &&
                    !l.known.count({fs::relative(e.path(), root).generic_string(), target})) {
           problems.push_back(e.path().string() + ":" + std::to_string(n) + ": " + mod +
@@ -97,6 +107,7 @@ TEST(Layering, NoModuleIncludesOneAboveIt) {
       }
     }
   }
+  EXPECT_FALSE(l.forbidden.empty()) << "docs/architecture.md has no 'forbid:' line";
   EXPECT_GT(files, 50);
   EXPECT_GT(includes, 100);
   std::string all;

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "ftsim/core/registry.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 #include "ftsim/sim/simulation.hpp"
 
 namespace ftsim::manoeuvres {

@@ -15,7 +15,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_model.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 
 namespace ftsim::manoeuvres {
 

@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "ftsim/environment/environment.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 #include "ftsim/record/record.hpp"
 #include "ftsim/scenario/resources.hpp"
 #include "ftsim/scenario/scenario.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
 #include "ftsim/sim/simulation.hpp"
 #include "ftsim/sim/steady_state.hpp"
 

@@ -13,8 +13,8 @@
 #include "ftsim/environment/environment_spec.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_model.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 #include "ftsim/sim/dynamics.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
 
 namespace ftsim {
 

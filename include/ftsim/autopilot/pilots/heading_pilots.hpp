@@ -20,7 +20,7 @@
 #include "ftsim/autopilot/guidance/los.hpp"
 #include "ftsim/autopilot/io/autopilot_config.hpp"
 #include "ftsim/autopilot/speed/speed_controller.hpp"
-#include "ftsim/sim/pilot_registry.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 
 namespace ftsim::autopilot {
 

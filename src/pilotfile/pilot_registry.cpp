@@ -1,4 +1,4 @@
-#include "ftsim/sim/pilot_registry.hpp"
+#include "ftsim/pilotfile/pilot_registry.hpp"
 
 #include <algorithm>
 #include <cctype>
