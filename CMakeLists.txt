@@ -140,7 +140,12 @@ target_link_libraries(ftsim_tests PRIVATE ftsim_lib ftsim_plot ${OpenCV_LIBS} GT
 target_compile_definitions(ftsim_tests PRIVATE FTSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(ftsim_tests ftsim)
 include(GoogleTest)
-gtest_discover_tests(ftsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+# The calibration reruns (CalibrationReproducibleSlow.*) run each stage's zigzags on two threads:
+# ctest gives them both cores (PROCESSORS 2), so a -j2 run does not halve their speed.
+gtest_discover_tests(ftsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+  TEST_FILTER "-CalibrationReproducibleSlow.*")
+gtest_discover_tests(ftsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+  TEST_FILTER "CalibrationReproducibleSlow.*" PROPERTIES PROCESSORS 2)
 # The C interface's tests (tests/capi/, docs/embedding.md): their own small program, so they
 # build without the whole suite; and the embedding example against the installed package.
 file(GLOB FTSIM_CAPI_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/capi/*.cpp)
