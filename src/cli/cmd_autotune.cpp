@@ -27,7 +27,7 @@ namespace {
 
 using namespace ftsim;
 using namespace ftsim::analysis;
-using ftsim::cli::finite;
+using ftsim::require_finite;
 
 struct AutotuneArgs {
   std::vector<std::string> scenarios;
@@ -65,22 +65,23 @@ std::vector<TunedField> start_fields(const AutotuneArgs& a, const Scenario& firs
       T = fit.p.T;
       j["identified_from"] = a.zigzag;
     } else if (a.o_K->count() && a.o_T->count()) {
-      K = finite(a.K, "--K");
-      T = finite(a.T, "--T");
+      K = require_finite(a.K, "--K");
+      T = require_finite(a.T, "--T");
     } else {
       throw InputError("autotune --controller " + std::to_string(a.controller) +
                        " starts from the IMC gains: give --zigzag CSV or --K and --T");
     }
     if (!a.o_beta->count()) throw InputError("autotune: give --beta (IMC beta_c, s)");
-    double bc = finite(a.beta, "--beta");
-    if (a.o_scale->count()) bc = autopilot::beta_c_full_scale(bc, finite(a.scale, "--scale"));
+    double bc = require_finite(a.beta, "--beta");
+    if (a.o_scale->count())
+      bc = autopilot::beta_c_full_scale(bc, require_finite(a.scale, "--scale"));
     auto g = autopilot::imc_pid(K, T, bc);
     j["K_per_s"] = K;
     j["T_s"] = T;
     j["beta_c_s"] = bc;
     if (a.controller == 10) {
       if (!a.o_n->count()) throw InputError("autotune --controller 10: give --n (rps)");
-      g = autopilot::adaptive_coefficients(g, finite(a.n, "--n"));
+      g = autopilot::adaptive_coefficients(g, require_finite(a.n, "--n"));
     }
     field("COURSECONTROL_P", g.kp);
     field("COURSECONTROL_I", g.ki);

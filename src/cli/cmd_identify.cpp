@@ -95,7 +95,7 @@ const ftsim::cli::Registrar reg("identify", [](CLI::App& app) {
       j["bas_iterations"] = f.iterations;
     }
     if (a->scale_opt->count()) {
-      ftsim::cli::finite(a->scale, "--scale");
+      ftsim::require_finite(a->scale, "--scale");
       nlohmann::json sc = params_json(m, steering_to_full_scale(f.p, a->scale));
       sc["lambda"] = a->scale;
       j["scale"] = sc;

@@ -31,11 +31,6 @@ struct PlanArgs {
   bool json = false, bend_radii = false;
 };
 
-double finite(double v, const std::string& opt) {
-  if (!std::isfinite(v)) throw ftsim::InputError({"", 0, opt}, opt + " must be a finite number");
-  return v;
-}
-
 std::vector<double> numbers(const std::string& s, std::size_t n, const std::string& opt,
                             const std::string& what) {
   std::vector<double> out;
@@ -46,7 +41,7 @@ std::vector<double> numbers(const std::string& s, std::size_t n, const std::stri
       std::size_t used = 0;
       const double v = std::stod(cell, &used);
       if (cell.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument("");
-      out.push_back(finite(v, opt));
+      out.push_back(ftsim::require_finite(v, opt));
     } catch (const std::logic_error&) {
       throw ftsim::InputError({"", 0, opt}, opt + " must be " + what + ", found '" + s + "'");
     }
@@ -87,20 +82,21 @@ void run(const PlanArgs& a, const CLI::App& cmd) {
       throw ftsim::InputError({"", 0, "--resolution"},
                               "--resolution applies to --map; use --cell for bathymetry");
     pl::BathymetryMapOptions o;
-    o.draft = finite(a.draft, "--draft");
-    o.ukc_min = finite(a.ukc_min_pct, "--ukc-min") / 100.0;
+    o.draft = ftsim::require_finite(a.draft, "--draft");
+    o.ukc_min = ftsim::require_finite(a.ukc_min_pct, "--ukc-min") / 100.0;
     if (given("--squat") && given("--squat-speed"))
       throw ftsim::InputError({"", 0, "--squat"}, "give --squat or --squat-speed, not both");
-    o.squat = finite(a.squat, "--squat");
+    o.squat = ftsim::require_finite(a.squat, "--squat");
     if (given("--squat-speed")) {
       if (!(a.cb > 0 && a.cb < 1))
         throw ftsim::InputError({"", 0, "--cb"}, "--squat-speed needs --cb in (0, 1)");
       o.squat = pl::barrass_open_water_squat(
-          a.cb, finite(a.squat_speed_kn, "--squat-speed") * 1852.0 / 3600.0);
+          a.cb, ftsim::require_finite(a.squat_speed_kn, "--squat-speed") * 1852.0 / 3600.0);
     }
-    if (given("--water-level")) o.water_level = finite(a.water_level, "--water-level");
-    o.time = finite(a.time, "--time");
-    if (given("--cell")) o.cell = finite(a.cell, "--cell");
+    if (given("--water-level"))
+      o.water_level = ftsim::require_finite(a.water_level, "--water-level");
+    o.time = ftsim::require_finite(a.time, "--time");
+    if (given("--cell")) o.cell = ftsim::require_finite(a.cell, "--cell");
     if (given("--extent")) {
       const auto e = numbers(a.extent, 4, "--extent", "XMIN,XMAX,YMIN,YMAX in metres");
       o.extent = pl::Extent{e[0], e[1], e[2], e[3]};
@@ -109,14 +105,14 @@ void run(const PlanArgs& a, const CLI::App& cmd) {
   }
   pl::PlanOptions po;
   po.method = pl::parse_method(a.method);
-  po.saturation = finite(a.saturation, "--saturation");
+  po.saturation = ftsim::require_finite(a.saturation, "--saturation");
   po.fmm.order = a.order;
   po.fmm.neighbours = a.neighbours;
   if (a.order != 1 && a.order != 2)
     throw ftsim::InputError({"", 0, "--order"}, "--order must be 1 or 2");
   if (a.neighbours != 4 && a.neighbours != 8)
     throw ftsim::InputError({"", 0, "--neighbours"}, "--neighbours must be 4 or 8");
-  po.tolerance = finite(a.tolerance, "--tolerance");
+  po.tolerance = ftsim::require_finite(a.tolerance, "--tolerance");
   if (given("--tolerance") && !(a.tolerance > 0))
     throw ftsim::InputError({"", 0, "--tolerance"}, "--tolerance must be positive (m)");
   po.bend_radii = a.bend_radii;
@@ -129,9 +125,11 @@ void run(const PlanArgs& a, const CLI::App& cmd) {
       throw ftsim::InputError({"", 0, "--heading"},
                               "--method atfms needs --heading DEG and --range M (and optionally "
                               "--turning-angle DEG, default 30)");
-    po.guidance.heading = finite(a.heading_deg, "--heading") * std::numbers::pi / 180.0;
-    po.guidance.turning_angle = finite(a.turning_deg, "--turning-angle") * std::numbers::pi / 180.0;
-    po.guidance.range = finite(a.range, "--range");
+    po.guidance.heading =
+        ftsim::require_finite(a.heading_deg, "--heading") * std::numbers::pi / 180.0;
+    po.guidance.turning_angle =
+        ftsim::require_finite(a.turning_deg, "--turning-angle") * std::numbers::pi / 180.0;
+    po.guidance.range = ftsim::require_finite(a.range, "--range");
   } else {
     for (const char* o : {"--heading", "--turning-angle", "--range"})
       if (given(o))

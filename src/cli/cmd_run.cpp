@@ -59,7 +59,7 @@ const ftsim::cli::Registrar reg("run", [](CLI::App& app) {
                                 "a Table 10.1 input list gives no approach speed: give "
                                 "--speed-kn");
       ftsim::InputListRun run;
-      run.speed = ftsim::cli::finite(args->speed_kn, "--speed-kn") * ftsim::units::knot;
+      run.speed = ftsim::require_finite(args->speed_kn, "--speed-kn") * ftsim::units::knot;
       run.environment = ftsim::uniform_environment(given(dep, args->depth), given(ukc, args->ukc),
                                                    dep->count() ? "--depth" : "--ukc");
       if (dep->count() == 0 && ukc->count() == 0) run.environment.where = {};
@@ -73,7 +73,7 @@ const ftsim::cli::Registrar reg("run", [](CLI::App& app) {
       sc = ftsim::load_scenario(args->scenario);
     }
     if (dur->count() > 0) {
-      ftsim::cli::finite(args->duration, "--duration");
+      ftsim::require_finite(args->duration, "--duration");
       if (!(args->duration > 0)) throw ftsim::InputError("--duration must be positive");
       sc.duration = args->duration;
     }

@@ -27,7 +27,7 @@ namespace {
 
 using namespace ftsim;
 using namespace ftsim::analysis;
-using ftsim::cli::finite;
+using ftsim::require_finite;
 
 struct TuneArgs {
   std::string method = "imc";
@@ -68,7 +68,7 @@ std::pair<double, double> nomoto(const TuneArgs& a, nlohmann::json& j) {
   }
   if (!a.o_K->count() || !a.o_T->count())
     throw InputError("tune --method " + a.method + " needs --K and --T (or --zigzag CSV)");
-  return {finite(a.K, "--K"), finite(a.T, "--T")};
+  return {require_finite(a.K, "--K"), require_finite(a.T, "--T")};
 }
 
 nlohmann::json tune_pid(const TuneArgs& a) {
@@ -81,16 +81,16 @@ nlohmann::json tune_pid(const TuneArgs& a) {
   j["T_s"] = T;
   autopilot::TunedPid g;
   if (a.method == "fossen") {
-    const double zeta = finite(a.zeta, "--zeta");
+    const double zeta = require_finite(a.zeta, "--zeta");
     if (!(zeta > 0)) throw InputError("--zeta must be > 0");
     if (a.o_wn->count() && a.o_wb->count())
       throw InputError("give --omega-n or --omega-b, not both");
     if (a.o_wn->count()) {
-      if (!(finite(a.omega_n, "--omega-n") > 0)) throw InputError("--omega-n must be > 0");
+      if (!(require_finite(a.omega_n, "--omega-n") > 0)) throw InputError("--omega-n must be > 0");
       g = autopilot::fossen_pid_wn(K, T, zeta, a.omega_n);  // Table 10.2 steps 4-6
     } else {
       double wb = 1.0 / T;  // (5.8)
-      if (a.o_wb->count()) wb = finite(a.omega_b, "--omega-b");
+      if (a.o_wb->count()) wb = require_finite(a.omega_b, "--omega-b");
       if (!(wb > 0)) throw InputError("--omega-b must be > 0");
       g = autopilot::fossen_pid(K, T, zeta, wb);
       j["omega_b_rad_s"] = wb;
@@ -99,12 +99,12 @@ nlohmann::json tune_pid(const TuneArgs& a) {
     j["zeta"] = zeta;
   } else {
     if (!a.o_beta->count()) throw InputError("tune --method imc needs --beta (s)");
-    double bc = finite(a.beta, "--beta");
+    double bc = require_finite(a.beta, "--beta");
     if (!(bc > 0)) throw InputError("--beta must be > 0");
     if (a.o_scale->count()) {
       // (10.3): beta_c tuned on the 1/lambda model, used on full scale.
       j["beta_c_model_s"] = bc;
-      j["scale"] = finite(a.scale, "--scale");
+      j["scale"] = require_finite(a.scale, "--scale");
       if (!(a.scale > 0)) throw InputError("--scale must be > 0");
       bc = autopilot::beta_c_full_scale(bc, a.scale);
     }
@@ -116,7 +116,7 @@ nlohmann::json tune_pid(const TuneArgs& a) {
   j["Kd"] = g.kd;
   std::map<std::string, double> fields;
   if (a.o_n->count()) {
-    if (!(finite(a.n, "--n") > 0)) throw InputError("--n must be > 0 (rps)");
+    if (!(require_finite(a.n, "--n") > 0)) throw InputError("--n must be > 0 (rps)");
     const auto ad = autopilot::adaptive_coefficients(g, a.n);  // Table 10.4 steps 6-8
     j["n_rps"] = a.n;
     j["Kpn"] = ad.kp;
@@ -174,22 +174,22 @@ nlohmann::json tune_speed(const TuneArgs& a) {
 nlohmann::json tune_sweep(const TuneArgs& a) {
   SweepRequest q;
   q.ship = a.ship;
-  for (double k : a.speeds_kn) q.speeds.push_back(units::kn(finite(k, "--speeds-kn")));
+  for (double k : a.speeds_kn) q.speeds.push_back(units::kn(require_finite(k, "--speeds-kn")));
   const std::optional<double> depth =
-      a.o_depth->count() ? std::optional<double>(finite(a.depth, "--depth")) : std::nullopt;
+      a.o_depth->count() ? std::optional<double>(require_finite(a.depth, "--depth")) : std::nullopt;
   const std::optional<double> ukc =
-      a.o_ukc->count() ? std::optional<double>(finite(a.ukc, "--ukc")) : std::nullopt;
+      a.o_ukc->count() ? std::optional<double>(require_finite(a.ukc, "--ukc")) : std::nullopt;
   q.environment = uniform_environment(depth, ukc, "--depth/--ukc");
-  q.rudder_deg = finite(a.rudder, "--zigzag-rudder");
-  q.heading_deg = finite(a.heading, "--zigzag-heading");
+  q.rudder_deg = require_finite(a.rudder, "--zigzag-rudder");
+  q.heading_deg = require_finite(a.heading, "--zigzag-heading");
   if (a.o_ratio->count()) {
     if (a.o_beta->count()) throw InputError("give --beta or --beta-ratio, not both");
-    q.beta_ratio = finite(a.beta_ratio, "--beta-ratio");
+    q.beta_ratio = require_finite(a.beta_ratio, "--beta-ratio");
   } else {
     if (!a.o_beta->count()) throw InputError("tune --sweep needs --beta (s) or --beta-ratio");
-    q.beta_c = finite(a.beta, "--beta");
+    q.beta_c = require_finite(a.beta, "--beta");
     if (a.o_scale->count())
-      q.beta_c = autopilot::beta_c_full_scale(q.beta_c, finite(a.scale, "--scale"));
+      q.beta_c = autopilot::beta_c_full_scale(q.beta_c, require_finite(a.scale, "--scale"));
   }
   q.method = parse_ident_method(a.ident_method);
   q.out_dir = a.out;

@@ -12,11 +12,6 @@
 
 namespace ftsim::cli {
 
-double finite(double v, const std::string& option) {
-  if (!std::isfinite(v)) throw InputError(option + " must be a finite number");
-  return v;
-}
-
 void run_and_finish(const Scenario& s, const OutputOptions& opt,
                     const std::vector<std::pair<std::string, std::string>>& extra) {
   namespace fs = std::filesystem;

@@ -22,7 +22,4 @@ struct OutputOptions {
 void run_and_finish(const Scenario& s, const OutputOptions& opt,
                     const std::vector<std::pair<std::string, std::string>>& extra = {});
 
-/// InputError "<option> must be a finite number" unless v is finite.
-double finite(double v, const std::string& option);
-
 }  // namespace ftsim::cli

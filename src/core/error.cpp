@@ -1,5 +1,7 @@
 #include "ftsim/core/error.hpp"
 
+#include <cmath>
+
 namespace ftsim {
 
 std::string SourceLocation::str() const {
@@ -16,5 +18,10 @@ InputError::InputError(SourceLocation where, const std::string& message)
 
 InputError::InputError(const std::string& message)
     : std::runtime_error(message), message_(message) {}
+
+double require_finite(double v, const std::string& option) {
+  if (!std::isfinite(v)) throw InputError(option + " must be a finite number");
+  return v;
+}
 
 }  // namespace ftsim

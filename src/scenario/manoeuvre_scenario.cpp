@@ -14,23 +14,18 @@ namespace ftsim {
 
 namespace {
 
-double finite(double v, const std::string& option) {
-  if (!std::isfinite(v)) throw InputError(option + " must be a finite number");
-  return v;
-}
-
 /// The optional rate from rps / rpm (1/s).
 std::optional<double> rate(const ManoeuvreRequest& r) {
   if (r.rps && r.rpm) throw InputError("give either --rps or --rpm, not both");
-  if (r.rps) return finite(*r.rps, "--rps");
-  if (r.rpm) return finite(*r.rpm, "--rpm") / 60.0;
+  if (r.rps) return require_finite(*r.rps, "--rps");
+  if (r.rpm) return require_finite(*r.rpm, "--rpm") / 60.0;
   return std::nullopt;
 }
 
 int side(const std::string& s) {
   return manoeuvres::parse_side(s, {"<command line>", 0, "--first/--side"});
 }
-double deg(double v, const char* option) { return units::deg(finite(v, option)); }
+double deg(double v, const char* option) { return units::deg(require_finite(v, option)); }
 
 /// The manoeuvre's typed spec (its values are checked when the pilot is made, as for a file).
 PilotSpecPtr pilot_spec(const ManoeuvreRequest& r) {
@@ -68,7 +63,7 @@ PilotSpecPtr pilot_spec(const ManoeuvreRequest& r) {
     auto p = std::make_shared<manoeuvres::SpeedChangeSpec>();
     p->stop = true;
     p->target_rps = rate(r).value_or(0.0);
-    p->end_speed = finite(r.end_speed, "--end-speed");
+    p->end_speed = require_finite(r.end_speed, "--end-speed");
     return p;
   }
   throw InputError("unknown manoeuvre '" + r.kind + "' (zigzag, turn, step, accel, stop)");
@@ -91,29 +86,30 @@ Scenario manoeuvre_scenario(const ManoeuvreRequest& r, const std::string& autopi
     throw InputError("--ship: ship folder '" + r.ship + "' does not exist");
   s.ship = r.ship;
   s.name = "command line";
-  s.speed = finite(r.speed_kn, "--speed-kn") * units::knot;
+  s.speed = require_finite(r.speed_kn, "--speed-kn") * units::knot;
   if (s.speed < 0) throw InputError("--speed-kn must be >= 0");
   if (rps_is_approach) s.rps = rate(r);
   if (r.depth && r.ukc) throw InputError("give either --depth or --ukc, not both");
   const std::optional<double> depth =
-      r.depth ? std::optional<double>(finite(*r.depth, "--depth")) : std::nullopt;
+      r.depth ? std::optional<double>(require_finite(*r.depth, "--depth")) : std::nullopt;
   const std::optional<double> ukc =
-      r.ukc ? std::optional<double>(finite(*r.ukc, "--ukc")) : std::nullopt;
+      r.ukc ? std::optional<double>(require_finite(*r.ukc, "--ukc")) : std::nullopt;
   if (depth && !(*depth > 0)) throw InputError("--depth must be positive");
   s.environment = uniform_environment(depth, ukc, r.depth ? "--depth" : "--ukc");
-  s.heading = units::deg(finite(r.initial_heading_deg, "--initial-heading"));
+  s.heading = units::deg(require_finite(r.initial_heading_deg, "--initial-heading"));
   bool known = false;
   for (const auto& n : integrator_names()) known = known || n == r.integrator;
   if (!known)
     throw InputError("--integrator: unknown integrator '" + r.integrator + "' (rk4 | cvode)");
   s.integrator = r.integrator;
   if (r.dt) {
-    if (!(finite(*r.dt, "--dt") > 0)) throw InputError("--dt must be positive");
+    if (!(require_finite(*r.dt, "--dt") > 0)) throw InputError("--dt must be positive");
     s.dt = r.dt;
   }
-  if (r.output_period) s.output_period = finite(*r.output_period, "--output-period");
+  if (r.output_period) s.output_period = require_finite(*r.output_period, "--output-period");
   if (r.duration) {
-    if (!(finite(*r.duration, "--duration") > 0)) throw InputError("--duration must be positive");
+    if (!(require_finite(*r.duration, "--duration") > 0))
+      throw InputError("--duration must be positive");
     s.duration = r.duration;
   } else if (r.kind == "step") {
     s.duration = 600.0;  // a rudder step holds its rudder: default duration 600 s

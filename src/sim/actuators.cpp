@@ -31,7 +31,7 @@ SteeringGear::SteeringGear(const RudderSpec& spec, double initial_angle)
       angle_(initial_angle) {}
 
 double SteeringGear::step(double t0, double dt, double order, int status) {
-  const double rate = status <= 0 ? 0.0 : (status == 1 ? 0.5 : 1.0) * spec_.max_rate;
+  const double rate = SteeringGear::rate(spec_, status);
   const double clamped = std::clamp(order, -spec_.max_angle, spec_.max_angle);
   double acting = clamped;
   if (spec_.delay > 0) {

@@ -33,4 +33,8 @@ class SimulationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `v` when it is finite; otherwise InputError "<option> must be a finite number" (a value from
+/// the command line or an API; file readers name file:line instead).
+double require_finite(double v, const std::string& option);
+
 }  // namespace ftsim

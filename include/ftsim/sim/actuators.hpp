@@ -25,6 +25,11 @@ class SteeringGear {
   SteeringGear(const RudderSpec& spec, double initial_angle);
   /// The rudder angle at t0 + dt for `order` (rad) given at t0 under steering status 0/1/2.
   double step(double t0, double dt, double order, int status);
+  /// The gear's slew rate for a status of the thesis's rudder interface (10.2): <= 0 stopped,
+  /// 1 one pump (half the rate), 2 both pumps (rad/s).
+  static double rate(const RudderSpec& spec, int status) {
+    return status <= 0 ? 0.0 : (status == 1 ? 0.5 : 1.0) * spec.max_rate;
+  }
   /// +1 / -1 when the angle is short of the order on the positive / negative side because of
   /// the clamp, the rate, the dead time or the status; 0 when it follows the order.
   int limit() const { return limit_; }

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "ftsim/core/error.hpp"
+#include "ftsim/sim/actuators.hpp"
 
 namespace ftsim::autopilot {
 
@@ -91,9 +92,7 @@ std::vector<double> grid(double t0, double t1, double h, const std::vector<Path>
   return g;
 }
 
-double gear_rate(const RudderSpec& r, int status) {
-  return status <= 0 ? 0.0 : (status == 1 ? 0.5 : 1.0) * r.max_rate;
-}
+double gear_rate(const RudderSpec& r, int status) { return SteeringGear::rate(r, status); }
 
 }  // namespace
 
