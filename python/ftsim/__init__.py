@@ -28,9 +28,11 @@ from ._results import Interrupted, Result, RunWarning
 from ._api import accel, run, scenario_xml, step, stop, turn, zigzag
 from ._batch import batch
 from ._design import evaluate, identify, plan, tune
+from ._steer import Controller, Simulation, Table, Tables, UnknownTableError, STATE_UNITS
 
 __all__ = [
     "Error", "InputError", "OutputError", "SimulationError", "Interrupted", "RunWarning", "Ship", "Scenario", "Result",
     "zigzag", "turn", "step", "accel", "stop", "run", "scenario_xml", "batch",
     "identify", "tune", "evaluate", "plan",
+    "Simulation", "Controller", "Table", "Tables", "UnknownTableError", "STATE_UNITS",
 ]

@@ -216,6 +216,9 @@ def _ship_files(ship: _native.Ship) -> tuple[str, str, dict[str, bytes]]:
             path = os.path.join(dirpath, n)
             with open(path, "rb") as f:
                 files[os.path.relpath(path, root)] = f.read()
+    # A ship edited in memory (Ship.with_factor / with_table): its edited files instead.
+    for name, text in _native.ship_edited_files(ship):
+        files[name] = text.encode()
     return os.path.basename(root), entry, files
 
 

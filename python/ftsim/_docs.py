@@ -106,13 +106,17 @@ RETURNS: dict[str, str] = {
 }
 
 
-def doc(f: F) -> F:
-    """Append a numpydoc Parameters (and Returns) section to f's docstring."""
+def doc(f: Any = None, **overrides: tuple[str, str]) -> Any:
+    """Append a numpydoc Parameters (and Returns) section to f's docstring. As ``@doc(name=(type,
+    description), ...)``: those parameters described so for this function (e.g. a `rudder` that
+    is a time series in rad, not an angle in deg)."""
+    if f is None:
+        return lambda g: doc(g, **overrides)
     text = inspect.cleandoc(f.__doc__ or "")
     lines = [text, "", "Parameters", "----------"]
     for name in inspect.signature(f).parameters:
-        if name in PARAMS:
-            typ, desc = PARAMS[name]
+        if name in overrides or name in PARAMS:
+            typ, desc = overrides.get(name) or PARAMS[name]
             lines += [f"{name} : {typ}", f"    {desc}"]
     ret = inspect.signature(f).return_annotation
     ret = getattr(ret, "__name__", str(ret)).split(".")[-1].split("[")[0]

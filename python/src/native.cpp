@@ -18,6 +18,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -44,9 +45,14 @@
 #include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/study/batch.hpp"
 #include "ftsim/study/runner.hpp"
+#include "native_ship.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;
+
+namespace ftsim_py {
+void bind_steering(nb::module_& m);  // steering.cpp: Simulation, Controller, ship tables
+}
 
 namespace {
 
@@ -57,10 +63,7 @@ double thread_cpu() {
 }
 
 /// A loaded ship: the folder it came from and the model (constant, shared by every run).
-struct Ship {
-  std::string folder;
-  std::shared_ptr<const ftsim::ShipModel> model;
-};
+using ftsim_py::Ship;
 
 Ship load(const std::string& folder) {
   std::shared_ptr<const ftsim::ShipModel> m;
@@ -68,7 +71,7 @@ Ship load(const std::string& folder) {
     nb::gil_scoped_release unlocked;
     m = ftsim::load_ship(folder);
   }
-  return Ship{folder, std::move(m)};
+  return Ship{folder, std::move(m), nullptr};
 }
 
 /// The results of one run as plain Python objects (the package wraps them).
@@ -489,7 +492,7 @@ NB_MODULE(_native, m) {
       .def("__getstate__", [](const Ship& s) { return std::make_tuple(s.folder); })
       .def("__setstate__",
            [](Ship& s, const std::tuple<std::string>& st) {
-             new (&s) Ship{std::get<0>(st), ftsim::load_ship(std::get<0>(st))};
+             new (&s) Ship{std::get<0>(st), ftsim::load_ship(std::get<0>(st)), nullptr};
            })
       .def("__repr__", [](const Ship& s) {
         return "Ship('" + s.folder + "': " + s.model->particulars.name + ", Lpp " +
@@ -519,6 +522,36 @@ NB_MODULE(_native, m) {
             return c;
           },
           "duration"_a, "A copy with another time limit (s), as `ftsim run --duration`.")
+      .def_prop_ro(
+          "track",
+          [](const ftsim::Scenario& s) -> std::optional<std::string> {
+            // The autopilot's track (from the file or the input list), against the autopilot.
+            const auto* t = s.autopilot.find("track");
+            if (!t || t->value.empty()) return std::nullopt;
+            std::string track = t->value;
+            if (!s.autopilot_file.empty() && track.front() != '/')
+              track = (std::filesystem::path(s.autopilot_file).parent_path() / track).string();
+            return track;
+          },
+          "the autopilot's track file (resolved against the autopilot file), or None")
+      .def(
+          "with_ship",
+          [](const ftsim::Scenario& s, const std::string& folder) {
+            ftsim::Scenario c = s;
+            c.ship = folder;
+            return c;
+          },
+          "folder"_a, "A copy sailing another ship (folder).")
+      .def(
+          "with_speed",
+          [](const ftsim::Scenario& s, double speed_kn) {
+            if (!std::isfinite(speed_kn) || speed_kn < 0)
+              throw ftsim::InputError("speed_kn must be a finite number >= 0");
+            ftsim::Scenario c = s;
+            c.speed = ftsim::units::kn(speed_kn);
+            return c;
+          },
+          "speed_kn"_a, "A copy with another approach speed (kn), as `ftsim run --speed-kn`.")
       .def("autopilot_xml", [](const ftsim::Scenario& s) { return ftsim::autopilot_xml(s); });
 
   nb::class_<ftsim::ManoeuvreRequest>(m, "ManoeuvreRequest")
@@ -586,4 +619,5 @@ NB_MODULE(_native, m) {
       },
       "path"_a, "repeats"_a);
   bind_design(m);
+  ftsim_py::bind_steering(m);
 }

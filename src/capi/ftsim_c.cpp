@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ftsim/c/ftsim.h"
+#include "ftsim/capi/in_memory.hpp"
 #include "ftsim/capi/run_setup.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/path_checks.hpp"
@@ -412,16 +413,21 @@ void ftsim_controller_options_init(ftsim_controller_options* o) {
 // ------------------------------------------------------------------------------------------
 // Controller
 
-ftsim_status ftsim_controller_open(const char* autopilot_file, const char* ship_folder,
-                                   const ftsim_controller_options* options, ftsim_controller** out,
-                                   char* message, size_t message_size) {
-  std::string msg;
+}  // extern "C"
+
+namespace {
+
+/// ftsim_controller_open and capi::controller_open: the ship from `ship_folder`, or `model`.
+ftsim_status open_controller(const char* autopilot_file, const char* ship_folder,
+                             std::shared_ptr<const ShipModel> model,
+                             const ftsim_controller_options* options, ftsim_controller** out,
+                             std::string& msg) {
   std::unique_ptr<ftsim_controller> h;
   const ftsim_status st = guarded(msg, [&] {
     need(out, "out");
     *out = nullptr;
     need(autopilot_file, "autopilot_file");
-    need(ship_folder, "ship_folder");
+    if (!model) need(ship_folder, "ship_folder");
     ftsim_controller_options o;
     ftsim_controller_options_init(&o);
     if (options) o = *options;
@@ -439,9 +445,13 @@ ftsim_status ftsim_controller_open(const char* autopilot_file, const char* ship_
     h->autopilot = io::load_xml(h->autopilot_file);
     io::expect_root(h->autopilot, {"autopilot"});
     h->autopilot.require("type_auto");
-    if (!paths::exists(ship_folder))
-      fail(FTSIM_ERR_INPUT, std::string("ship folder/file '") + ship_folder + "' does not exist");
-    h->ship = load_ship(ship_folder);
+    if (model) {
+      h->ship = std::move(model);
+    } else {
+      if (!paths::exists(ship_folder))
+        fail(FTSIM_ERR_INPUT, std::string("ship folder/file '") + ship_folder + "' does not exist");
+      h->ship = load_ship(ship_folder);
+    }
     ship_limit(*h->ship);
     if (o.environment_scenario) {
       const Scenario sc = load_scenario(o.environment_scenario);
@@ -458,11 +468,20 @@ ftsim_status ftsim_controller_open(const char* autopilot_file, const char* ship_
         o.control_period > 0 ? o.control_period : capi::autopilot_period(h->autopilot, *h->ship);
     h->restart();
   });
-  if (st == FTSIM_OK) {
-    *out = h.release();
-  } else {
-    copy_message(msg, message, message_size);
-  }
+  if (st == FTSIM_OK) *out = h.release();
+  return st;
+}
+
+}  // namespace
+
+extern "C" {
+
+ftsim_status ftsim_controller_open(const char* autopilot_file, const char* ship_folder,
+                                   const ftsim_controller_options* options, ftsim_controller** out,
+                                   char* message, size_t message_size) {
+  std::string msg;
+  const ftsim_status st = open_controller(autopilot_file, ship_folder, nullptr, options, out, msg);
+  if (st != FTSIM_OK) copy_message(msg, message, message_size);
   return st;
 }
 
@@ -617,17 +636,23 @@ void ftsim_controller_close(ftsim_controller** h) {
 // ------------------------------------------------------------------------------------------
 // Ship model
 
-ftsim_status ftsim_ship_open_scenario(const char* scenario_file, ftsim_ship** out, char* message,
-                                      size_t message_size) {
-  std::string msg;
+}  // extern "C"
+
+namespace {
+
+/// ftsim_ship_open_scenario and capi::ship_open: the scenario of `scenario_file`, or `given`
+/// (with `model` as its ship when not null).
+ftsim_status open_ship(const char* scenario_file, const Scenario* given,
+                       std::shared_ptr<const ShipModel> model, ftsim_ship** out, std::string& msg) {
   std::unique_ptr<ftsim_ship> h;
   const ftsim_status st = guarded(msg, [&] {
     need(out, "out");
     *out = nullptr;
-    need(scenario_file, "scenario_file");
+    if (!given) need(scenario_file, "scenario_file");
     h = std::make_unique<ftsim_ship>();
-    h->scenario = load_scenario(scenario_file);
+    h->scenario = given ? *given : load_scenario(scenario_file);
     Resources resources;
+    if (model) resources.put_ship(h->scenario.ship, std::move(model));
     h->setup = prepare(h->scenario, resources);
     h->ship = h->setup.ship;
     ship_limit(*h->ship);
@@ -641,11 +666,19 @@ ftsim_status ftsim_ship_open_scenario(const char* scenario_file, ftsim_ship** ou
     h->sim = std::make_unique<Simulation>(*h->ship, *h->setup.environment, cfg);
     h->start(h->setup.approach.init, 0.0);
   });
-  if (st == FTSIM_OK) {
-    *out = h.release();
-  } else {
-    copy_message(msg, message, message_size);
-  }
+  if (st == FTSIM_OK) *out = h.release();
+  return st;
+}
+
+}  // namespace
+
+extern "C" {
+
+ftsim_status ftsim_ship_open_scenario(const char* scenario_file, ftsim_ship** out, char* message,
+                                      size_t message_size) {
+  std::string msg;
+  const ftsim_status st = open_ship(scenario_file, nullptr, nullptr, out, msg);
+  if (st != FTSIM_OK) copy_message(msg, message, message_size);
   return st;
 }
 
@@ -779,3 +812,30 @@ void ftsim_ship_close(ftsim_ship** h) {
 }
 
 }  // extern "C"
+
+// ------------------------------------------------------------------------------------------
+// From memory (capi/in_memory.hpp: the Python module's handles)
+
+namespace ftsim::capi {
+
+ftsim_status ship_open(const Scenario& s, std::shared_ptr<const ShipModel> ship, ftsim_ship** out,
+                       std::string& message) {
+  return open_ship(nullptr, &s, std::move(ship), out, message);
+}
+
+ftsim_status controller_open(const std::string& autopilot_file,
+                             std::shared_ptr<const ShipModel> ship,
+                             const ftsim_controller_options* options, ftsim_controller** out,
+                             std::string& message) {
+  if (!ship) {
+    message = "controller_open: no ship model";
+    return FTSIM_ERR_NULL;
+  }
+  return open_controller(autopilot_file.c_str(), nullptr, std::move(ship), options, out, message);
+}
+
+std::string ship_end_reason(const ftsim_ship* h) {
+  return h && h->run && h->run->ended() ? h->run->end_reason() : std::string();
+}
+
+}  // namespace ftsim::capi
