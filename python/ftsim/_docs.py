@@ -112,6 +112,7 @@ def doc(f: Any = None, **overrides: tuple[str, str]) -> Any:
     is a time series in rad, not an angle in deg)."""
     if f is None:
         return lambda g: doc(g, **overrides)
+    returns = overrides.pop("returns_", None)  # a Returns section of this function's own
     text = inspect.cleandoc(f.__doc__ or "")
     lines = [text, "", "Parameters", "----------"]
     for name in inspect.signature(f).parameters:
@@ -120,7 +121,7 @@ def doc(f: Any = None, **overrides: tuple[str, str]) -> Any:
             lines += [f"{name} : {typ}", f"    {desc}"]
     ret = inspect.signature(f).return_annotation
     ret = getattr(ret, "__name__", str(ret)).split(".")[-1].split("[")[0]
-    if ret in RETURNS:
-        lines += ["", "Returns", "-------", RETURNS[ret]]
+    if returns or ret in RETURNS:
+        lines += ["", "Returns", "-------", returns or RETURNS[ret]]
     f.__doc__ = "\n".join(lines)
     return f

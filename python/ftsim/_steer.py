@@ -279,7 +279,9 @@ class Simulation:
         banks) and whether the ship is outside the waterway's domain."""
         return self._h.sample()
 
-    @doc(rudder=PARAMS["rudder_series"], rps=PARAMS["rps_series"])
+    @doc(rudder=PARAMS["rudder_series"], rps=PARAMS["rps_series"],
+         returns_="pandas.DataFrame\n    The state at every step, indexed by t (s); SI units in "
+         "attrs['units'], attrs['end_reason'] and attrs['events'].")
     def run(self, duration: Optional[float] = None, *, controller: Optional[Any] = None,
             rudder: Optional[Sequence[Any]] = None, rps: Optional[Sequence[Any]] = None,
             step: Optional[float] = None) -> pd.DataFrame:

@@ -6,7 +6,11 @@ import re
 import ftsim
 
 PUBLIC = [getattr(ftsim, n) for n in ftsim.__all__ if inspect.isfunction(getattr(ftsim, n))]
-METHODS = [ftsim.Result.frame, ftsim.Result.to_xarray]
+METHODS = [ftsim.Result.frame, ftsim.Result.to_xarray,
+           ftsim.Simulation.__init__, ftsim.Simulation.step, ftsim.Simulation.run,
+           ftsim.Simulation.set_state, ftsim.Controller.__init__, ftsim.Controller.step,
+           ftsim.Controller.for_simulation, ftsim.Controller.set_track,
+           ftsim.Controller.set_desired_speed, ftsim.Ship.with_factor, ftsim.Ship.with_table]
 
 
 def documented(f):
@@ -20,6 +24,6 @@ def test_every_parameter_of_every_public_function_is_documented():
     assert len(PUBLIC) >= 12
     for f in PUBLIC + METHODS:
         names, summary = documented(f)
-        params = {p for p in inspect.signature(f).parameters if p != "self"}
+        params = {p for p in inspect.signature(f).parameters if p not in ("self", "cls")}
         assert params <= names, f"{f.__qualname__}: undocumented {sorted(params - names)}"
         assert summary.strip(), f.__qualname__
