@@ -28,11 +28,13 @@ from ._results import Interrupted, Result, RunWarning
 from ._api import accel, run, scenario_xml, step, stop, turn, zigzag
 from ._batch import batch
 from ._design import evaluate, identify, plan, tune
-from ._steer import Controller, Simulation, Table, Tables, UnknownTableError, STATE_UNITS
+from ._steer import (STATE_UNITS, Coefficients, Controller, Simulation, Table, Tables,
+                     UnknownTableError)
 
 __all__ = [
     "Error", "InputError", "OutputError", "SimulationError", "Interrupted", "RunWarning", "Ship", "Scenario", "Result",
     "zigzag", "turn", "step", "accel", "stop", "run", "scenario_xml", "batch",
     "identify", "tune", "evaluate", "plan",
-    "Simulation", "Controller", "Table", "Tables", "UnknownTableError", "STATE_UNITS",
+    "Simulation", "Controller", "Table", "Tables", "Coefficients", "UnknownTableError",
+    "STATE_UNITS",
 ]

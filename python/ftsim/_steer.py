@@ -526,16 +526,21 @@ class Tables(Mapping):
 
 
 class UnknownTableError(_native.InputError, KeyError):
-    """A table name the ship does not have (an InputError and a KeyError)."""
+    """A table name or coefficient key the ship does not have (an InputError and a KeyError)."""
 
     def __str__(self) -> str:  # KeyError would quote the message
         return str(self.args[0]) if self.args else ""
 
 
-def _unknown_table(name: str, names: Sequence[str], ship: _native.Ship) -> Exception:
+def _unknown(what: str, name: str, names: Sequence[str], ship: _native.Ship) -> Exception:
     near = difflib.get_close_matches(str(name), list(names), 1)
-    hint = f" (did you mean '{near[0]}'?)" if near else f" (it has: {', '.join(names)})"
-    return UnknownTableError(f"ship '{ship.folder}' has no table '{name}'{hint}")
+    hint = f" (did you mean '{near[0]}'?)" if near else (
+        f" (it has: {', '.join(names)})" if len(names) <= 30 else "")
+    return UnknownTableError(f"ship '{ship.folder}' has no {what} '{name}'{hint}")
+
+
+def _unknown_table(name: str, names: Sequence[str], ship: _native.Ship) -> Exception:
+    return _unknown("table", name, names, ship)
 
 
 def _tables(self: _native.Ship) -> Tables:
@@ -571,6 +576,63 @@ def _with_table(self: _native.Ship, name: str, values: Any) -> _native.Ship:
     return _native.ship_with_table(self, name, v.tolist(), None, [])
 
 
+class Coefficients(Mapping):
+    """The coefficients of a ship's files by key (``ship.coefficients["particulars/kzz"]``):
+    "section/.../name" below the file's root (a section with an id, type or name attribute as
+    ``rudder[1]``), prefixed "hull.xml:" for a file other than ship.xml. Numbers as float,
+    string fields as str; `units` maps each key to its unit. Read-only: change one with
+    `Ship.with_coefficient`, which returns a new ship."""
+
+    def __init__(self, ship: _native.Ship):
+        self._ship = ship
+        self._values: dict[str, Any] = {}
+        self.units: dict[str, str] = {}
+        for key, typ, unit, value in _native.ship_coefficients(ship):
+            if key in self._values:
+                continue
+            try:
+                self._values[key] = float(value) if typ in ("real", "integer") else value
+            except ValueError:
+                self._values[key] = value
+            self.units[key] = unit
+
+    def __getitem__(self, key: str) -> Any:
+        if key not in self._values:
+            raise _unknown("coefficient", key, list(self._values), self._ship)
+        return self._values[key]
+
+    def __iter__(self):
+        return iter(self._values)
+
+    def __len__(self) -> int:
+        return len(self._values)
+
+    def __repr__(self) -> str:
+        return f"Coefficients({len(self)} of ship '{self._ship.folder}')"
+
+
+def _coefficients(self: _native.Ship) -> Coefficients:
+    return Coefficients(self)
+
+
+@doc(key=("str", "The coefficient's key (`Ship.coefficients` lists them), e.g. "
+                 "'particulars/kzz' or 'rudder[1]/area'."),
+     value=("float", "The new value (in the coefficient's unit, `Ship.coefficients.units`)."))
+def _with_coefficient(self: _native.Ship, key: str, value: float) -> _native.Ship:
+    """A copy of the ship with one coefficient set (every occurrence of the key), in memory
+    (nothing is written; the ship itself is unchanged)."""
+    keys = [k for k, *_ in _native.ship_coefficients(self)]
+    if key not in keys:
+        raise _unknown("coefficient", key, keys, self)
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise _native.InputError(f"coefficient '{key}': the value must be a number, got "
+                                 f"{value!r}")
+    return _native.ship_with_coefficient(self, key, float(value))
+
+
 _native.Ship.tables = property(_tables, doc="The ship's tables by name (`Tables`).")
+_native.Ship.coefficients = property(_coefficients,
+                                     doc="The ship's coefficients by key (`Coefficients`).")
+_native.Ship.with_coefficient = _with_coefficient
 _native.Ship.with_factor = _with_factor
 _native.Ship.with_table = _with_table

@@ -444,9 +444,64 @@ Ship ship_from(const Ship& base, ftsim::analysis::ShipFiles files) {
   return Ship{base.folder, std::move(model), std::move(shared)};
 }
 
+/// The key of a section in a coefficient's path: its tag, with its id (or type) attribute.
+std::string section_key(const ftsim::io::XmlSection& sec) {
+  for (const char* a : {"id", "type", "name"})
+    if (const auto v = sec.attribute(a)) return sec.tag + "[" + *v + "]";
+  return sec.tag;
+}
+
+/// Every coefficient of `sec` and its subsections: f(key, coeff), the key "path/name" (the
+/// sections below the file's root; a file other than ship.xml prefixed "file:").
+template <class Sec, class F>
+void each_coeff(Sec& sec, const std::string& prefix, F&& f) {
+  for (auto& c : sec.coeffs) f(prefix + c.name, c);
+  for (auto& sub : sec.sections) each_coeff(sub, prefix + section_key(sub) + "/", f);
+}
+
+std::string file_prefix(const std::string& file) {
+  return file == "ship.xml" ? std::string() : file + ":";
+}
+
 }  // namespace
 
 void bind_steering(nb::module_& m) {
+  m.def(
+      "ship_coefficients",
+      [](const Ship& s) {
+        const ftsim::analysis::ShipFiles files = files_of(s);
+        std::vector<std::tuple<std::string, std::string, std::string, std::string>> out;
+        for (const auto& [f, sec] : files)
+          each_coeff(sec, file_prefix(f), [&](const std::string& key, const auto& c) {
+            out.emplace_back(key, c.type, c.unit, c.value);
+          });
+        return out;
+      },
+      "ship"_a, "Every coefficient of the ship's files: (key, type, unit, value text).");
+  m.def(
+      "ship_with_coefficient",
+      [](const Ship& s, const std::string& key, double value) {
+        if (!std::isfinite(value))
+          throw ftsim::InputError("coefficient '" + key + "': the value must be finite");
+        ftsim::analysis::ShipFiles files = files_of(s);
+        int n = 0;
+        for (auto& [f, sec] : files)
+          each_coeff(sec, file_prefix(f), [&](const std::string& k, auto& c) {
+            if (k != key) return;
+            if (c.type != "real" && c.type != "integer")
+              throw ftsim::InputError("coefficient '" + key + "' is a " + c.type +
+                                      ", not a number");
+            if (c.type == "integer" && value != std::floor(value))
+              throw ftsim::InputError("coefficient '" + key + "' is an integer, got " +
+                                      cell_text(value));
+            c.value = c.type == "integer" ? std::to_string(static_cast<long long>(value))
+                                          : cell_text(value);
+            ++n;
+          });
+        if (n == 0) throw ftsim::InputError("the ship has no coefficient '" + key + "'");
+        return ship_from(s, std::move(files));
+      },
+      "ship"_a, "key"_a, "value"_a, "A ship with one coefficient set, in memory.");
   nb::class_<ShipSim>(m, "ShipSim", "The ship model of a scenario (the C interface's ftsim_ship).")
       .def(nb::init<const ftsim::Scenario&, const std::optional<Ship>&>(), "scenario"_a,
            "ship"_a.none())

@@ -10,7 +10,8 @@ METHODS = [ftsim.Result.frame, ftsim.Result.to_xarray,
            ftsim.Simulation.__init__, ftsim.Simulation.step, ftsim.Simulation.run,
            ftsim.Simulation.set_state, ftsim.Controller.__init__, ftsim.Controller.step,
            ftsim.Controller.for_simulation, ftsim.Controller.set_track,
-           ftsim.Controller.set_desired_speed, ftsim.Ship.with_factor, ftsim.Ship.with_table]
+           ftsim.Controller.set_desired_speed, ftsim.Ship.with_factor, ftsim.Ship.with_table,
+           ftsim.Ship.with_coefficient]
 
 
 def documented(f):

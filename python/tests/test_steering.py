@@ -228,3 +228,23 @@ def test_bad_inputs_raise_ftsim_errors_in_python_terms():
         ftsim.Controller("no/such/autopilot.xml", KVLCC2)
     for e in (ftsim.InputError, ftsim.UnknownTableError):
         assert issubclass(e, ftsim.Error)
+
+
+def test_with_coefficient_sets_one_coefficient_in_memory():
+    ship = ftsim.Ship.load(KVLCC2)
+    c = ship.coefficients
+    area = c["rudder[1]/area"]
+    assert c.units["rudder[1]/area"] == "m2" and c["particulars/Lpp"] == pytest.approx(ship.lpp)
+    bigger = ship.with_coefficient("rudder[1]/area", 1.3 * area)
+    assert bigger.coefficients["rudder[1]/area"] == 1.3 * area
+    assert ship.coefficients["rudder[1]/area"] == area  # the original is unchanged
+
+    def yaw_rate(s):
+        r = ftsim.turn(s, 12, 35, end_heading=360).trajectory
+        return r["r"].iloc[-200:].abs().mean()
+
+    assert yaw_rate(bigger) > 1.03 * yaw_rate(ship)  # a larger rudder turns the ship faster
+    with pytest.raises(ftsim.InputError, match="did you mean 'particulars/kzz'"):
+        ship.with_coefficient("particulars/kz", 1.0)
+    with pytest.raises(ftsim.InputError, match="is a string, not a number"):
+        ship.with_coefficient("provenance", 1.0)
