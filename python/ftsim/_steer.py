@@ -35,9 +35,11 @@ STATE_UNITS = {
 
 PARAMS.update({
     "environment": ("path or dict, optional",
-                    "With a ship as the first argument: a scenario file or dict whose "
-                    "environment (depth, bathymetry, current, wind, banks) the ship sails in. "
-                    "Default: the water of speed_kn / ukc / depth."),
+                    "With a ship as the first argument: the water it sails in, as the fields of "
+                    "a scenario's <environment> in a dict (e.g. {'depth': (14.4, 'm'), "
+                    "'current': ...}, docs/scenario.md), or a scenario file whose environment, "
+                    "approach and step are taken with this ship. Default: the water of ukc / "
+                    "depth (deep without)."),
     "source": ("path, dict, Scenario or Ship",
                "A scenario (file, dict as for `scenario_xml`, or Scenario): its ship, environment, "
                "step and steady approach; or a ship (Ship or ship folder) on a straight approach "
@@ -118,6 +120,25 @@ def _values(v: Any, n: int, key: str) -> list[float]:
     return out
 
 
+def _ship_in(folder: str, speed_kn: float, environment: Mapping[str, Any],
+             approach: _native.Scenario, rps: Optional[float], dt: Optional[float],
+             initial_heading: float, base_dir: Optional[PathLike]) -> _native.Scenario:
+    """The scenario of a ship on a straight approach in the water of an environment dict."""
+    from ._api import _section, _coeff
+    auto = approach.autopilot_xml()
+    auto = auto[auto.index("<autopilot"):]
+    body = [_coeff("ship", os.path.abspath(folder)), _coeff("speed", (speed_kn, "kn")),
+            _coeff("heading", (float(initial_heading), "deg"))]
+    if rps is not None:
+        body.append(_coeff("rps", (float(rps), "1/s")))
+    if dt is not None:
+        body.append(_coeff("dt", (float(dt), "s")))
+    xml = "<scenario>\n" + "\n".join(body) + "\n" + _section("environment", environment) + \
+        "\n" + auto + "\n</scenario>"
+    return _native.parse_scenario(xml, "<environment dict>",
+                                  os.fspath(base_dir) if base_dir is not None else ".")
+
+
 _ORDER_KEYS = ("rudder", "rps", "pitch_ratio", "rudder_status")
 
 
@@ -149,7 +170,8 @@ class Simulation:
             if ship is not None:
                 raise _native.InputError("ship: give the ship once (as the first argument)")
             ship = _ship(source)
-            if environment is not None:
+            if environment is not None and not isinstance(environment, Mapping):
+                # A scenario file: its water, approach and step, with this ship.
                 sc = _scenario(environment, base_dir).with_ship(ship.folder)
                 if speed_kn is not None:
                     sc = sc.with_speed(float(speed_kn))
@@ -168,6 +190,14 @@ class Simulation:
                     if v is not None:
                         setattr(req, k, float(v))
                 sc = _native.manoeuvre_scenario(req, "")
+                if environment is not None:
+                    # An <environment> section as a dict (the keys of docs/scenario.md's
+                    # environment): the scenario of that water with the approach above.
+                    if ukc is not None or depth is not None:
+                        raise _native.InputError("environment: give the depth (or ukc) in the "
+                                                 "environment dict, not as ukc / depth as well")
+                    sc = _ship_in(ship.folder, float(speed_kn), environment, sc, rps, dt,
+                                  initial_heading, base_dir)
         else:
             if environment is not None:
                 raise _native.InputError("environment: a scenario has its own environment; give "

@@ -248,3 +248,21 @@ def test_with_coefficient_sets_one_coefficient_in_memory():
         ship.with_coefficient("particulars/kz", 1.0)
     with pytest.raises(ftsim.InputError, match="is a string, not a number"):
         ship.with_coefficient("provenance", 1.0)
+
+
+def test_a_ship_in_the_water_of_an_environment_dict():
+    # The same approach as Simulation(ship, speed_kn, depth=...), in the water of an
+    # <environment> dict; a uniform current of 1 m/s towards east carries the ship 1 m/s x 60 s
+    # east of the still-water run with the same motion through the water (the closed form of a
+    # uniform current).
+    still = ftsim.Simulation(KVLCC2, {"depth": (30.0, "m")}, speed_kn=10)
+    same = ftsim.Simulation(KVLCC2, speed_kn=10, depth=30.0)
+    assert still.state == same.state and still.tick == same.tick
+    current = {"@type": "uniform", "speed": (1.0, "m/s"), "direction_to": (90.0, "deg")}
+    drift = ftsim.Simulation(KVLCC2, {"depth": (30.0, "m"), "current": current}, speed_kn=10)
+    assert drift.sample()["current_east"] == pytest.approx(1.0)
+    a, b = still.step(None, 60.0), drift.step(None, 60.0)
+    assert b["y"] - a["y"] == pytest.approx(60.0, abs=1e-9)
+    assert b["x"] == pytest.approx(a["x"], abs=1e-9) and b["u_water"] == pytest.approx(a["u"])
+    with pytest.raises(ftsim.InputError, match="not as ukc / depth as well"):
+        ftsim.Simulation(KVLCC2, {"depth": (30.0, "m")}, speed_kn=10, ukc=20)
