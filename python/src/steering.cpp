@@ -20,6 +20,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <regex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,15 +45,26 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// A status of the C interface as the package's exception (its message is already in the
 /// interface's plain terms: no CLI option, no C pointer the Python caller could not have given).
+/// The interface's message in the Python API's terms: the state dict's keys for the C struct's
+/// fields ("measurement nu_r u" -> "measurement 'u_water'"), set_state for ftsim_ship_set_state.
+std::string python_terms(std::string m) {
+  static const std::regex water(R"(\b(measurement|state) nu_r (\w+))");
+  static const std::regex field(R"(\b(measurement|state) (?:eta|nu) (\w+))");
+  static const std::regex call(R"(\bftsim_ship_set_state\b)");
+  m = std::regex_replace(m, water, "$1 '$2_water'");
+  m = std::regex_replace(m, field, "$1 '$2'");
+  return std::regex_replace(m, call, "set_state(...)");
+}
+
 void check(ftsim_status st, const std::string& message) {
   switch (st) {
     case FTSIM_OK:
     case FTSIM_ERR_STOPPED:
       return;
     case FTSIM_ERR_INTERNAL:
-      throw ftsim::SimulationError(message);
+      throw ftsim::SimulationError(python_terms(message));
     default:
-      throw ftsim::InputError(message);
+      throw ftsim::InputError(python_terms(message));
   }
 }
 

@@ -205,7 +205,7 @@ def test_bad_inputs_raise_ftsim_errors_in_python_terms():
         sim.step({"ruder": 0.1}, 1.0)
     bad = sim.state
     bad["u"] = float("nan")
-    with pytest.raises(ftsim.InputError, match="measurement nu u is not finite"):
+    with pytest.raises(ftsim.InputError, match="measurement 'u' is not finite"):
         sim.set_state(bad)
     assert sim.time == 0.0  # nothing changed
     ship = ftsim.Ship.load(KVLCC2)
