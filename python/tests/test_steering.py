@@ -266,3 +266,27 @@ def test_a_ship_in_the_water_of_an_environment_dict():
     assert b["x"] == pytest.approx(a["x"], abs=1e-9) and b["u_water"] == pytest.approx(a["u"])
     with pytest.raises(ftsim.InputError, match="not as ukc / depth as well"):
         ftsim.Simulation(KVLCC2, {"depth": (30.0, "m")}, speed_kn=10, ukc=20)
+
+
+def test_controller_reset_set_track_and_speed():
+    # The folding line's controller: reset() gives the first orders again; a missing track file
+    # or a desired speed for an autopilot without speed control are refused and the controller
+    # goes on as it was.
+    sim = ftsim.Simulation(FOLDING)
+    ctl = ftsim.Controller.for_simulation(sim)
+    s0 = sim.state
+    first = ctl.step(0.0, s0)
+    for _ in range(120):  # 10 s
+        sim.step(ctl.step(sim.time, sim.state), sim.control_period)
+    later = ctl.step(sim.time, sim.state)
+    assert later != first
+    assert ctl.status["last_control_time"] == pytest.approx(sim.time)
+    ctl.reset()
+    assert ctl.step(0.0, s0) == first
+    with pytest.raises(ftsim.InputError, match="does not exist"):
+        ctl.set_track("no/such/track.xml")
+    with pytest.raises(ftsim.InputError, match="no speed control"):
+        ctl.set_desired_speed(3.0)
+    assert ctl.step(sim.control_period, s0) is not None  # still usable
+    ctl.set_track(sim.scenario.track)  # the same track again: a restart
+    assert ctl.step(0.0, s0) == first
