@@ -290,3 +290,35 @@ def test_controller_reset_set_track_and_speed():
     assert ctl.step(sim.control_period, s0) is not None  # still usable
     ctl.set_track(sim.scenario.track)  # the same track again: a restart
     assert ctl.step(0.0, s0) == first
+
+
+def test_controller_steers_a_ship_model_written_in_python():
+    # Issue 22's host that is not ftsim, in Python (examples/embed/embed.c's test case 1): a
+    # first-order Nomoto model of the Q-Flex at 8 kn (K = 0.01012 1/s, T = 26.73 s, identified on
+    # ftsim's 10/10 zigzag in 14.4 m of water; tools/test_embed.sh), with a clamped, rate-limited
+    # steering gear, stepped at 0.1 s; ftsim's adaptive-PID TRACKCONTROL (the thesis's 7.4.2
+    # gains) steers it along the full-scale folding line to the end of the track within half a
+    # beam (25 m) of cross-track error all the way.
+    ctl = ftsim.Controller("config/autopilots/qflex_track_folding_thesis_adaptive_pid.xml",
+                           "config/ships/qflex_lng")
+    K, T, u, h = 0.01012, 26.73, 4.1156, 0.1
+    dmax, rate = math.radians(35), math.radians(2.32)
+    x = y = psi = r = delta = 0.0
+    worst, t, k = 0.0, 0.0, 0
+    while t < 3600:
+        t = k * h
+        orders = ctl.step(t, {"x": x, "y": y, "heading": psi, "u": u, "v": 0.0, "r": r,
+                              "rudder": delta, "rps": 0.957})
+        if ctl.finished:
+            break
+        worst = max(worst, abs(ctl.status["cross_track_error"]))
+        order = min(dmax, max(-dmax, sum(orders["rudder"]) / len(orders["rudder"])))
+        delta += min(rate * h, max(-rate * h, order - delta))
+        r += h * (K * delta - r) / T
+        psi += h * r
+        x += h * u * math.cos(psi)
+        y += h * u * math.sin(psi)
+        k += 1
+    assert ctl.finished and ctl.status["waypoint_index"] == 7, (t, ctl.status)
+    assert worst < 25.0, worst
+    assert 4000 < x < 4500 and abs(y) < 25.0
