@@ -189,20 +189,29 @@ def _scenario(scenario: Union[PathLike, Mapping[str, Any]],
 
 
 @in_python_terms
-@doc
+@doc(returns_="Result or pandas.DataFrame\n    The run (see `Result`); with a controller the "
+     "states at the control steps (as `Simulation.run`).")
 def run(scenario: Union[PathLike, Mapping[str, Any]], *, duration: Optional[float] = None,
         ship: Optional[ShipLike] = None, out: Optional[PathLike] = None,
-        base_dir: Optional[PathLike] = None) -> Result:
+        base_dir: Optional[PathLike] = None, controller: Optional[Any] = None) -> Result:
     """Run a scenario file (as `ftsim run FILE`) or a dict (see scenario_xml; relative paths
     resolve against base_dir, default the working directory). duration overrides the time limit
     (`--duration`); ship: an already loaded Ship for the scenario's ship folder (saves loading it
-    again); out: also write the folder `ftsim run --out` writes."""
+    again); out: also write the folder `ftsim run --out` writes. With a controller the scenario's
+    ship and water are steered by it instead of the scenario's autopilot
+    (`Simulation(scenario).run(controller=...)`)."""
     sc = _scenario(scenario, base_dir)
     if duration is not None:
         sc = sc.with_duration(float(duration))
     sh = _ship(ship) if ship is not None else None
     if sh is not None and not os.path.samefile(sh.folder, sc.ship):
         raise _native.InputError(f"ship: the scenario's ship is '{sc.ship}', not '{sh.folder}'")
+    if controller is not None:
+        if out is not None:
+            raise _native.InputError("out: a run with a controller writes no folder (the "
+                                     "DataFrame it returns is the record)")
+        from ._steer import Simulation
+        return Simulation(sc, ship=sh).run(controller=controller)
     return _run(sc, sh, os.fspath(out) if out is not None else None, [])
 
 

@@ -96,6 +96,10 @@ PARAMS: dict[str, tuple[str, str]] = {
     "tolerance": ("float", "Waypoint simplification tolerance (m; < 0: the default)."),
     "columns": ("sequence of str, optional", "The columns to keep (default all)."),
     "rows": ("sequence of dict", "Rows as the engine gives them (run_batch)."),
+    "controller": ("callable, optional",
+                   "controller(t, state) -> orders, called every control period (the state a "
+                   "dict as `Simulation.state`; orders as for `Simulation.step`); or a "
+                   "`Controller`. Default: none."),
 }
 
 RETURNS: dict[str, str] = {

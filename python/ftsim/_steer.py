@@ -50,10 +50,6 @@ PARAMS.update({
                "one per propeller), 'pitch_ratio' (P/D), 'rudder_status' (0 defect, 1 half rate, "
                "2 normal), e.g. the orders `Controller.step` returns. What is not given is held "
                "from the last orders. None: hold the last orders."),
-    "controller": ("callable, optional",
-                   "controller(t, state) -> orders, called every control period (the state a "
-                   "dict as `Simulation.state`; orders as for `Simulation.step`); or a "
-                   "`Controller`. Default: none (the time series, or the orders held)."),
     "rudder_series": ("(array, array), optional",
                       "Rudder orders as a time series (t in s, delta in rad, + starboard), "
                       "linearly interpolated at every step (held at the ends)."),

@@ -107,8 +107,9 @@ def test_python_los_pd_callback_keeps_the_folding_line():
         delta = 4.0 * err - 40.0 * s["r"]
         return {"rudder": max(-delta_max, min(delta_max, delta))}
 
-    df = sim.run(1060.0, controller=los_pd)
-    assert df.attrs["end_reason"] == "time limit" and not sim.ended
+    df = ftsim.run(FOLDING, duration=1060.0, controller=los_pd)  # = sim.run(1060, controller=)
+    assert df.attrs["end_reason"] == "time limit"
+    assert df.index[-1] == pytest.approx(1060.0) and df.index[1] == sim.control_period
     # It reached the end of the line, and kept to it: the largest distance to the polyline over
     # the run is under 15 m (0.05 Lpp; measured 9.7 m, on the 90 m offset legs), and under 8 m
     # from x = 3600 m on (measured 6.1 m).
