@@ -20,8 +20,8 @@ namespace ftsim::capi {
 ftsim_status ship_open(const Scenario& s, std::shared_ptr<const ShipModel> ship, ftsim_ship** out,
                        std::string& message);
 
-/// ftsim_controller_open with the controller's ship model given (`ship_label` names it in
-/// messages).
+/// ftsim_controller_open with the controller's ship model given (loaded, or edited in memory)
+/// instead of a ship folder.
 ftsim_status controller_open(const std::string& autopilot_file,
                              std::shared_ptr<const ShipModel> ship,
                              const ftsim_controller_options* options, ftsim_controller** out,
