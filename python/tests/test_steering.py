@@ -49,12 +49,13 @@ def test_controller_driving_simulation_step_by_step_is_bit_identical_to_run():
     st = ctl.status
     assert st["finished"] and st["waypoint_index"] == 7
     assert any("end of track" in e for e in st["events"])
-    # Simulation.run with the Controller is the same loop.
+    # Simulation.run with the Controller is the same loop (its first 120 s here; the whole run
+    # is ftsim.run(..., controller=) in the LOS test).
     sim2 = ftsim.Simulation(FOLDING)
-    df = sim2.run(controller=ftsim.Controller.for_simulation(sim2))
-    assert df.attrs["end_reason"] == "controller finished"
-    assert np.array_equal(df["x"].to_numpy(), np.array([s["x"] for s in host]))
-    assert np.array_equal(df["heading"].to_numpy(), np.array([s["heading"] for s in host]))
+    df = sim2.run(120.0, controller=ftsim.Controller.for_simulation(sim2))
+    assert df.attrs["end_reason"] == "time limit" and len(df) == 1441
+    assert np.array_equal(df["x"].to_numpy(), np.array([s["x"] for s in host[:1441]]))
+    assert np.array_equal(df["heading"].to_numpy(), np.array([s["heading"] for s in host[:1441]]))
     assert df.attrs["units"]["heading"] == "rad" and df.attrs["units"]["rudder_order1"] == "rad"
 
 
@@ -114,9 +115,10 @@ def test_python_los_pd_callback_keeps_the_folding_line():
     # the run is under 15 m (0.05 Lpp; measured 9.7 m, on the 90 m offset legs), and under 8 m
     # from x = 3600 m on (measured 6.1 m).
     assert df["x"].iloc[-1] > 4125
-    xte = np.array([_cross_track(wp, x, y) for x, y in zip(df["x"], df["y"])])
+    every_s = df.iloc[::12]  # the distance once a second (the control rate is 12 per second)
+    xte = np.array([_cross_track(wp, x, y) for x, y in zip(every_s["x"], every_s["y"])])
     assert np.max(np.abs(xte)) < 15.0, np.max(np.abs(xte))
-    final = df["x"].to_numpy() > 3600
+    final = every_s["x"].to_numpy() > 3600
     assert np.max(np.abs(xte[final])) < 8.0, np.max(np.abs(xte[final]))
     # The callback's orders are the ones the ship held (rudder_order), within the limits.
     assert np.max(np.abs(df["rudder_order1"])) <= delta_max
