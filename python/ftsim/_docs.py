@@ -96,6 +96,10 @@ PARAMS: dict[str, tuple[str, str]] = {
     "tolerance": ("float", "Waypoint simplification tolerance (m; < 0: the default)."),
     "columns": ("sequence of str, optional", "The columns to keep (default all)."),
     "rows": ("sequence of dict", "Rows as the engine gives them (run_batch)."),
+    "controller": ("callable, optional",
+                   "controller(t, state) -> orders, called every control period (the state a "
+                   "dict as `Simulation.state`; orders as for `Simulation.step`); or a "
+                   "`Controller`. Default: none."),
 }
 
 RETURNS: dict[str, str] = {
@@ -106,17 +110,22 @@ RETURNS: dict[str, str] = {
 }
 
 
-def doc(f: F) -> F:
-    """Append a numpydoc Parameters (and Returns) section to f's docstring."""
+def doc(f: Any = None, **overrides: tuple[str, str]) -> Any:
+    """Append a numpydoc Parameters (and Returns) section to f's docstring. As ``@doc(name=(type,
+    description), ...)``: those parameters described so for this function (e.g. a `rudder` that
+    is a time series in rad, not an angle in deg)."""
+    if f is None:
+        return lambda g: doc(g, **overrides)
+    returns = overrides.pop("returns_", None)  # a Returns section of this function's own
     text = inspect.cleandoc(f.__doc__ or "")
     lines = [text, "", "Parameters", "----------"]
     for name in inspect.signature(f).parameters:
-        if name in PARAMS:
-            typ, desc = PARAMS[name]
+        if name in overrides or name in PARAMS:
+            typ, desc = overrides.get(name) or PARAMS[name]
             lines += [f"{name} : {typ}", f"    {desc}"]
     ret = inspect.signature(f).return_annotation
     ret = getattr(ret, "__name__", str(ret)).split(".")[-1].split("[")[0]
-    if ret in RETURNS:
-        lines += ["", "Returns", "-------", RETURNS[ret]]
+    if returns or ret in RETURNS:
+        lines += ["", "Returns", "-------", returns or RETURNS[ret]]
     f.__doc__ = "\n".join(lines)
     return f
