@@ -17,8 +17,8 @@
   <coeff name="output_ship" type="string" value="../ships/esso_osaka_fitted"/>
   <coeff name="mapping" type="string" value="../records/esso_osaka/replay_mapping.txt"/>
   <coeff name="segment" unit="s" value="5"/>
-  <coeff name="segment_every" unit="s" value="25"/>
-  <coeff name="min_speed" unit="m/s" value="0.15"/>
+  <coeff name="segment_every" unit="s" value="20"/>
+  <coeff name="min_speed" unit="m/s" value="0.1"/>
   <coeff name="noise_u" unit="m/s" value="0.01"/>
   <coeff name="noise_v" unit="m/s" value="0.005"/>
   <coeff name="noise_r" unit="deg/s" value="0.2"/>
@@ -26,9 +26,9 @@
   <coeff name="prior_weight" value="1"/>
   <coeff name="dt" unit="s" value="0.05"/>
   <coeff name="derivatives" type="string" value="forward"/>
-  <coeff name="max_iterations" value="20"/>
+  <coeff name="max_iterations" value="12"/>
   <coeff name="leave_one_out" type="string" value="true"/>
-  <coeff name="loo_iterations" value="4"/>
+  <coeff name="loo_iterations" value="0"/>
   <table name="parameters">
       <col name="name" type="string"/><col name="target" type="string"/><col name="lower"/><col name="upper"/><col name="initial"/>
       <row>Yv; mmg_hull.Yv; 0.3; 3; 1</row>

@@ -5,11 +5,12 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <atomic>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -169,14 +170,13 @@ struct Problem {
   std::shared_ptr<const ShipModel> ship(const std::vector<double>& f) const {
     ShipFiles files = fitted_files(*spec, base, f);
     const std::string dir = spec->output_ship;
-    return load_ship((fs::path(dir) / "ship.xml").string(), files.at("ship.xml"),
-                     [&](const std::string& name) {
-                       const auto it = files.find(name);
-                       if (it == files.end())
-                         throw InputError({(fs::path(dir) / name).string(), 0, ""},
-                                          "ship file not found");
-                       return it->second;
-                     });
+    return load_ship(
+        (fs::path(dir) / "ship.xml").string(), files.at("ship.xml"), [&](const std::string& name) {
+          const auto it = files.find(name);
+          if (it == files.end())
+            throw InputError({(fs::path(dir) / name).string(), 0, ""}, "ship file not found");
+          return it->second;
+        });
   }
 
   /// Weighted residuals of segment s with `ship` into out (per_sample x (n - 1) values).
@@ -231,7 +231,8 @@ struct Problem {
       for (std::size_t s = from; s < segments.size(); s += step) {
         double* o = out + offsets[s];
         if (excluded.count(segments[s].record)) {
-          const std::size_t m = (segments[s].rec.t.size() - 1) * static_cast<std::size_t>(per_sample);
+          const std::size_t m =
+              (segments[s].rec.t.size() - 1) * static_cast<std::size_t>(per_sample);
           std::fill(o, o + m, 0.0);
           continue;
         }
@@ -270,8 +271,7 @@ class ShootingCost : public ceres::CostFunction {
       }
       xp[k] = x[0][k];
       for (std::size_t i = 0; i < m; ++i)
-        jac[0][i * np + k] =
-            p_.spec->central ? (rp[i] - rm[i]) / (2 * h) : (rp[i] - res[i]) / h;
+        jac[0][i * np + k] = p_.spec->central ? (rp[i] - rm[i]) / (2 * h) : (rp[i] - res[i]) / h;
     }
     return true;
   }
@@ -297,7 +297,19 @@ struct Solved {
   std::string termination;
 };
 
-Solved solve(const Problem& p, std::vector<double> x, int max_iterations) {
+struct Progress : ceres::IterationCallback {
+  std::ostream* out;
+  explicit Progress(std::ostream* o) : out(o) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    *out << "fit: iteration " << s.iteration << " cost " << s.cost
+         << (s.step_is_successful ? "" : " (step rejected)") << "\n";
+    out->flush();
+    return ceres::SOLVER_CONTINUE;
+  }
+};
+
+Solved solve(const Problem& p, std::vector<double> x, int max_iterations,
+             std::ostream* progress = nullptr) {
   const int np = static_cast<int>(x.size());
   ceres::Problem problem;
   problem.AddResidualBlock(new ShootingCost(p), nullptr, x.data());
@@ -320,6 +332,8 @@ Solved solve(const Problem& p, std::vector<double> x, int max_iterations) {
   so.gradient_tolerance = 1e-10;
   so.logging_type = ceres::SILENT;
   so.num_threads = 1;
+  Progress cb(progress);
+  if (progress) so.callbacks.push_back(&cb);
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
   if (!sum.IsSolutionUsable()) throw SimulationError("fit did not converge: " + sum.BriefReport());
@@ -512,8 +526,8 @@ FitSpec read_fit_spec(const std::string& path) {
           for (auto* c : components_of(probe.at("ship.xml"), p.component))
             for (const auto& k : c->coeffs) known.insert(k.name);
           const std::string hint = io::nearest_name(p.coeff, known);
-          throw InputError(p.where, "parameter '" + p.name + "': <component type=\"" +
-                                        p.component + "\"> has no coeff '" + p.coeff + "'" +
+          throw InputError(p.where, "parameter '" + p.name + "': <component type=\"" + p.component +
+                                        "\"> has no coeff '" + p.coeff + "'" +
                                         (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
         }
       } else {
@@ -596,7 +610,7 @@ FitResult fit(const FitSpec& spec, const FitOptions& opt) {
     res.cost_after = cost_at(p, x);
     res.termination = "evaluated";
   } else {
-    const Solved s = solve(p, x0, spec.max_iterations);
+    const Solved s = solve(p, x0, spec.max_iterations, opt.progress);
     x = s.x;
     res.cost_after = s.cost;
     res.iterations = s.iterations;
@@ -608,9 +622,11 @@ FitResult fit(const FitSpec& spec, const FitOptions& opt) {
                   << res.iterations << " iterations (" << res.termination << ")\n";
 
   // Identifiability: the weighted Jacobian at the optimum (central differences).
+  const std::size_t m = p.residuals;
+  Eigen::MatrixXd J(m + (spec.prior_weight > 0 ? np : 0), np);
+  std::vector<double> r0(m);
+  p.residuals_at(x.data(), r0.data());
   {
-    const std::size_t m = p.residuals;
-    Eigen::MatrixXd J(m + (spec.prior_weight > 0 ? np : 0), np);
     J.setZero();
     std::vector<double> xp = x, rp(m), rm(m);
     const double h = spec.step;
@@ -638,10 +654,9 @@ FitResult fit(const FitSpec& spec, const FitOptions& opt) {
     res.correlation.assign(np, std::vector<double>(np, 0.0));
     for (std::size_t a = 0; a < np; ++a)
       for (std::size_t b = 0; b < np; ++b)
-        res.correlation[a][b] =
-            C(static_cast<long>(a), static_cast<long>(b)) /
-            std::sqrt(C(static_cast<long>(a), static_cast<long>(a)) *
-                      C(static_cast<long>(b), static_cast<long>(b)));
+        res.correlation[a][b] = C(static_cast<long>(a), static_cast<long>(b)) /
+                                std::sqrt(C(static_cast<long>(a), static_cast<long>(a)) *
+                                          C(static_cast<long>(b), static_cast<long>(b)));
   }
 
   // Whole-record replays before and after, and leave-one-record-out.
@@ -663,10 +678,39 @@ FitResult fit(const FitSpec& spec, const FitOptions& opt) {
   if (spec.leave_one_out && opt.leave_one_out && !opt.evaluate_at) {
     for (std::size_t k = 0; k < spec.records.size(); ++k) {
       if (spec.records[k].holdout || res.records[k].segments == 0) continue;
-      p.excluded = {k};
-      const Solved s = solve(p, x, spec.loo_iterations);
+      std::vector<double> xk = x;
+      if (spec.loo_iterations > 0) {
+        p.excluded = {k};
+        xk = solve(p, x, spec.loo_iterations).x;
+        p.excluded.clear();
+      } else {
+        // One Gauss-Newton step from the optimum without record k's residuals: H_k dx = -g_k,
+        // H_k = J'J - J_k'J_k (prior rows kept), g_k = J'r - J_k'r_k + w x (~ -J_k'r_k at the
+        // optimum). Exact for a linear model; the first-order leave-one-out otherwise.
+        Eigen::MatrixXd Jk = J;
+        Eigen::VectorXd rk = Eigen::VectorXd::Zero(J.rows());
+        for (std::size_t i = 0; i < m; ++i) rk(static_cast<long>(i)) = r0[i];
+        for (std::size_t kk = 0; kk < np; ++kk)
+          if (spec.prior_weight > 0)
+            rk(static_cast<long>(m + kk)) = std::sqrt(spec.prior_weight) * x[kk];
+        for (std::size_t s2 = 0; s2 < p.segments.size(); ++s2) {
+          if (p.segments[s2].record != k) continue;
+          const std::size_t n =
+              (p.segments[s2].rec.t.size() - 1) * static_cast<std::size_t>(p.per_sample);
+          for (std::size_t i = p.offsets[s2]; i < p.offsets[s2] + n; ++i) {
+            Jk.row(static_cast<long>(i)).setZero();
+            rk(static_cast<long>(i)) = 0;
+          }
+        }
+        const Eigen::VectorXd dx =
+            (Jk.transpose() * Jk).completeOrthogonalDecomposition().solve(-(Jk.transpose() * rk));
+        for (std::size_t kk = 0; kk < np; ++kk)
+          xk[kk] =
+              std::clamp(x[kk] + dx(static_cast<long>(kk)), std::log(spec.parameters[kk].lower),
+                         std::log(spec.parameters[kk].upper));
+      }
       std::vector<double> f;
-      for (double v : s.x) f.push_back(std::exp(v));
+      for (double v : xk) f.push_back(std::exp(v));
       res.records[k].loo_factors = f;
       res.records[k].loo = replay_whole(*p.ship(f), *p.env, p.records[k], spec);
       if (opt.progress)
@@ -674,7 +718,6 @@ FitResult fit(const FitSpec& spec, const FitOptions& opt) {
                       << res.records[k].loo->rmse_r_deg_s << " deg/s (fitted "
                       << res.records[k].after.rmse_r_deg_s << ")\n";
     }
-    p.excluded.clear();
   }
   res.evaluations = p.evaluations->load();
   res.wind_note =
@@ -720,12 +763,9 @@ nlohmann::json fit_report_json(const FitSpec& spec, const FitResult& r) {
   const ShipFiles base = load_ship_files(spec.base_ship);
   for (std::size_t k = 0; k < spec.parameters.size(); ++k) {
     const auto& p = spec.parameters[k];
-    nlohmann::json q{{"name", p.name},
-                     {"target", p.target()},
-                     {"initial_factor", r.initial[k]},
-                     {"factor", r.factors[k]},
-                     {"lower", p.lower},
-                     {"upper", p.upper}};
+    nlohmann::json q{
+        {"name", p.name},         {"target", p.target()}, {"initial_factor", r.initial[k]},
+        {"factor", r.factors[k]}, {"lower", p.lower},     {"upper", p.upper}};
     if (!p.table) {
       for (const auto* c : base.at("ship.xml").sections_named("component"))
         if (c->attribute("type") == p.component)
@@ -762,17 +802,18 @@ std::string fit_report_markdown(const FitSpec& spec, const FitResult& r) {
   std::ostringstream o;
   const std::size_t np = spec.parameters.size();
   o << "# Fit report: " << spec.name << "\n\n";
-  o << "Spec `" << spec.file << "`, base ship `" << spec.base_ship << "`. Multiple shooting: "
-    << r.segments << " segments of " << fmt(spec.segment_s) << " s (one every "
-    << fmt(spec.segment_every_s) << " s, mean speed >= " << fmt(spec.min_speed) << " m/s), "
-    << r.residuals << " residuals (u, v, r" << (spec.fit_heading ? ", heading" : "")
+  o << "Spec `" << spec.file << "`, base ship `" << spec.base_ship
+    << "`. Multiple shooting: " << r.segments << " segments of " << fmt(spec.segment_s)
+    << " s (one every " << fmt(spec.segment_every_s) << " s, mean speed >= " << fmt(spec.min_speed)
+    << " m/s), " << r.residuals << " residuals (u, v, r" << (spec.fit_heading ? ", heading" : "")
     << " / noise " << fmt(spec.noise_u) << " m/s, " << fmt(spec.noise_v) << " m/s, "
     << fmt(units::to_deg(spec.noise_r)) << " deg/s"
     << (spec.fit_heading ? ", " + fmt(units::to_deg(spec.noise_heading)) + " deg" : "")
     << "). Cost " << fmt(r.cost_before) << " -> " << fmt(r.cost_after) << " in " << r.iterations
     << " iterations (" << r.termination << "), " << r.evaluations << " evaluations, "
     << fmt(r.seconds, "%.0f") << " s.\n\nWind: " << r.wind_note << ".\n\n";
-  o << "## Parameters\n\n| name | target | factor before | factor after | bounds |\n|---|---|---|---|---|\n";
+  o << "## Parameters\n\n| name | target | factor before | factor after | bounds "
+       "|\n|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < np; ++k)
     o << "| " << spec.parameters[k].name << " | " << spec.parameters[k].target() << " | "
       << fmt(r.initial[k], "%.4f") << " | " << fmt(r.factors[k], "%.4f") << " | "
@@ -816,9 +857,8 @@ std::string fit_report_markdown(const FitSpec& spec, const FitResult& r) {
       << loo(&ReplayErrors::rmse_v_m_s, "%.3f") << " | " << fmt(rr.before.rmse_r_deg_s, "%.3f")
       << " | " << fmt(rr.after.rmse_r_deg_s, "%.3f") << " | "
       << loo(&ReplayErrors::rmse_r_deg_s, "%.3f") << " | "
-      << fmt(rr.before.rmse_heading_deg, "%.1f") << " | "
-      << fmt(rr.after.rmse_heading_deg, "%.1f") << " | "
-      << loo(&ReplayErrors::rmse_heading_deg, "%.1f") << " |\n";
+      << fmt(rr.before.rmse_heading_deg, "%.1f") << " | " << fmt(rr.after.rmse_heading_deg, "%.1f")
+      << " | " << loo(&ReplayErrors::rmse_heading_deg, "%.1f") << " |\n";
   }
   return o.str();
 }
@@ -830,9 +870,8 @@ void write_fit(const FitSpec& spec, const FitResult& r, const std::string& outpu
     if (c.name == "provenance")
       c.value = "Fitted by `ftsim fit " + spec.file + "` (multiple shooting, docs/fit.md) from " +
                 spec.base_ship + ": " + c.value;
-  std::string header = "GENERATED by `ftsim fit " + spec.file +
-                       "` (docs/fit.md): the base ship " + spec.base_ship +
-                       " with the fitted factors\n ";
+  std::string header = "GENERATED by `ftsim fit " + spec.file + "` (docs/fit.md): the base ship " +
+                       spec.base_ship + " with the fitted factors\n ";
   for (std::size_t k = 0; k < r.factors.size(); ++k)
     header += " " + spec.parameters[k].target() + " x " + fmt(r.factors[k], "%.10g") +
               (k + 1 < r.factors.size() ? ";" : "");

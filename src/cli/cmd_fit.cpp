@@ -20,8 +20,9 @@ const ftsim::cli::Registrar kFit("fit", [](CLI::App& app) {
   auto* s = app.add_subcommand(
       "fit", "Fit a ship's coefficients to free-running records (multiple shooting, Ceres)");
   s->add_option("spec", a->spec, "fit spec (e.g. config/fits/esso_osaka.xml)")->required();
-  s->add_option("--out", a->out, "folder of the fitted ship and its report (default: the spec's "
-                                 "output_ship)");
+  s->add_option("--out", a->out,
+                "folder of the fitted ship and its report (default: the spec's "
+                "output_ship)");
   s->add_flag("--json", a->json, "print fit_report.json to stdout (else the markdown report)");
   s->add_flag("--quiet", a->quiet, "no progress log on stderr");
   s->add_flag("--no-leave-one-out", a->no_loo, "skip the leave-one-record-out refits");

@@ -36,8 +36,8 @@ struct FitParameter {
 };
 
 struct FitRecord {
-  std::string file;   // resolved against the spec's folder
-  std::string label;  // the file's stem
+  std::string file;      // resolved against the spec's folder
+  std::string label;     // the file's stem
   bool holdout = false;  // replayed before/after only, never fitted
   SourceLocation where;
 };
@@ -56,10 +56,13 @@ struct FitSpec {
   double prior_weight = 0.01;
   std::optional<double> dt;  // integration tick (s) of segments and replays
   int max_iterations = 30;
-  bool central = false;         // central differences (else forward)
-  double step = 1e-4;           // difference step in ln f
+  bool central = false;  // central differences (else forward)
+  double step = 1e-4;    // difference step in ln f
   bool leave_one_out = true;
-  int loo_iterations = 8;       // iterations of each leave-one-out refit (warm start)
+  /// Leave-one-record-out: 0 = one Gauss-Newton step from the optimum without the record's
+  /// residuals (the linearised refit, no extra runs); N > 0 = a Ceres refit of N iterations
+  /// warm-started from the optimum.
+  int loo_iterations = 0;
 };
 
 /// Strict reader: unknown fields and misspellings are named InputErrors (file:line, did you
@@ -73,13 +76,13 @@ struct FitRecordResult {
   std::string label, file;
   bool holdout = false;
   int segments = 0;
-  ReplayErrors before, after;        // whole-record replay with the base / fitted ship
-  std::optional<ReplayErrors> loo;   // replay with the ship refitted without this record
+  ReplayErrors before, after;       // whole-record replay with the base / fitted ship
+  std::optional<ReplayErrors> loo;  // replay with the ship refitted without this record
   std::vector<double> loo_factors;
 };
 
 struct FitResult {
-  std::vector<double> initial, factors;  // f_k
+  std::vector<double> initial, factors;    // f_k
   double cost_before = 0, cost_after = 0;  // 0.5 sum of squared weighted residuals + prior
   int iterations = 0, segments = 0, residuals = 0, evaluations = 0;
   std::string termination;
