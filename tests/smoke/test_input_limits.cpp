@@ -154,8 +154,10 @@ TEST(InputLimits, EveryShippedShipIsPlausible) {
       const auto ship = ftsim::load_ship(e.path().string());
       auto w = ftsim::implausible_values(*ship);
       // The Esso Osaka replay model accepts its rudder rate on purpose: it applies the recorded
-      // angle, so its "gear" must not limit it (docs/replay.md). No other shipped ship accepts.
-      if (e.path().parent_path().filename() == "esso_osaka_model")
+      // angle, so its "gear" must not limit it (docs/replay.md); so does its fitted variant
+      // (the same particulars). No other shipped ship accepts.
+      if (e.path().parent_path().filename() == "esso_osaka_model" ||
+          e.path().parent_path().filename() == "esso_osaka_fitted")
         std::erase_if(w, [](const std::string& s) { return s.find("max_rate") != s.npos; });
       EXPECT_TRUE(w.empty()) << w.front();
       ++n;
