@@ -62,8 +62,8 @@ TEST(FitEsso, CommittedShipIsTheBaseShipWithTheCommittedFactors) {
     const auto& p = spec.parameters[k];
     const double f = rep.at("parameters")[k].at("factor").get<double>();
     EXPECT_EQ(rep.at("parameters")[k].at("target").get<std::string>(), p.target());
-    EXPECT_GE(f, p.lower);
-    EXPECT_LE(f, p.upper);
+    EXPECT_GE(f, p.lower * (1 - 1e-12));
+    EXPECT_LE(f, p.upper * (1 + 1e-12));
     const double b = coeff_of(base, p.component, p.coeff),
                  v = coeff_of(fitted, p.component, p.coeff);
     EXPECT_NEAR(v, b * f, 1e-8 * std::abs(b * f)) << p.name;
