@@ -128,6 +128,14 @@ add_executable(ftsim ${FTSIM_CLI_SOURCES})
 target_compile_options(ftsim PRIVATE ${FTSIM_WARNINGS})
 target_link_libraries(ftsim PRIVATE ftsim_lib ftsim_plot CLI11::CLI11)
 target_link_options(ftsim PRIVATE -Wl,--as-needed)  # only the libraries it calls (see above)
+# GIS layers (ftsim export, src/cli/gis_export.cpp, docs/gis.md) through GDAL/OGR, opened on
+# first use like NetCDF and PROJ (core/shared_library.hpp): the headers only, no link.
+find_package(GDAL CONFIG REQUIRED)
+# (Only that file's compile line changes: the other objects of the CLI stay shared in ccache.)
+get_target_property(FTSIM_GDAL_INCLUDE GDAL::GDAL INTERFACE_INCLUDE_DIRECTORIES)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/cli/gis_export.cpp PROPERTIES
+  COMPILE_OPTIONS "-isystem;${FTSIM_GDAL_INCLUDE}"
+  COMPILE_DEFINITIONS "FTSIM_GDAL_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:GDAL::GDAL>\"")
 
 enable_testing()
 file(GLOB_RECURSE FTSIM_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.cpp)
@@ -154,6 +162,9 @@ if(FTSIM_SHARED_C)
     COMMAND ${PROJECT_SOURCE_DIR}/tools/test_embed.sh ${PROJECT_BINARY_DIR}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+# GIS layers and the study report (docs/gis.md): ogrinfo, pyproj and headless Chromium.
+add_test(NAME Gis.ExportAndStudyReport COMMAND ${PROJECT_SOURCE_DIR}/tools/test_gis.sh
+  ${PROJECT_BINARY_DIR} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # Style: every C++ source is clang-formatted (.clang-format); fails when clang-format is missing.
 add_test(NAME Style.ClangFormat COMMAND ${PROJECT_SOURCE_DIR}/tools/format_check.sh)
 

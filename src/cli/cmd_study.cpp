@@ -1,4 +1,4 @@
-// ftsim study MANIFEST --out DIR [--jobs N] [--resume] [--shard i/N] [--ukc-min PCT]
+// ftsim study MANIFEST --out DIR [--jobs N] [--resume] [--shard i/N] [--ukc-min PCT] [--report]
 // ftsim study-merge DIR... --out DIR [--ukc-min PCT]
 #include <unistd.h>
 
@@ -8,15 +8,18 @@
 
 #include "command.hpp"
 #include "ftsim/core/error.hpp"
+#include "ftsim/record/output_folder.hpp"
 #include "ftsim/record/safe_output.hpp"
 #include "ftsim/study/study.hpp"
+#include "gis_export.hpp"
+#include "html_report.hpp"
 
 namespace {
 
 struct StudyArgs {
   std::string manifest, out, shard;
   int jobs = 0;
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, report = false;
   double ukc_min = -1;
 };
 
@@ -44,6 +47,26 @@ std::pair<int, int> parse_shard(const std::string& text) {
   return {0, 1};
 }
 
+/// DIR/report/: the HTML page and the GIS layers (none, with the reason on the page and on
+/// stderr, when the waterway has no geographic CRS).
+void write_report(const std::string& dir) {
+  const ftsim::cli::OutputsModel m = ftsim::cli::load_outputs(dir);
+  ftsim::OutputFolder folder(ftsim::output::inside(dir, "report"));
+  std::vector<std::string> notes, files;
+  if (const std::string p = ftsim::cli::gis_problem(m); !p.empty()) {
+    notes.push_back("No GIS layers: " + p);
+    std::cerr << "ftsim: warning: no GIS layers: " << p << "\n";
+  } else {
+    files = ftsim::cli::write_gis(m, folder.path(), {});
+  }
+  ftsim::output::write_file(folder.file("report.html"), ftsim::cli::html_report(m, notes));
+  folder.commit();
+  std::cout << "report in " << folder.target() << "/report.html";
+  if (!files.empty()) std::cout << ", GIS layers:";
+  for (const auto& f : files) std::cout << " " << f;
+  std::cout << "\n";
+}
+
 const ftsim::cli::Registrar reg_study("study", [](CLI::App& app) {
   auto a = std::make_shared<StudyArgs>();
   auto* s = app.add_subcommand(
@@ -57,6 +80,9 @@ const ftsim::cli::Registrar reg_study("study", [](CLI::App& app) {
   s->add_option("--ukc-min", a->ukc_min, "UKC rule for the windows (% of draft)")
       ->check(CLI::Range(0.0, 1000.0));
   s->add_flag("--quiet,-q", a->quiet, "no progress output");
+  s->add_flag("--report", a->report,
+              "also write DIR/report/: report.html (one self-contained page) and the GIS layers "
+              "(GeoJSON, GeoPackage; docs/gis.md)");
   s->callback([a] {
     // The folder is checked and locked at once, and stays locked through the statistics.
     const ftsim::output::OutputDir od(a->out);
@@ -101,6 +127,7 @@ const ftsim::cli::Registrar reg_study("study", [](CLI::App& app) {
         std::cout << "\n";
       }
       std::cout << "outputs in " << a->out << " (cases.csv, study.json, stats/)\n";
+      if (a->report) write_report(a->out);
     } else {
       std::cout << "shard done; combine the shard folders with ftsim study-merge\n";
     }

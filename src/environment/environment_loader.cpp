@@ -483,8 +483,13 @@ std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec, const
       if (std::find(env->warnings.begin(), env->warnings.end(), w) == env->warnings.end())
         env->warnings.push_back(w);
   };
-  if (const auto* mb = dynamic_cast<const MeshBathymetry*>(env->depth.get()))
+  if (const auto* mb = dynamic_cast<const MeshBathymetry*>(env->depth.get())) {
     note_mesh(mb->data(), "bathymetry");
+    if (!mb->data().crs.empty() && mb->data().crs != "local") {
+      env->crs = mb->data().crs;
+      env->frame_origin = mb->data().frame.origin();
+    }
+  }
   if (const auto* ml = dynamic_cast<const MeshWaterLevel*>(env->level_field.get()))
     note_mesh(ml->data(), "water_level");
   if (const auto* mc = dynamic_cast<const MeshCurrent*>(env->current.get()))

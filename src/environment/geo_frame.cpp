@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <set>
+#include <tuple>
 
 #include "ftsim/core/shared_library.hpp"
 
@@ -180,6 +181,19 @@ std::pair<double, double> LocalFrame::from_local(const std::string& crs, double 
   Transform to_wgs(crs, kWgs84, where);
   const auto [lon, lat] = to_frame.apply(east, north, where, PJ_INV);
   return to_wgs.apply(lon, lat, where, PJ_INV);
+}
+
+void LocalFrame::from_local(const std::string& crs, const std::vector<double>& north,
+                            const std::vector<double>& east, std::vector<double>& x,
+                            std::vector<double>& y, const SourceLocation& where) const {
+  Transform to_frame(kWgs84, proj_string(), where);
+  Transform to_wgs(crs, kWgs84, where);
+  x.resize(north.size());
+  y.resize(north.size());
+  for (std::size_t i = 0; i < north.size(); ++i) {
+    const auto [lon, lat] = to_frame.apply(east[i], north[i], where, PJ_INV, false);
+    std::tie(x[i], y[i]) = to_wgs.apply(lon, lat, where, PJ_INV, i == 0);  // (ballpark check)
+  }
 }
 
 GeoPoint centroid_lonlat(const std::string& crs, const std::vector<double>& x,

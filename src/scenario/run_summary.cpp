@@ -2,8 +2,10 @@
 #include <cmath>
 #include <filesystem>
 
+#include "ftsim/autopilot/pilots/heading_pilots.hpp"
 #include "ftsim/core/datetime.hpp"
 #include "ftsim/core/units.hpp"
+#include "ftsim/environment/confined_environment.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/manoeuvres/imo_criteria.hpp"
 #include "ftsim/record/csv_sink.hpp"
@@ -82,6 +84,25 @@ nlohmann::json summarize(const RunPlan& plan, const RunOutput& o) {
     ev.push_back(
         {{"t_s", e.t}, {"kind", e.kind}, {"detail", e.detail}, {"x_m", e.x}, {"y_m", e.y}});
   j["events"] = ev;
+  // Where the run is on the earth and what it was to follow (ftsim export, docs/gis.md): the
+  // waterway's CRS and the local frame's origin (absent: no geographic CRS), the planned track
+  // in the local frame.
+  json geo = json::object();
+  if (const auto* ce = dynamic_cast<const ConfinedEnvironment*>(plan.environment.get());
+      ce && !ce->crs.empty() && ce->frame_origin) {
+    geo["crs"] = ce->crs;
+    geo["frame_origin_lat_deg"] = ce->frame_origin->lat;
+    geo["frame_origin_lon_deg"] = ce->frame_origin->lon;
+  }
+  if (const auto* tc = dynamic_cast<const autopilot::TrackControlSpec*>(plan.pilot.get())) {
+    json x = json::array(), y = json::array();
+    for (const auto& w : tc->track.points) {
+      x.push_back(w.x);
+      y.push_back(w.y);
+    }
+    geo["planned_track"] = {{"x_m", x}, {"y_m", y}};
+  }
+  if (!geo.empty()) j["geo"] = geo;
   return j;
 }
 

@@ -4,6 +4,7 @@
 // water density. Samples the depth at midship, bow and stern, the banks (keel-level bank lines,
 // toes and a lateral depth profile for bank-force models) and the current with its material rate.
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "ftsim/environment/current_field.hpp"
 #include "ftsim/environment/depth_field.hpp"
 #include "ftsim/environment/environment.hpp"
+#include "ftsim/environment/geo_frame.hpp"
 #include "ftsim/environment/series.hpp"
 #include "ftsim/environment/water_level.hpp"
 
@@ -39,6 +41,11 @@ class ConfinedEnvironment : public Environment {
   /// operations that placed a mesh; "bed_rule"), and warnings about it (frames too far apart).
   std::vector<std::pair<std::string, std::string>> notes;
   std::vector<std::string> warnings;
+  /// The geographic reference of the local frame, from the bathymetry mesh: its CRS ("EPSG:28992";
+  /// "" when the waterway has none, e.g. crs="local" or an analytic channel) and the frame's
+  /// origin. summary.json's "geo" (ftsim export, docs/gis.md).
+  std::string crs;
+  std::optional<GeoPoint> frame_origin;
 
   double level(double t) const;
   void sample_into(double t, const Vec6& eta, const Vec6& nu, const Particulars& ship,

@@ -48,6 +48,10 @@ class LocalFrame {
   /// From the local frame (north, east) to `crs` (GIS order).
   std::pair<double, double> from_local(const std::string& crs, double north, double east,
                                        const SourceLocation& where = {}) const;
+  /// Many points from the local frame to `crs` (GIS order), one PROJ transformation for all.
+  void from_local(const std::string& crs, const std::vector<double>& north,
+                  const std::vector<double>& east, std::vector<double>& x, std::vector<double>& y,
+                  const SourceLocation& where = {}) const;
 
  private:
   GeoPoint origin_;
