@@ -3,6 +3,7 @@
 #include <gdal.h>
 #include <ogr_api.h>
 #include <ogr_srs_api.h>
+#include <cpl_string.h>
 
 #include <cmath>
 #include <filesystem>
@@ -107,7 +108,7 @@ class Srs {
 };
 
 [[noreturn]] void gdal_failed(const std::string& file, const std::string& what) {
-  throw OutputError(file + ": GDAL: " + what + ": " + (CPLGetLastErrorMsg)());
+  throw OutputError(file, "GDAL: " + what + ": " + (CPLGetLastErrorMsg)());
 }
 
 /// Write `layers` into a new file `path` with the GDAL driver `driver`, each in `crs`; `suffix`
@@ -132,7 +133,7 @@ void write_dataset(const std::string& path, const char* driver, const std::vecto
       if (d) (GDALClose)(d);
     }
   } closer{ds};
-  (GDALDatasetStartTransaction)(ds, 0);
+  const bool transaction = (GDALDatasetStartTransaction)(ds, 0) == OGRERR_NONE;  // GPKG
   for (const LayerSet& set : sets) {
     const Srs srs(set.crs);
     for (const Layer& l : *set.layers) {
@@ -145,9 +146,20 @@ void write_dataset(const std::string& path, const char* driver, const std::vecto
         (OGR_Fld_Destroy)(fd);
         if (e != OGRERR_NONE) gdal_failed(path, "cannot create the field " + f.name);
       }
+      // Every position of the layer in one conversion (one PROJ transformation).
+      std::vector<double> all_n, all_e, all_x, all_y;
       for (const Feature& ft : l.features) {
-        std::vector<double> x, y;
-        frame.from_local(set.crs, ft.north, ft.east, x, y);
+        all_n.insert(all_n.end(), ft.north.begin(), ft.north.end());
+        all_e.insert(all_e.end(), ft.east.begin(), ft.east.end());
+      }
+      if (!all_n.empty()) frame.from_local(set.crs, all_n, all_e, all_x, all_y);
+      std::size_t at = 0;
+      for (const Feature& ft : l.features) {
+        const auto first = static_cast<std::ptrdiff_t>(at);
+        const auto last = static_cast<std::ptrdiff_t>(at + ft.north.size());
+        const std::vector<double> x(all_x.begin() + first, all_x.begin() + last);
+        const std::vector<double> y(all_y.begin() + first, all_y.begin() + last);
+        at += ft.north.size();
         OGRFeatureH fh = (OGR_F_Create)((OGR_L_GetLayerDefn)(h));
         for (std::size_t k = 0; k < ft.values.size(); ++k) {
           const Value& v = ft.values[k];
@@ -173,7 +185,8 @@ void write_dataset(const std::string& path, const char* driver, const std::vecto
       }
     }
   }
-  if ((GDALDatasetCommitTransaction)(ds) != OGRERR_NONE) gdal_failed(path, "cannot commit");
+  if (transaction && (GDALDatasetCommitTransaction)(ds) != OGRERR_NONE)
+    gdal_failed(path, "cannot commit");
   (CPLErrorReset)();
   (GDALClose)(ds);  // (GeoJSON is written here)
   ds = nullptr;
