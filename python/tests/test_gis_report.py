@@ -187,7 +187,8 @@ def test_report_in_headless_chromium(study, tmp_path):
     assert dom.count('class="case-track"') == 4
     assert dom.count('class="planned-track"') == 1
     assert dom.count("departure admissible") + dom.count("departure inadmissible") == 4
-    assert dom.count('class="window"') == 1  # 05:00-08:00, all four
+    # One window, 05:00-08:00 (all four): its bar on the timeline and its line in the list.
+    assert dom.count('<rect class="window"') == 1 and dom.count('<li class="window">') == 1
     assert dom.count('class="event event-min_ukc"') == 4
     assert dom.count('class="median"') == 2  # UKC and cross-track bands
     art = Path(os.environ.get("FTSIM_ARTIFACTS", tmp_path))

@@ -1,9 +1,9 @@
 #include "gis_export.hpp"
 
+#include <cpl_string.h>
 #include <gdal.h>
 #include <ogr_api.h>
 #include <ogr_srs_api.h>
-#include <cpl_string.h>
 
 #include <cmath>
 #include <filesystem>
@@ -307,7 +307,8 @@ std::vector<std::string> write_gis(const OutputsModel& m, const std::string& dir
                                    const GisFormats& f) {
   if (const std::string p = gis_problem(m); !p.empty()) throw InputError(p);
   (GDALAllRegister)();
-  (CPLSetErrorHandler)(gdal().function<CPLErrorHandler>("CPLQuietErrorHandler"));  // errors are thrown with CPLGetLastErrorMsg
+  (CPLSetErrorHandler)(gdal().function<CPLErrorHandler>(
+      "CPLQuietErrorHandler"));  // errors are thrown with CPLGetLastErrorMsg
   const std::vector<Layer> layers = make_layers(m);
   const LocalFrame frame(m.origin->lat, m.origin->lon);
   std::vector<std::string> files;
