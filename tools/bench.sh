@@ -8,9 +8,94 @@
 # "x real time" = sailed time / CPU time. Peak RSS of the process. Then the Google Benchmark
 # programs (whole runs in-process, batch on 1 vs 2 threads, one RHS per model) of the last
 # executable's build folder, if built.
+#
+#   tools/bench.sh --instructions [FTSIM...]
+# Instead: instructions (valgrind callgrind, deterministic: the measure of issue 27) of each
+# whole process, and per tick (summary.json's `ticks`), for the Panama transit, the default
+# zigzag and the Western Scheldt transit shortened to $BENCH_WS_DURATION s (default 1000 s of
+# its 10,700 s: callgrind runs ~50x slower than the program). BENCH_CASES=zigzag (a
+# comma-separated subset of panama,zigzag,scheldt) runs only those.
+#
+#   tools/bench.sh --ab OLD NEW [ROUNDS]
+# Interleaved A/B of CPU time: each round runs the Panama transit and the default zigzag with
+# OLD, then with NEW (ROUNDS, default 5); prints every round and the medians and NEW/OLD.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$here"
+if [ "${1:-}" = "--ab" ]; then
+  old="$2" new="$3" rounds="${4:-5}"
+  tmp="$(mktemp -d)"
+  trap 'rm -rf "$tmp"' EXIT
+  abcases=(
+    "panama|FTSIM run config/scenarios/panama_canal.xml --out OUT"
+    "zigzag|FTSIM run config/scenarios/default.xml --out OUT"
+  )
+  for c in "${abcases[@]}"; do
+    name="${c%%|*}"
+    tpl="${c#*|}"
+    : >"$tmp/a" && : >"$tmp/b"
+    for r in $(seq "$rounds"); do
+      for side in a b; do
+        b="$old"; [ "$side" = b ] && b="$new"
+        cmd="${tpl//FTSIM/$b}"
+        cmd="${cmd//OUT/$tmp/out}"
+        rm -rf "$tmp/out"
+        # shellcheck disable=SC2086
+        read -r cpu _ _ < <("$here/tools/cpu_time.py" $cmd)
+        echo "$cpu" >>"$tmp/$side"
+      done
+      echo "$name round $r: old $(tail -1 "$tmp/a") s, new $(tail -1 "$tmp/b") s"
+    done
+    python3 - "$name" "$tmp/a" "$tmp/b" <<'PY'
+import statistics, sys
+a = [float(x) for x in open(sys.argv[2])]
+b = [float(x) for x in open(sys.argv[3])]
+ma, mb = statistics.median(a), statistics.median(b)
+print(f"{sys.argv[1]}: median CPU old {ma:.4f} s, new {mb:.4f} s, new/old {mb / ma:.3f} "
+      f"(min {min(b) / min(a):.3f}), {len(a)} rounds")
+PY
+  done
+  exit 0
+fi
+if [ "${1:-}" = "--instructions" ]; then
+  shift
+  command -v valgrind >/dev/null || { echo "bench.sh: valgrind is not installed (tools/setup.sh)" >&2; exit 1; }
+  bins=("$@")
+  [ ${#bins[@]} -eq 0 ] && bins=("$here/build/ftsim")
+  tmp="$(mktemp -d)"
+  trap 'rm -rf "$tmp"' EXIT
+  ws="${BENCH_WS_DURATION:-1000}"
+  want="${BENCH_CASES:-panama,zigzag,scheldt}"
+  icases=(
+    "panama|panama transit|FTSIM run config/scenarios/panama_canal.xml --out OUT"
+    "zigzag|default zigzag 20/20|FTSIM run config/scenarios/default.xml --out OUT"
+    "scheldt|western scheldt ${ws} s|FTSIM run config/scenarios/western_scheldt_inbound.xml --duration ${ws} --out OUT"
+  )
+  printf "%-28s | %-40s | %8s | %16s | %10s\n" "case" "ftsim" "ticks" "instructions" "per tick"
+  for c in "${icases[@]}"; do
+    key="${c%%|*}"
+    rest="${c#*|}"
+    name="${rest%%|*}"
+    tpl="${rest#*|}"
+    [[ ",$want," == *",$key,"* ]] || continue
+    for b in "${bins[@]}"; do
+      cmd="${tpl//FTSIM/$b}"
+      cmd="${cmd//OUT/$tmp/out}"
+      rm -rf "$tmp/out" "$tmp/cg.out"
+      # shellcheck disable=SC2086
+      valgrind --tool=callgrind --callgrind-out-file="$tmp/cg.out" $cmd >/dev/null 2>"$tmp/err" || {
+        echo "FAILED: $cmd" >&2
+        tail -5 "$tmp/err" >&2
+        exit 1
+      }
+      ir=$(sed -n 's/^==[0-9]*== Collected : \([0-9]*\)$/\1/p' "$tmp/err")
+      ticks=$(python3 -c "import json;print(json.load(open('$tmp/out/summary.json'))['ticks'])")
+      printf "%-28s | %-40s | %8s | %16s | %10s\n" "$name" "$b" "$ticks" \
+        "$(printf "%'d" "$ir" 2>/dev/null || echo "$ir")" "$(awk -v i="$ir" -v t="$ticks" 'BEGIN{printf "%.0f", i / t}')"
+    done
+  done
+  exit 0
+fi
 bins=("$@")
 [ ${#bins[@]} -eq 0 ] && bins=("$here/build/ftsim")
 repeat="${BENCH_REPEAT:-3}"

@@ -159,6 +159,10 @@ Table2D::Table2D(Axis x, Axis y, std::vector<std::vector<double>> values,
         throw InputError(where, "table value (" + std::to_string(i + 1) + ", " +
                                     std::to_string(j + 1) + ") is not finite");
   }
+  nx_ = x_.breakpoints.size();
+  ny_ = y_.breakpoints.size();
+  flat_.reserve(nx_ * ny_);
+  for (const auto& row : values_) flat_.insert(flat_.end(), row.begin(), row.end());
 }
 
 double Table2D::operator()(double x, double y) const { return at(bracket_x(x), bracket_y(y)); }
@@ -168,16 +172,6 @@ Bracket Table2D::bracket_x(double x) const {
 }
 Bracket Table2D::bracket_y(double y) const {
   return y_.breakpoints.size() == 1 ? Bracket{} : locate(y_, iy_, y);
-}
-
-double Table2D::at(const Bracket& bx, const Bracket& by) const {
-  const std::size_t i1 = x_.breakpoints.size() == 1 ? 0 : next(x_, bx.i);
-  const std::size_t j1 = y_.breakpoints.size() == 1 ? 0 : next(y_, by.i);
-  const double v00 = values_[bx.i][by.i], v01 = values_[bx.i][j1];
-  const double v10 = values_[i1][by.i], v11 = values_[i1][j1];
-  const double a = v00 + by.frac * (v01 - v00);
-  const double b = v10 + by.frac * (v11 - v10);
-  return a + bx.frac * (b - a);
 }
 
 }  // namespace ftsim::math

@@ -52,6 +52,13 @@ const char* vertical_term_name(unsigned bit) {
   }
 }
 
+AxisRef ShipModel::axis_ref(const math::Axis& axis, const math::AxisIndex& index) const {
+  for (std::size_t k = 0; k < axes_.size(); ++k)
+    if (math::same_axis(*axes_[k], axis)) return {static_cast<int>(k), &axis, &index};
+  axes_.push_back(&axis);
+  return {static_cast<int>(axes_.size() - 1), &axis, &index};
+}
+
 void ShipModel::add_component(std::unique_ptr<ForceComponent> c) {
   c->bind(*this);
   // Dependency order whatever the file order: a producer (propeller) goes before the first

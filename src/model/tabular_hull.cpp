@@ -79,6 +79,23 @@ void TabularHull::bind(const ShipModel& m) {
       sf_shares_[d][k] = math::same_axis(sf.table().x_axis(), ref.x_axis()) &&
                          math::same_axis(sf.table().y_axis(), ref.y_axis());
     }
+  for (int k = 0; k < 3; ++k) {
+    angle_axis_[k] = {};
+    if (angle_ref_[k] >= 0) {
+      const math::Table2D& t = tables[angle_ref_[k]][k].table();
+      angle_axis_[k] = m.axis_ref(t.x_axis(), t.x_index());
+    }
+  }
+  th_axis_ = sf_fn_axis_ = sf_th_axis_ = {};
+  if (th_ref_dof_ >= 0) {
+    const math::Table2D& t = tables[th_ref_dof_][th_ref_angle_].table();
+    th_axis_ = m.axis_ref(t.y_axis(), t.y_index());
+  }
+  if (sf_ref_dof_ >= 0) {
+    const math::Table2D& t = speed_factor[sf_ref_dof_][sf_ref_angle_].table();
+    sf_fn_axis_ = m.axis_ref(t.x_axis(), t.x_index());
+    sf_th_axis_ = m.axis_ref(t.y_axis(), t.y_index());
+  }
   am_ref_ = -1;
   for (std::size_t i = 0; i < added_mass.size(); ++i) {
     if (added_mass[i].empty()) continue;
@@ -174,12 +191,11 @@ Vec6 TabularHull::forces(const ForceInput& in, ForceScratch& scratch) const {
   // locates for itself.
   math::Bracket b_arg[3], b_th, b_sf_fn, b_sf_th;
   for (int k = 0; k < 3; ++k)
-    if (angle_ref_[k] >= 0) b_arg[k] = tables[angle_ref_[k]][k].table().bracket_x(arg[k]);
-  if (th_ref_dof_ >= 0) b_th = tables[th_ref_dof_][th_ref_angle_].table().bracket_y(th);
+    if (angle_ref_[k] >= 0) b_arg[k] = scratch.locate(angle_axis_[k], arg[k]);
+  if (th_ref_dof_ >= 0) b_th = scratch.locate(th_axis_, th);
   if (sf_ref_dof_ >= 0) {
-    const math::Table2D& ref = speed_factor[sf_ref_dof_][sf_ref_angle_].table();
-    b_sf_fn = ref.bracket_x(fnh);
-    b_sf_th = ref.bracket_y(th);
+    b_sf_fn = scratch.locate(sf_fn_axis_, fnh);
+    b_sf_th = scratch.locate(sf_th_axis_, th);
   }
   auto value = [&](int dof, int k) {
     const DepthTable& t = tables[dof][k];

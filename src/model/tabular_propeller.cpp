@@ -19,6 +19,12 @@ void TabularPropeller::bind(const ShipModel& m) {
   wake_shares_th_ = all && math::same_axis(wake.table().y_axis(), ct.y_axis());
   td_shares_th_ = all && math::same_axis(thrust_deduction.table().y_axis(), ct.y_axis());
   td_shares_eps_ = all && math::same_axis(thrust_deduction.table().x_axis(), ct.x_axis());
+  wake_beta_axis_ = ct_eps_axis_ = ct_th_axis_ = {};
+  if (all) {
+    wake_beta_axis_ = m.axis_ref(wake.table().x_axis(), wake.table().x_index());
+    ct_eps_axis_ = m.axis_ref(ct.x_axis(), ct.x_index());
+    ct_th_axis_ = m.axis_ref(ct.y_axis(), ct.y_index());
+  }
   induced_ = has_induced();
   induced_mass_ = false;
   for (const auto& t : induced_added_mass) induced_mass_ = induced_mass_ || !t.empty();
@@ -73,9 +79,9 @@ Vec6 TabularPropeller::forces(const ForceInput& in, ForceScratch& scratch) const
   const double beta_p = scratch.atan2(-(v + spec_.x * r), u);
   // (each table value as DepthTable::operator() gives it: at(bracket_x, bracket_y) is exact)
   const bool shared = wake_shares_th_ || td_shares_th_ || td_shares_eps_;
-  const math::Bracket b_th = shared ? ct_star.table().bracket_y(th) : math::Bracket{};
-  const double w =
-      wake_shares_th_ ? wake.table().at(wake.table().bracket_x(beta_p), b_th) : wake(beta_p, th);
+  const math::Bracket b_th = shared ? scratch.locate(ct_th_axis_, th) : math::Bracket{};
+  const double w = wake_shares_th_ ? wake.table().at(scratch.locate(wake_beta_axis_, beta_p), b_th)
+                                   : wake(beta_p, th);
   const double u_p = (u - spec_.y * r) * (1.0 - w);
   double eps = 0.0;
   math::Bracket b_eps;
@@ -88,7 +94,7 @@ Vec6 TabularPropeller::forces(const ForceInput& in, ForceScratch& scratch) const
     const double vr2 = u_p * u_p + vt7 * vt7;
     double ct = 0.0;
     if (shared) {
-      b_eps = ct_star.table().bracket_x(eps);
+      b_eps = scratch.locate(ct_eps_axis_, eps);
       ct = ct_star.table().at(b_eps, b_th);
     } else {
       ct = ct_star(eps, th);

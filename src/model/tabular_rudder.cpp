@@ -23,6 +23,11 @@ void TabularRudder::bind(const ShipModel& m) {
   ah_shares_th_ = one_arg && !a_h.empty() && math::same_axis(a_h.axis(), n.y_axis());
   xh_shares_th_ = one_arg && !x_h.empty() && math::same_axis(x_h.axis(), n.y_axis());
   cn_one_arg_ = one_arg;
+  alpha_axis_ = th_axis_ = {};
+  if (one_arg) {
+    alpha_axis_ = m.axis_ref(n.x_axis(), n.x_index());
+    th_axis_ = m.axis_ref(n.y_axis(), n.y_index());
+  }
 }
 
 double TabularRudder::max_t_over_h() const {
@@ -61,8 +66,8 @@ Vec6 TabularRudder::forces(const ForceInput& in, ForceScratch& scratch) const {
   math::Bracket b_alpha, b_th;
   double cn = 0.0;
   if (cn_one_arg_) {
-    b_alpha = c_n.table().bracket_x(alpha);
-    b_th = c_n.table().bracket_y(th);
+    b_alpha = scratch.locate(alpha_axis_, alpha);
+    b_th = scratch.locate(th_axis_, th);
     cn = c_n.table().at(b_alpha, b_th);
   } else {
     cn = c_n(alpha, th);

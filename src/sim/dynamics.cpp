@@ -11,6 +11,7 @@ ShipDynamics::ShipDynamics(const ShipModel& model, const Environment& env)
     : model_(model), env_(env), m_rb_(model.rigid_body_mass()) {
   const auto& comps = model.components();
   accel_history_.resize(comps.size());
+  scratch_.reserve_axes(model.axis_count());
   for (std::size_t k = 0; k < comps.size(); ++k) {
     term_count_.push_back(comps[k]->term_names().size());
     if (comps[k]->has_acceleration_forces()) accel_components_.push_back(k);

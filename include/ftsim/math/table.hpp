@@ -59,6 +59,7 @@ class Table1D {
   Bracket bracket(double x) const;    // locate x on the axis
   double at(const Bracket& b) const;  // value at a bracket located on this (or an equal) axis
   const Axis& axis() const { return axis_; }
+  const AxisIndex& index() const { return index_; }
   const std::vector<double>& values() const { return values_; }
   bool empty() const { return values_.empty(); }
 
@@ -80,8 +81,22 @@ class Table2D {
   /// bracket_y(y)) == operator()(x, y) exactly.
   Bracket bracket_x(double x) const;
   Bracket bracket_y(double y) const;
-  double at(const Bracket& bx, const Bracket& by) const;
+  double at(const Bracket& bx, const Bracket& by) const {
+    // The next index along each axis: i + 1, or 0 past the last breakpoint (a periodic axis's
+    // wrap segment, or a single-breakpoint axis); locate() gives i <= n - 2 otherwise.
+    const std::size_t i1 = bx.i + 1 == nx_ ? 0 : bx.i + 1;
+    const std::size_t j1 = by.i + 1 == ny_ ? 0 : by.i + 1;
+    const double* r0 = flat_.data() + bx.i * ny_;
+    const double* r1 = flat_.data() + i1 * ny_;
+    const double v00 = r0[by.i], v01 = r0[j1];
+    const double v10 = r1[by.i], v11 = r1[j1];
+    const double a = v00 + by.frac * (v01 - v00);
+    const double b = v10 + by.frac * (v11 - v10);
+    return a + bx.frac * (b - a);
+  }
   const Axis& x_axis() const { return x_; }
+  const AxisIndex& x_index() const { return ix_; }
+  const AxisIndex& y_index() const { return iy_; }
   const Axis& y_axis() const { return y_; }
   const std::vector<std::vector<double>>& values() const { return values_; }
   bool empty() const { return values_.empty(); }
@@ -90,6 +105,8 @@ class Table2D {
   Axis x_, y_;
   AxisIndex ix_, iy_;
   std::vector<std::vector<double>> values_;
+  std::vector<double> flat_;  // values_ row by row (at() reads it)
+  std::size_t nx_ = 0, ny_ = 0;
 };
 
 }  // namespace ftsim::math

@@ -98,6 +98,15 @@ struct Actuators {
   std::vector<double> pitch = {};
 };
 
+/// A table axis of a ship and its id: equal axes (math::same_axis) of all the ship's tables get
+/// one id when the components are bound (ShipModel::axis_ref), so a bracket located on one
+/// serves every table on an equal axis (ForceScratch::locate). id -1: located every time.
+struct AxisRef {
+  int id = -1;
+  const math::Axis* axis = nullptr;
+  const math::AxisIndex* index = nullptr;
+};
+
 /// Per-evaluation values that one component computes and a later one needs (propeller loading
 /// for the rudder inflow, for instance). Sized by the ship model.
 struct ForceScratch {
@@ -115,6 +124,21 @@ struct ForceScratch {
   }
   /// std::atan2(y, x), bit for bit, remembering the last few arguments of this evaluation: twin
   /// propellers at the same x and rate have the same inflow angles (beta_P, phi*), taken once.
+  /// math::locate(*a.axis, *a.index, x), bit for bit, remembering the last argument located on
+  /// each axis id: hull, propellers and rudders at the same T/h (or angle) locate it once per
+  /// evaluation, and an argument unchanged since the last evaluation is not located again (the
+  /// bracket is a function of the axis and the argument's bits only).
+  math::Bracket locate(const AxisRef& a, double x) {
+    const auto bits = std::bit_cast<std::uint64_t>(x);
+    if (a.id < 0 || static_cast<std::size_t>(a.id) >= brackets.size())
+      return math::locate(*a.axis, *a.index, x);
+    BracketMemo& m = brackets[static_cast<std::size_t>(a.id)];
+    if (!m.valid || m.x != bits) m = {bits, math::locate(*a.axis, *a.index, x), true};
+    return m.bracket;
+  }
+  /// Room for the brackets of `n_axes` axis ids (ShipModel::axis_count()); without it locate()
+  /// locates every time.
+  void reserve_axes(std::size_t n_axes) { brackets.assign(n_axes, BracketMemo{}); }
   double atan2(double y, double x) {
     const auto by = std::bit_cast<std::uint64_t>(y), bx = std::bit_cast<std::uint64_t>(x);
     const int n = angles_seen_ < kAngleMemo ? angles_seen_ : kAngleMemo;
@@ -134,6 +158,12 @@ struct ForceScratch {
   };
   AngleMemo angle_memo_[kAngleMemo];
   int angles_seen_ = 0;
+  struct BracketMemo {
+    std::uint64_t x = 0;  // the argument's bits
+    math::Bracket bracket;
+    bool valid = false;
+  };
+  std::vector<BracketMemo> brackets;  // by axis id
 };
 
 /// Everything a force component may read.
@@ -259,12 +289,21 @@ class ShipModel {
   /// Rigid-body Coriolis/centripetal forces c_RB(nu) (the nonlinear part of thesis 3.39-3.44).
   Vec6 rigid_body_coriolis(const Vec6& nu) const;
 
+  /// The id of `axis` (with its index, both owned by a component of this model, alive as long
+  /// as the model): equal axes get one id. Called by the components' bind(), at load.
+  AxisRef axis_ref(const math::Axis& axis, const math::AxisIndex& index) const;
+  /// The number of axis ids (ForceScratch::reserve_axes).
+  std::size_t axis_count() const { return axes_.size(); }
+
   double weight() const { return particulars.mass * units_g(); }
   static constexpr double units_g() { return 9.80665; }
 
  private:
   std::vector<std::unique_ptr<ForceComponent>> components_;
   bool reads_profile_ = false;
+  // One representative axis per id (axis_ref). Filled while the components are bound (load,
+  // one thread), read-only afterwards.
+  mutable std::vector<const math::Axis*> axes_;
 };
 
 }  // namespace ftsim

@@ -101,6 +101,9 @@ class TabularHull : public ForceComponent {
   // The added-mass tables: T/h located once on the first one's axis, reused where equal.
   int am_ref_ = -1;
   std::array<bool, 16> am_shares_{};
+  // The ship's axis ids of the shared axes (ShipModel::axis_ref): angles, T/h, speed factor.
+  std::array<AxisRef, 3> angle_axis_{};
+  AxisRef th_axis_, sf_fn_axis_, sf_th_axis_;
   // Output terms "beta", "gamma", "chi", "damping", "retardation": index in term_names() or -1.
   std::array<int, 5> term_index_{-1, -1, -1, -1, -1};
 };

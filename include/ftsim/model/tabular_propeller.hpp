@@ -73,6 +73,7 @@ class TabularPropeller : public ForceComponent {
   // bind(): the tables share T/h (and C_T* and the thrust deduction eps*) with C_T*'s axes, so
   // each argument is located once per evaluation.
   bool wake_shares_th_ = false, td_shares_th_ = false, td_shares_eps_ = false;
+  AxisRef wake_beta_axis_, ct_eps_axis_, ct_th_axis_;  // the ship's axis ids (bind)
   bool induced_ = false, induced_mass_ = false;  // has_induced(), any induced added mass (bind)
   double phi_design_ = 0;                        // blade_pitch_angle(design P/D) (bind)
 };

@@ -53,6 +53,7 @@ class TabularRudder : public ForceComponent {
   double lpp_ = 0, draft_ = 0, diameter_ = 0;
   // C_N a one-argument table (its alpha and T/h brackets located once), and the tables
   // located with them (bind(): the same axes).
+  AxisRef alpha_axis_, th_axis_;  // C_N's axes, the ship's axis ids (bind)
   bool cn_one_arg_ = false, cd_shares_ = false, ah_shares_th_ = false, xh_shares_th_ = false;
 };
 
