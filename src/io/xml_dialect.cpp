@@ -250,6 +250,23 @@ struct Builder {
 
 }  // namespace
 
+namespace {
+// parse_real without the message: false where parse_real throws.
+bool try_parse_real(const std::string& text, double& out) {
+  const char* b = text.data();
+  const char* e = text.data() + text.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(*b))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(e[-1]))) --e;
+  if (b == e) return false;
+  if (*b == '+') ++b;
+  double v = 0.0;
+  auto [p, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc() || p != e || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+}  // namespace
+
 double parse_real(const std::string& text, const SourceLocation& where) {
   const std::string s = trim(text);
   double v = 0.0;
@@ -274,6 +291,22 @@ long parse_integer(const std::string& text, const SourceLocation& where) {
     throw InputError(where, "expected an integer, found '" + s + "'");
   return v;
 }
+
+namespace {
+// The factor of to_si (its errors included).
+double si_factor(const std::string& unit, const std::string& si_unit,
+                 const std::string& default_unit, const SourceLocation& where) {
+  std::string u = trim(unit);
+  if (u.empty() || u == "-") u = default_unit.empty() ? si_unit : default_unit;
+  auto conv = units::lookup_unit(u);
+  if (!conv) throw InputError(where, "unknown unit '" + u + "'");
+  auto want = units::lookup_unit(si_unit);
+  const std::string want_si = want ? want->si_unit : si_unit;
+  if (conv->si_unit != want_si)
+    throw InputError(where, "unit '" + u + "' is not a unit of " + want_si);
+  return conv->factor;
+}
+}  // namespace
 
 double to_si(double value, const std::string& unit, const std::string& si_unit,
              const std::string& default_unit, const SourceLocation& where) {
@@ -338,9 +371,26 @@ long XmlTable::integer(std::size_t row, const std::string& col) const {
 
 std::vector<double> XmlTable::column(const std::string& col, const std::string& si_unit,
                                      const std::string& default_unit) const {
+  // number() of every row, the column found and its unit converted once: the same values and,
+  // on a bad cell or unit, the same error (number() of the first bad row throws it).
   std::vector<double> out;
   out.reserve(rows());
-  for (std::size_t r = 0; r < rows(); ++r) out.push_back(number(r, col, si_unit, default_unit));
+  if (rows() == 0) return out;
+  check_shape();
+  const auto c = find_col(col);
+  if (!c) throw InputError(where(), "missing column '" + col + "'");
+  double factor = 0.0;
+  for (std::size_t r = 0; r < rows(); ++r) {
+    double v = 0.0;
+    const std::string& cell = cells.at(r).at(*c);
+    if (!try_parse_real(cell, v) || r == 0) {
+      auto w = where(r);
+      w.element += ", column '" + col + "'";
+      v = parse_real(cell, w);  // throws on a bad cell
+      if (r == 0) factor = si_factor(cols[*c].unit, si_unit, default_unit, w);
+    }
+    out.push_back(v * factor);
+  }
   return out;
 }
 

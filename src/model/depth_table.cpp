@@ -170,9 +170,21 @@ DepthTable read_depth_table(const io::XmlSection& sec, const std::string& name,
     th.breakpoints.push_back(parse_t_over_h(t->cols[c], *t));
   std::vector<std::vector<double>> v(arg.breakpoints.size(),
                                      std::vector<double>(th.breakpoints.size()));
-  for (std::size_t r = 0; r < arg.breakpoints.size(); ++r)
-    for (std::size_t c = 1; c < t->cols.size(); ++c)
-      v[r][c - 1] = t->number(r, t->cols[c].name, "-");
+  // Column by column (XmlTable::column: located and converted once); on any bad cell the
+  // original row-by-row reading names the first one in row order.
+  bool read = true;
+  try {
+    for (std::size_t c = 1; c < t->cols.size(); ++c) {
+      const std::vector<double> col = t->column(t->cols[c].name, "-");
+      for (std::size_t r = 0; r < arg.breakpoints.size(); ++r) v[r][c - 1] = col[r];
+    }
+  } catch (const InputError&) {
+    read = false;
+  }
+  if (!read)
+    for (std::size_t r = 0; r < arg.breakpoints.size(); ++r)
+      for (std::size_t c = 1; c < t->cols.size(); ++c)
+        v[r][c - 1] = t->number(r, t->cols[c].name, "-");
   if (spec.periodic && arg.breakpoints.size() + 1 == t->rows()) {
     // Check the dropped +180 row equals the -180 row (a table must be continuous there).
     for (std::size_t c = 1; c < t->cols.size(); ++c) check_equal(*t, 0, t->rows() - 1, c);
