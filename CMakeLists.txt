@@ -64,7 +64,7 @@ find_package(PROJ CONFIG REQUIRED)
 
 # Every module under src/ (except the CLI) goes into one library; modules are folders.
 file(GLOB_RECURSE FTSIM_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(FILTER FTSIM_LIB_SOURCES EXCLUDE REGEX "/src/(cli|plot)/")
+list(FILTER FTSIM_LIB_SOURCES EXCLUDE REGEX "/src/(cli|plot)/|/src/fmu/fmu_slave\\.cpp$")
 # OBJECT library: every object (and its static registrations) is linked into each program.
 add_library(ftsim_lib OBJECT ${FTSIM_LIB_SOURCES})
 target_include_directories(ftsim_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
@@ -126,7 +126,10 @@ target_link_libraries(ftsim_plot PUBLIC ftsim_lib opencv_core opencv_imgproc PNG
 file(GLOB FTSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(ftsim ${FTSIM_CLI_SOURCES})
 target_compile_options(ftsim PRIVATE ${FTSIM_WARNINGS})
-target_link_libraries(ftsim PRIVATE ftsim_lib ftsim_plot CLI11::CLI11)
+# minizip (zlib's contrib): `ftsim fmu` writes the FMU's zip.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
+target_link_libraries(ftsim PRIVATE ftsim_lib ftsim_plot CLI11::CLI11 PkgConfig::MINIZIP)
 target_link_options(ftsim PRIVATE -Wl,--as-needed)  # only the libraries it calls (see above)
 
 enable_testing()

@@ -31,3 +31,25 @@ install(FILES ${PROJECT_BINARY_DIR}/ftsimConfig.cmake ${PROJECT_BINARY_DIR}/ftsi
 string(REGEX REPLACE "[^/]+" ".." FTSIM_PC_UP "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/ftsim.pc.in ${PROJECT_BINARY_DIR}/ftsim.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/ftsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# The FMI 2.0 co-simulation units (`ftsim fmu`, docs/embedding.md "FMUs"): the FMU's binary, a
+# thin layer over libftsim.so.0 that exports only the fmi2* functions, and the bundle of it with
+# libftsim.so.0 and the libraries they need (tools/fmu_bundle.sh -> fmu/linux64/, next to the
+# ftsim program, which zips it into each FMU). Only here: it needs the shared C library.
+add_library(ftsim_fmu MODULE ${PROJECT_SOURCE_DIR}/src/fmu/fmu_slave.cpp
+  ${PROJECT_SOURCE_DIR}/src/fmu/variables.cpp)
+target_include_directories(ftsim_fmu PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_options(ftsim_fmu PRIVATE ${FTSIM_WARNINGS} -fvisibility=hidden
+  -fvisibility-inlines-hidden)
+target_link_libraries(ftsim_fmu PRIVATE ftsim_c)
+target_link_options(ftsim_fmu PRIVATE -Wl,--no-undefined -Wl,--as-needed)
+set_target_properties(ftsim_fmu PROPERTIES PREFIX "" OUTPUT_NAME ftsim_fmu)
+set(FTSIM_FMU_BUNDLE ${PROJECT_BINARY_DIR}/fmu/linux64)
+add_custom_command(OUTPUT ${FTSIM_FMU_BUNDLE}/ftsim_fmu.so
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/fmu_bundle.sh $<TARGET_FILE:ftsim_fmu>
+          $<TARGET_FILE:ftsim_c> ${FTSIM_FMU_BUNDLE}
+  DEPENDS ftsim_fmu ftsim_c ${PROJECT_SOURCE_DIR}/tools/fmu_bundle.sh
+  COMMENT "Bundling the FMU binaries (fmu/linux64)" VERBATIM)
+add_custom_target(ftsim_fmu_bundle ALL DEPENDS ${FTSIM_FMU_BUNDLE}/ftsim_fmu.so)
+install(DIRECTORY ${FTSIM_FMU_BUNDLE}/ DESTINATION ${CMAKE_INSTALL_LIBDIR}/ftsim/fmu/linux64
+  USE_SOURCE_PERMISSIONS)

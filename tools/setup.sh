@@ -11,7 +11,7 @@ pkgs=(cmake ninja-build g++ pkg-config libeigen3-dev libsundials-dev libnlopt-cx
       libceres-dev libpugixml-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
       nlohmann-json3-dev libopencv-dev libpng-dev libfmt-dev libnetcdf-dev netcdf-bin libproj-dev libboost-dev
       clang libclang-rt-14-dev clang-format ccache python3-scikit-fmm python3-venv python3-dev
-      valgrind)
+      valgrind libminizip-dev patchelf)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
