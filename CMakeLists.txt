@@ -156,6 +156,16 @@ if(FTSIM_SHARED_C)
   add_test(NAME Embed.InstalledPackageKeepsTheFoldingLine
     COMMAND ${PROJECT_SOURCE_DIR}/tools/test_embed.sh ${PROJECT_BINARY_DIR}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # The FMUs (`ftsim fmu`, python/tests/test_fmu.py) checked with FMPy in the project's venv
+  # (tools/setup.sh: python/requirements.txt): only where the shared C library and the FMU
+  # bundle are built.
+  set(FTSIM_TEST_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python CACHE FILEPATH
+    "the Python of the pytest tests run by ctest (FMPy installed)")
+  add_test(NAME Fmu.FmpyCoSimulation
+    COMMAND ${FTSIM_TEST_PYTHON} -m pytest -q -p no:cacheprovider python/tests/test_fmu.py
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Fmu.FmpyCoSimulation PROPERTIES
+    ENVIRONMENT "FTSIM_CLI=$<TARGET_FILE:ftsim>")
 endif()
 # Style: every C++ source is clang-formatted (.clang-format); fails when clang-format is missing.
 add_test(NAME Style.ClangFormat COMMAND ${PROJECT_SOURCE_DIR}/tools/format_check.sh)

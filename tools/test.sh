@@ -17,7 +17,8 @@ echo "== the five slowest tests (ctest's own times)"
 [ "$rc" = 0 ] || exit "$rc"
 echo "== the Python package (python/tests, against build/ftsim)"
 cd "$here"
-FTSIM_CLI="$here/build/ftsim" "$here/.venv/bin/python" -m pytest -q -p no:cacheprovider python/tests
+FTSIM_CLI="$here/build/ftsim" "$here/.venv/bin/python" -m pytest -q -p no:cacheprovider python/tests \
+  --ignore=python/tests/test_fmu.py  # run by ctest (Fmu.FmpyCoSimulation)
 
 if [ "${FTSIM_SANITIZERS:-1}" = 1 ]; then
   asan="$here/build-asan"

@@ -132,6 +132,7 @@ std::string xml_escape(const std::string& s) {
 }
 
 std::string num(double x) {
+  if (std::isinf(x)) return x > 0 ? "INF" : "-INF";  // xs:double
   std::ostringstream s;
   s << std::setprecision(17) << x;
   return s.str();
@@ -281,6 +282,11 @@ void layout_from_state(const ftsim_measurement& m, fmu::Layout& l) {
     l.rps[i] = m.rps[i];
     l.pitch[i] = m.pitch[i];
   }
+  l.depth = m.depth;
+  l.current_north = m.current_north;
+  l.current_east = m.current_east;
+  l.bank_port = m.bank_distance_port;
+  l.bank_starboard = m.bank_distance_starboard;
 }
 
 void ship_state(const std::string& scenario, ftsim_ship_info& info, ftsim_measurement& m) {

@@ -187,6 +187,11 @@ struct Instance {
       l.rps[i] = m.rps[i];
       l.pitch[i] = m.pitch[i];
     }
+    l.depth = m.depth;
+    l.current_north = m.current_north;
+    l.current_east = m.current_east;
+    l.bank_port = m.bank_distance_port;
+    l.bank_starboard = m.bank_distance_starboard;
     vars = ftsim::fmu::variables(kind, l);
     real.assign(vars.size(), 0.0);
     integer.assign(vars.size(), 0);
@@ -338,6 +343,21 @@ struct Instance {
           break;
         case Field::pitch:
           m.pitch[i] = x;
+          break;
+        case Field::depth:
+          m.depth = x;
+          break;
+        case Field::current_north:
+          m.current_north = x;
+          break;
+        case Field::current_east:
+          m.current_east = x;
+          break;
+        case Field::bank_port:
+          m.bank_distance_port = x;
+          break;
+        case Field::bank_starboard:
+          m.bank_distance_starboard = x;
           break;
         case Field::order_rudder:
           orders.rudder[i] = x;

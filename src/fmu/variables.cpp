@@ -33,7 +33,7 @@ class Table {
 };
 
 /// The ship's measured state: the ship's outputs, the controller's inputs.
-void state(Table& t, Causality c, const Layout& l, bool environment) {
+void state(Table& t, Causality c, const Layout& l) {
   static const char* eta_names[6] = {"x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "heading_rad"};
   static const char* eta_units[6] = {"m", "m", "m", "rad", "rad", "rad"};
   static const char* eta_text[6] = {"position north in the scenario's earth frame",
@@ -75,17 +75,17 @@ void state(Table& t, Causality c, const Layout& l, bool environment) {
     for (int i = 0; i < l.n_propellers; ++i)
       t.add(indexed("pitch", i, l.n_propellers, "_ratio"), Type::real, c, Field::pitch, i, "",
             which("actual pitch ratio P/D", i, l.n_propellers), in ? l.pitch[i] : 0);
-  if (!environment) return;
   t.add("depth_m", Type::real, c, Field::depth, 0, "m",
-        "water depth at midship (+inf = deep water)");
+        "water depth at midship (+inf = deep water)", in ? l.depth : 0);
   t.add("current_north_m_s", Type::real, c, Field::current_north, 0, "m/s",
-        "current at the ship, towards north");
+        "current at the ship, towards north", in ? l.current_north : 0);
   t.add("current_east_m_s", Type::real, c, Field::current_east, 0, "m/s",
-        "current at the ship, towards east");
+        "current at the ship, towards east", in ? l.current_east : 0);
   t.add("bank_distance_port_m", Type::real, c, Field::bank_port, 0, "m",
-        "centreline to the keel-level bank line on port (+inf: no bank)");
+        "centreline to the keel-level bank line on port (+inf: no bank)", in ? l.bank_port : 0);
   t.add("bank_distance_starboard_m", Type::real, c, Field::bank_starboard, 0, "m",
-        "centreline to the keel-level bank line on starboard (+inf: no bank)");
+        "centreline to the keel-level bank line on starboard (+inf: no bank)",
+        in ? l.bank_starboard : 0);
 }
 
 /// The orders: the controller's outputs, the ship's inputs.
@@ -110,7 +110,7 @@ std::vector<Variable> variables(Kind kind, const Layout& l) {
   Table t;
   if (kind == Kind::ship) {
     orders(t, Causality::input, l);
-    state(t, Causality::output, l, true);
+    state(t, Causality::output, l);
     t.add("x0_m", Type::real, Causality::parameter, Field::initial_eta, 0, "m",
           "initial position north (default: the scenario's)", l.eta[0]);
     t.add("y0_m", Type::real, Causality::parameter, Field::initial_eta, 1, "m",
@@ -124,7 +124,7 @@ std::vector<Variable> variables(Kind kind, const Layout& l) {
     t.add("r0_rad_s", Type::real, Causality::parameter, Field::initial_nu, 5, "rad/s",
           "initial yaw rate", l.nu[5]);
   } else {
-    state(t, Causality::input, l, false);
+    state(t, Causality::input, l);
     orders(t, Causality::output, l);
     t.add("cross_track_error_m", Type::real, Causality::output, Field::cross_track_error, 0, "m",
           "cross-track error at the last control tick, + = the ship is to starboard of the track");

@@ -5,6 +5,7 @@
 // The ship's outputs and the controller's inputs carry the same names (x_m, heading_rad, ...),
 // and the controller's outputs the names of the ship's inputs (rudder_order_rad, ...): a master
 // connects them by name. Only the standard library: the FMU's binary sees no other ftsim header.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,10 @@ struct Layout {
   double rudder[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   double rps[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   double pitch[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  // The environment at the ship (deep, still water, no banks when unknown).
+  double depth = std::numeric_limits<double>::infinity(), current_north = 0, current_east = 0;
+  double bank_port = std::numeric_limits<double>::infinity();
+  double bank_starboard = std::numeric_limits<double>::infinity();
   double control_period = 0;  // controller: its parameter's start (0 = RunFreq)
 };
 
