@@ -267,3 +267,23 @@ def test_bad_calls_give_fmi2error_and_a_message(fmus):
     with pytest.raises(Exception, match="instantiate"):
         wrong.instantiate(callbacks=cb)
     assert any("GUID" in m for m in messages), messages
+
+
+def test_the_zip_is_self_contained(fmus, tmp_path):
+    # The FMU's binary and every library it loads resolve inside binaries/linux64 of the extracted
+    # zip (RUNPATH $ORIGIN), except the base system's glibc, libstdc++ and libgcc_s: ldd with
+    # the system's library path, the resolution dlopen does.
+    import re
+    import subprocess
+    import zipfile
+    zipfile.ZipFile(fmus["panama", "controller"]).extractall(tmp_path)
+    binaries = tmp_path / "binaries" / "linux64"
+    out = subprocess.run(["ldd", str(binaries / "ftsim_controller.so")], capture_output=True,
+                         text=True, check=True).stdout
+    base = re.compile(r"^(linux-vdso|ld-linux|libc\.so|libm\.so|libdl\.so|librt\.so|"
+                      r"libpthread\.so|libresolv\.so|libutil\.so|libstdc\+\+\.so|libgcc_s\.so)")
+    resolved = [l.split() for l in out.splitlines() if "=>" in l]
+    assert len(resolved) > 20 and "not found" not in out
+    outside = [r[0] for r in resolved if not base.match(r[0]) and not r[2].startswith(str(binaries))]
+    assert outside == [], outside
+    assert any(r[0] == "libftsim.so.0" and r[2].startswith(str(binaries)) for r in resolved)
