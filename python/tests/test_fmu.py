@@ -9,6 +9,8 @@ and a logged message, never a crash. Run by ctest (Fmu.FmpyCoSimulation)."""
 import csv
 import json
 import math
+import os
+import subprocess
 from ctypes import byref
 
 import pytest
@@ -24,20 +26,35 @@ PANAMA = "config/scenarios/panama_canal.xml"
 
 
 @pytest.fixture(scope="module")
-def fmus(cli, tmp_path_factory):
+def fmus(tmp_path_factory):
     """ship.fmu and controller.fmu of each scenario (the controller through --scenario), and one
-    controller made from --autopilot / --ship."""
+    controller made from --autopilot / --ship: the five `ftsim fmu` run side by side."""
     d = tmp_path_factory.mktemp("fmu")
-    out = {}
+    out, jobs = {}, []
     for key, sc in (("folding", FOLDING), ("panama", PANAMA)):
-        out[key, "ship"] = d / f"{key}_ship.fmu"
-        out[key, "controller"] = d / f"{key}_controller.fmu"
-        cli("fmu", "ship", "--scenario", sc, "--out", out[key, "ship"])
-        cli("fmu", "controller", "--scenario", sc, "--out", out[key, "controller"])
+        for kind in ("ship", "controller"):
+            out[key, kind] = d / f"{key}_{kind}.fmu"
+            jobs.append(["fmu", kind, "--scenario", sc, "--out", out[key, kind]])
     out["pmtc"] = d / "pmtc.fmu"
-    cli("fmu", "controller", "--autopilot", "config/autopilots/l7_volg_baan_folding.xml",
-        "--ship", "config/ships/kvlcc2_mmg_l7", "--out", out["pmtc"])
+    jobs.append(["fmu", "controller", "--autopilot", "config/autopilots/l7_volg_baan_folding.xml",
+                 "--ship", "config/ships/kvlcc2_mmg_l7", "--out", out["pmtc"]])
+    exe = os.environ.get("FTSIM_CLI", "build/ftsim")
+    procs = [subprocess.Popen([exe, *map(str, j)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True) for j in jobs]
+    for j, p in zip(jobs, procs):
+        _, err = p.communicate()
+        assert p.returncode == 0, f"ftsim {' '.join(map(str, j))}: {err}"
     return out
+
+
+_EXTRACTED = {}
+
+
+def extracted(path):
+    """The FMU unzipped once per session (FMPy takes the folder as well as the zip)."""
+    if path not in _EXTRACTED:
+        _EXTRACTED[path] = extract(str(path), unzipdir=str(path) + ".d")
+    return _EXTRACTED[path]
 
 
 class Unit:
@@ -45,7 +62,7 @@ class Unit:
 
     def __init__(self, path, name):
         self.md = read_model_description(str(path))
-        self.dir = extract(str(path))
+        self.dir = extracted(path)
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.messages = []
 
@@ -184,7 +201,7 @@ def test_model_descriptions_connect_by_name_with_units(fmus):
 def test_ship_alone_under_simulate_fmu_holds_its_approach(fmus):
     # Rudder and propeller orders at their start values (the steady approach): a straight line
     # at the approach speed and heading.
-    r = simulate_fmu(str(fmus["folding", "ship"]), stop_time=60.0)
+    r = simulate_fmu(extracted(fmus["folding", "ship"]), stop_time=60.0)
     assert r["time"][-1] == pytest.approx(60.0)
     assert r["u_m_s"][-1] == pytest.approx(r["u_m_s"][0], rel=1e-3)
     assert abs(r["heading_rad"][-1] - r["heading_rad"][0]) < 1e-6
@@ -193,7 +210,7 @@ def test_ship_alone_under_simulate_fmu_holds_its_approach(fmus):
 
 def test_controller_alone_under_simulate_fmu_orders_within_limits(fmus):
     for key in (("folding", "controller"), "pmtc"):
-        r = simulate_fmu(str(fmus[key]), stop_time=20.0)
+        r = simulate_fmu(extracted(fmus[key]), stop_time=20.0)
         assert r["time"][-1] == pytest.approx(20.0)
         rud = [n for n in r.dtype.names if n.startswith("rudder") and n.endswith("_order_rad")]
         for n in rud:
@@ -262,7 +279,7 @@ def test_bad_calls_give_fmi2error_and_a_message(fmus):
     cb.freeMemory = defaultCallbacks.freeMemory
     addLoggerProxy(byref(cb))
     wrong = FMU2Slave(guid="{00000000-0000-0000-0000-000000000000}",
-                      unzipDirectory=extract(str(fmus["folding", "ship"])),
+                      unzipDirectory=extracted(fmus["folding", "ship"]),
                       modelIdentifier=md.coSimulation.modelIdentifier, instanceName="wrong")
     with pytest.raises(Exception, match="instantiate"):
         wrong.instantiate(callbacks=cb)
@@ -274,7 +291,6 @@ def test_the_zip_is_self_contained(fmus, tmp_path):
     # zip (RUNPATH $ORIGIN), except the base system's glibc, libstdc++ and libgcc_s: ldd with
     # the system's library path, the resolution dlopen does.
     import re
-    import subprocess
     import zipfile
     zipfile.ZipFile(fmus["panama", "controller"]).extractall(tmp_path)
     binaries = tmp_path / "binaries" / "linux64"
