@@ -50,6 +50,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(pugixml REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(NLopt REQUIRED)
+# Debian ships two NLoptConfig.cmake: cmake/nlopt (NLopt::nlopt, the C library ftsim links) and
+# cmake/nlopt_cxx (NLopt::nlopt_cxx). Which one find_package takes depends on the CMake version:
+# CMake 4 (the one FMPy pulls into the venv, used by the Python module's build) takes nlopt_cxx.
+if(NOT TARGET NLopt::nlopt)
+  get_filename_component(FTSIM_NLOPT_CMAKE_DIR "${NLopt_DIR}/.." ABSOLUTE)
+  unset(NLopt_DIR)
+  unset(NLopt_DIR CACHE)
+  find_package(NLopt REQUIRED CONFIG NO_DEFAULT_PATH PATHS "${FTSIM_NLOPT_CMAKE_DIR}/nlopt")
+endif()
 find_package(Ceres REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)  # imgcodecs: tests only
 find_package(PNG REQUIRED)
