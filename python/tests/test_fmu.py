@@ -10,8 +10,10 @@ import csv
 import json
 import math
 import os
+import re
 import subprocess
 from ctypes import byref
+from pathlib import Path
 
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
@@ -144,29 +146,52 @@ def cosimulate(ship_fmu, controller_fmu, stop):
     return xte, h, end
 
 
-def reference(cli, tmp_path, scenario, duration=None):
-    args = ["run", scenario, "--out", tmp_path / "run", "--json"]
+def reference(cli, folder, scenario, duration=None):
+    args = ["run", scenario, "--out", folder, "--json"]
     if duration:
         args += ["--duration", duration]
     summary = json.loads(cli(*args).stdout)
-    with open(tmp_path / "run" / "trajectory.csv") as f:
+    with open(folder / "trajectory.csv") as f:
         times = [float(r["time [s]"]) for r in csv.DictReader(f)]
     return summary, times
 
 
+def recorded_every_step(scenario, tmp_path, h):
+    """A copy of the scenario file whose rows are recorded at every step h (its output_period;
+    the copy's relative paths made absolute), for the MTE at every step."""
+    folder = Path(scenario).resolve().parent
+    text = Path(scenario).read_text()
+
+    def absolute(m):
+        p = folder / m.group(2)
+        return f'{m.group(1)}="{p}"' if m.group(2).startswith(".") and p.exists() else m.group(0)
+
+    text = re.sub(r'\b(value|file)="([^"]+)"', absolute, text)
+    text = re.sub(r'(<coeff name="output_period"[^>]*/>)', "", text)
+    field = f'<coeff name="output_period" unit="s" type="real" value="{h!r}"/>'
+    text = re.sub(r"(<scenario[^>]*>)", lambda m: m.group(1) + "\n  " + field, text, count=1)
+    out = tmp_path / ("every_step_" + Path(scenario).name)
+    out.write_text(text)
+    return str(out)
+
+
 def check_mte(cli, tmp_path, fmus, key, scenario, duration=None):
-    summary, times = reference(cli, tmp_path, scenario, duration)
+    summary, times = reference(cli, tmp_path / "run", scenario, duration)
     stop = duration or 1e9
     xte, h, end = cosimulate(fmus[key, "ship"], fmus[key, "controller"], stop)
-    # The MTE over the rows `ftsim run` records (its MTE_m), and over every step.
+    every, _ = reference(cli, tmp_path / "run_every_step",
+                         recorded_every_step(scenario, tmp_path, h), duration)
+    # The MTE over the rows `ftsim run` records (its MTE_m), and over every step against the same
+    # run recording every step.
     on_rows = [abs(xte[round(t / h)]) for t in times if round(t / h) in xte]
     mte_rows, mte_all = max(on_rows), max(abs(x) for x in xte.values())
-    print(f"{scenario}: ftsim run MTE {summary['MTE_m']:.4f} m ({summary['end_reason']} at "
-          f"{summary['sailed_time_s']} s); FMU co-simulation MTE {mte_rows:.4f} m on its rows, "
-          f"{mte_all:.4f} m at every step of {h:.5f} s ({len(xte)} steps, end: {end})")
+    print(f"{scenario}: ftsim run MTE {summary['MTE_m']:.6f} m on its rows, "
+          f"{every['MTE_m']:.6f} m recording every step ({summary['end_reason']} at "
+          f"{summary['sailed_time_s']} s); FMU co-simulation MTE {mte_rows:.6f} m on those rows, "
+          f"{mte_all:.6f} m at every step of {h:.5f} s ({len(xte)} steps, end: {end})")
     assert len(on_rows) >= 0.99 * len(times) - 1
     assert mte_rows == pytest.approx(summary["MTE_m"], rel=0.01)
-    assert mte_all == pytest.approx(summary["MTE_m"], rel=0.01)
+    assert mte_all == pytest.approx(every["MTE_m"], rel=0.01)
     if summary["end_reason"] == "end of track":
         assert end == "controller"
         assert len(xte) * h == pytest.approx(summary["sailed_time_s"], abs=2 * h)
@@ -223,9 +248,8 @@ def test_cosimulation_folding_line_matches_ftsim_run(cli, tmp_path, fmus):
 
 
 def test_cosimulation_panama_transit_matches_ftsim_run(cli, tmp_path, fmus):
-    # The first 3000 s of the 6431 s transit (WP1 to past the first bends; 36000 steps of 1/12 s),
-    # so that the test stays well within its time on a loaded machine.
-    check_mte(cli, tmp_path, fmus, "panama", PANAMA, duration=3000.0)
+    # The whole transit, to the end of the track (6431 s, 77172 steps of 1/12 s).
+    check_mte(cli, tmp_path, fmus, "panama", PANAMA)
 
 
 def test_bad_calls_give_fmi2error_and_a_message(fmus):
