@@ -6,7 +6,6 @@
 
 #include "command.hpp"
 #include "ftsim/core/error.hpp"
-#include "ftsim/io/csv.hpp"
 #include "ftsim/plot/run_plot.hpp"
 #include "ftsim/scenario/run_to_folder.hpp"
 
@@ -16,15 +15,18 @@ void run_and_finish(const Scenario& s, const OutputOptions& opt,
                     const std::vector<std::pair<std::string, std::string>>& extra) {
   namespace fs = std::filesystem;
   std::string target;
+  // The plot is drawn from the run's rows and summary in memory (the same values the folder's
+  // trajectory.csv and summary.json hold: the CSV's numbers read back to the same doubles).
+  TrajectorySink rows;
   const RunOutput run =
-      run_to_folder(s, opt.out_dir, nullptr, nullptr, extra, [&](const OutputFolder& folder) {
-        target = folder.target();
-        if (!opt.plot) return;
-        auto info = plot::info_from_summary(folder.file("summary.json"));
-        info.waterway = opt.waterway;
-        plot::plot_run(io::read_trajectory_csv(folder.file("trajectory.csv")), info,
-                       folder.file("plot.png"));
-      });
+      run_to_folder(s, opt.out_dir, nullptr, opt.plot ? &rows : nullptr, extra,
+                    [&](const OutputFolder& folder, const RunOutput& done) {
+                      target = folder.target();
+                      if (!opt.plot) return;
+                      auto info = plot::info_from_summary(done.summary);
+                      info.waterway = opt.waterway;
+                      plot::plot_run(rows.trajectory(), info, folder.file("plot.png"));
+                    });
   for (const auto& w : run.result.warnings) std::cerr << "ftsim: warning: " << w << "\n";
   if (!run.result.failure.empty()) {
     // The run went wrong: its outputs are written (status "failed" in summary.json) but it

@@ -176,15 +176,20 @@ void draw_ship(cv::Mat& img, const Panel& p, double x, double y, double psi, dou
 }  // namespace
 
 PlotInfo info_from_summary(const std::string& path) {
-  PlotInfo info;
   std::ifstream in(path);
-  if (!in) return info;
+  if (!in) return {};
   nlohmann::json j;
   try {
     in >> j;
   } catch (const std::exception&) {
-    return info;  // not a summary: plot without it
+    return {};  // not a summary: plot without it
   }
+  return info_from_summary(j);
+}
+
+PlotInfo info_from_summary(const nlohmann::json& j) {
+  PlotInfo info;
+  if (!j.is_object()) return info;
   char buf[256];
   const auto num = [&](const char* k) -> std::optional<double> {
     if (j.contains(k) && j[k].is_number()) return j[k].get<double>();

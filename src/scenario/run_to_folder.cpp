@@ -5,10 +5,10 @@
 
 namespace ftsim {
 
-RunOutput run_to_folder(const Scenario& s, const std::string& dir,
-                        std::shared_ptr<const ShipModel> ship, RowSink* also,
-                        const std::vector<std::pair<std::string, std::string>>& extra,
-                        const std::function<void(const OutputFolder&)>& before_commit) {
+RunOutput run_to_folder(
+    const Scenario& s, const std::string& dir, std::shared_ptr<const ShipModel> ship, RowSink* also,
+    const std::vector<std::pair<std::string, std::string>>& extra,
+    const std::function<void(const OutputFolder&, const RunOutput&)>& before_commit) {
   OutputFolder folder(dir);
   RunOutput run;
   {
@@ -18,7 +18,7 @@ RunOutput run_to_folder(const Scenario& s, const std::string& dir,
   }
   write_run_files(run, folder.path());
   for (const auto& [name, text] : extra) io::write_file_atomic(folder.file(name), text);
-  if (before_commit) before_commit(folder);
+  if (before_commit) before_commit(folder, run);
   folder.commit();
   return run;
 }

@@ -2,6 +2,7 @@
 // PNG plot of a run (OpenCV drawing): the track (north up, east right, equal scale, ship outline
 // every few seconds) next to time histories of heading, rudder, speed, yaw rate and propeller
 // rate, each panel with axes, ticks, grid and labels.
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@ struct PlotInfo {
 
 /// Title, subtitle and ship size from a summary.json written by ftsim (missing file: defaults).
 PlotInfo info_from_summary(const std::string& summary_json_path);
+/// The same from a run's summary in memory (what summary.json holds).
+PlotInfo info_from_summary(const nlohmann::json& summary);
 
 /// Draw and write the PNG (atomically). The trajectory needs time, x, y and heading columns;
 /// panels whose columns are missing are left out. InputError if the track is too short to plot.
