@@ -94,38 +94,9 @@ def tune(method: str = "imc", *, K: float, T: float, beta: Optional[float] = Non
     IMC with beta_c = beta (s; tuned on a 1/scale model if scale is given, eq. 10.3), or Fossen
     with zeta and omega_n / omega_b (rad/s). n (rps): also the propeller-adaptive coefficients
     Kpn, Kin, Kdn (Table 10.4)."""
-    if not (K > 0):
-        raise _native.InputError("K must be > 0 (starboard rudder gives a starboard yaw rate)")
-    if not (T > 0):
-        raise _native.InputError("T must be > 0")
-    j: dict[str, Any] = {"method": method, "K_per_s": K, "T_s": T}
-    if method == "fossen":
-        if omega_n is not None and omega_b is not None:
-            raise _native.InputError("give --omega-n or --omega-b, not both")
-        if omega_n is not None:
-            kp, ki, kd, wn = _native.fossen_pid_wn(K, T, zeta, omega_n)
-        else:
-            wb = omega_b if omega_b is not None else 1.0 / T
-            kp, ki, kd, wn = _native.fossen_pid(K, T, zeta, wb)
-            j["omega_b_rad_s"] = wb
-        j.update(omega_n_rad_s=wn, zeta=zeta)
-    elif method == "imc":
-        if beta is None or not (beta > 0):
-            raise _native.InputError("tune --method imc needs --beta (s) > 0")
-        bc = beta
-        if scale is not None:
-            j.update(beta_c_model_s=beta, scale=scale)
-            bc = _native.beta_c_full_scale(beta, scale)
-        j["beta_c_s"] = bc
-        kp, ki, kd = _native.imc_pid(K, T, bc)
-    else:
-        raise _native.InputError(f"unknown tuning method '{method}' (imc, fossen)")
-    j.update(Kp=kp, Ki=ki, Kd=kd)
-    if n is not None:
-        if not (n > 0):
-            raise _native.InputError("--n must be > 0 (rps)")
-        kpn, kin, kdn = _native.adaptive_coefficients(kp, ki, kd, n)
-        j.update(n_rps=n, Kpn=kpn, Kin=kin, Kdn=kdn)
+    # The workflow is the library's (analysis/pid_tuning.hpp), as `ftsim tune` runs it.
+    j: dict[str, Any] = {"method": method}
+    j.update(_native.tune_heading_pid(method, K, T, beta, scale, zeta, omega_n, omega_b, n))
     return j
 
 

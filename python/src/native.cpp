@@ -28,7 +28,7 @@
 
 #include "ftsim/analysis/grey_relational.hpp"
 #include "ftsim/analysis/identification.hpp"
-#include "ftsim/autopilot/controllers/tuning.hpp"
+#include "ftsim/analysis/pid_tuning.hpp"
 #include "ftsim/autopilot/metrics.hpp"
 #include "ftsim/core/blas_threads.hpp"
 #include "ftsim/core/error.hpp"
@@ -370,27 +370,25 @@ void bind_design(nb::module_& m) {
     const an::SteeringParams q = an::steering_to_full_scale(p, lambda);
     return std::make_tuple(q.K, q.T, q.T1, q.T2, q.T3, q.alpha, q.delta0);
   });
-  m.def("imc_pid", [](double K, double T, double beta_c) {
-    const auto g = ftsim::autopilot::imc_pid(K, T, beta_c);
-    return std::make_tuple(g.kp, g.ki, g.kd);
-  });
-  m.def("fossen_pid", [](double K, double T, double zeta, double wb) {
-    const auto g = ftsim::autopilot::fossen_pid(K, T, zeta, wb);
-    return std::make_tuple(g.kp, g.ki, g.kd, g.wn);
-  });
-  m.def("fossen_pid_wn", [](double K, double T, double zeta, double wn) {
-    const auto g = ftsim::autopilot::fossen_pid_wn(K, T, zeta, wn);
-    return std::make_tuple(g.kp, g.ki, g.kd, g.wn);
-  });
-  m.def("adaptive_coefficients", [](double kp, double ki, double kd, double n) {
-    ftsim::autopilot::TunedPid g;
-    g.kp = kp;
-    g.ki = ki;
-    g.kd = kd;
-    const auto a = ftsim::autopilot::adaptive_coefficients(g, n);
-    return std::make_tuple(a.kp, a.ki, a.kd);
-  });
-  m.def("beta_c_full_scale", &ftsim::autopilot::beta_c_full_scale);
+  m.def(
+      "tune_heading_pid",
+      [](const std::string& method, double K, double T, std::optional<double> beta,
+         std::optional<double> scale, double zeta, std::optional<double> omega_n,
+         std::optional<double> omega_b, std::optional<double> n) {
+        an::PidTuningRequest q;
+        q.method = method;
+        q.K = K;
+        q.T = T;
+        q.beta = beta;
+        q.scale = scale;
+        q.zeta = zeta;
+        q.omega_n = omega_n;
+        q.omega_b = omega_b;
+        q.n = n;
+        return an::tune_heading_pid(q).values;
+      },
+      "method"_a, "K"_a, "T"_a, "beta"_a.none(), "scale"_a.none(), "zeta"_a, "omega_n"_a.none(),
+      "omega_b"_a.none(), "n"_a.none());
   m.def("performance_metrics", [](const std::vector<std::pair<std::string, std::string>>& columns,
                                   const nb::ndarray<const double, nb::ndim<2>, nb::c_contig>& data,
                                   const std::string& rudder, double from, double to) {

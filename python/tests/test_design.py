@@ -29,6 +29,27 @@ def test_identify_and_tune_equal_cli(cli, tmp_path):
         ftsim.tune("imc", K=-1, T=T, beta=1.5)
 
 
+def test_tune_is_the_library_workflow_of_the_cli(cli):
+    # One implementation (analysis/pid_tuning.hpp) behind `ftsim tune` and ftsim.tune: the same
+    # report for each method, the same checks (Python once skipped the zeta check), in Python terms.
+    cases = [("fossen", {"zeta": 0.8, "omega_n": 0.05}), ("fossen", {"omega_b": 0.04, "n": 1.2}),
+             ("fossen", {}), ("imc", {"beta": 20.0}), ("imc", {"beta": 1.5, "scale": 75})]
+    for method, kw in cases:
+        args = ["tune", "--method", method, "--K", 0.05, "--T", 40, "--json"]
+        for k, v in kw.items():
+            args += ["--" + k.replace("_", "-"), v]
+        ref = json.loads(cli(*args).stdout)
+        got = ftsim.tune(method, K=0.05, T=40, **kw)
+        assert got == ref, (method, kw)
+    for kw, message in (({"zeta": 0.0}, r"^zeta must be > 0$"),
+                        ({"zeta": float("nan")}, r"^zeta must be a finite number$"),
+                        ({"omega_n": -1.0}, r"^omega_n must be > 0$")):
+        with pytest.raises(ftsim.InputError, match=message):
+            ftsim.tune("fossen", K=0.05, T=40, **kw)
+    with pytest.raises(ftsim.InputError, match=r"^beta must be > 0$"):
+        ftsim.tune("imc", K=0.05, T=40, beta=0.0)
+
+
 def test_evaluate_ranks_like_cli(cli, tmp_path):
     dirs = []
     for name in ("l7_course_pid", "l7_course_fuzzy"):

@@ -13,6 +13,7 @@
 #include "ftsim/analysis/gain_schedule.hpp"
 #include "ftsim/analysis/gain_sweep.hpp"
 #include "ftsim/analysis/identification.hpp"
+#include "ftsim/analysis/pid_tuning.hpp"
 #include "ftsim/autopilot/controllers/tuning.hpp"
 #include "ftsim/autopilot/io/autopilot_config.hpp"
 #include "ftsim/core/error.hpp"
@@ -75,57 +76,22 @@ nlohmann::json tune_pid(const TuneArgs& a) {
   nlohmann::json j;
   j["method"] = a.method;
   const auto [K, T] = nomoto(a, j);
-  if (!(K > 0)) throw InputError("K must be > 0 (starboard rudder gives a starboard yaw rate)");
-  if (!(T > 0)) throw InputError("T must be > 0");
-  j["K_per_s"] = K;
-  j["T_s"] = T;
-  autopilot::TunedPid g;
-  if (a.method == "fossen") {
-    const double zeta = require_finite(a.zeta, "--zeta");
-    if (!(zeta > 0)) throw InputError("--zeta must be > 0");
-    if (a.o_wn->count() && a.o_wb->count())
-      throw InputError("give --omega-n or --omega-b, not both");
-    if (a.o_wn->count()) {
-      if (!(require_finite(a.omega_n, "--omega-n") > 0)) throw InputError("--omega-n must be > 0");
-      g = autopilot::fossen_pid_wn(K, T, zeta, a.omega_n);  // Table 10.2 steps 4-6
-    } else {
-      double wb = 1.0 / T;  // (5.8)
-      if (a.o_wb->count()) wb = require_finite(a.omega_b, "--omega-b");
-      if (!(wb > 0)) throw InputError("--omega-b must be > 0");
-      g = autopilot::fossen_pid(K, T, zeta, wb);
-      j["omega_b_rad_s"] = wb;
-    }
-    j["omega_n_rad_s"] = g.wn;
-    j["zeta"] = zeta;
-  } else {
-    if (!a.o_beta->count()) throw InputError("tune --method imc needs --beta (s)");
-    double bc = require_finite(a.beta, "--beta");
-    if (!(bc > 0)) throw InputError("--beta must be > 0");
-    if (a.o_scale->count()) {
-      // (10.3): beta_c tuned on the 1/lambda model, used on full scale.
-      j["beta_c_model_s"] = bc;
-      j["scale"] = require_finite(a.scale, "--scale");
-      if (!(a.scale > 0)) throw InputError("--scale must be > 0");
-      bc = autopilot::beta_c_full_scale(bc, a.scale);
-    }
-    j["beta_c_s"] = bc;
-    g = autopilot::imc_pid(K, T, bc);
-  }
-  j["Kp"] = g.kp;
-  j["Ki"] = g.ki;
-  j["Kd"] = g.kd;
-  std::map<std::string, double> fields;
-  if (a.o_n->count()) {
-    if (!(require_finite(a.n, "--n") > 0)) throw InputError("--n must be > 0 (rps)");
-    const auto ad = autopilot::adaptive_coefficients(g, a.n);  // Table 10.4 steps 6-8
-    j["n_rps"] = a.n;
-    j["Kpn"] = ad.kp;
-    j["Kin"] = ad.ki;
-    j["Kdn"] = ad.kd;
-    fields = {{"COURSECONTROL_P", ad.kp}, {"COURSECONTROL_I", ad.ki}, {"COURSECONTROL_D", ad.kd}};
-  } else {
-    fields = {{"COURSECONTROL_P", g.kp}, {"COURSECONTROL_I", g.ki}, {"COURSECONTROL_D", g.kd}};
-  }
+  PidTuningRequest q;
+  q.method = a.method;
+  q.K = K;
+  q.T = T;
+  q.zeta = a.zeta;
+  const auto given = [](CLI::Option* o, double v) {
+    return o->count() ? std::optional<double>(v) : std::nullopt;
+  };
+  q.beta = given(a.o_beta, a.beta);
+  q.scale = given(a.o_scale, a.scale);
+  q.omega_n = given(a.o_wn, a.omega_n);
+  q.omega_b = given(a.o_wb, a.omega_b);
+  q.n = given(a.o_n, a.n);
+  const PidTuning tuned = tune_heading_pid(q);
+  for (const auto& [k, v] : tuned.values) j[k] = v;
+  const std::map<std::string, double>& fields = tuned.autopilot_fields;
   if (!a.write.empty()) {
     const auto cfg = autopilot::read_autopilot_config(io::load_xml(a.write));
     const bool adaptive = cfg.controller == autopilot::ControllerCode::AdaptivePid;
