@@ -18,7 +18,7 @@ echo "== the five slowest tests (ctest's own times)"
 echo "== the Python package (python/tests, against build/ftsim)"
 cd "$here"
 FTSIM_CLI="$here/build/ftsim" "$here/.venv/bin/python" -m pytest -q -p no:cacheprovider python/tests \
-  --ignore=python/tests/test_fmu.py  # run by ctest (Fmu.FmpyCoSimulation)
+  --ignore=python/tests/test_fmu.py --ignore=python/tests/test_gis_report.py  # run by ctest (Fmu.FmpyCoSimulation, Gis.ExportAndStudyReport)
 
 if [ "${FTSIM_SANITIZERS:-1}" = 1 ]; then
   asan="$here/build-asan"

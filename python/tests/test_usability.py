@@ -127,26 +127,39 @@ def test_ship_pickles_by_content_and_loads_elsewhere(tmp_path):
     assert r.kpis == ref.kpis
 
 
-def _interrupt_after(event, delay):
-    """SIGINT to this process `delay` s after `event` is set; returns [time sent]."""
-    sent = []
+class _interrupt_after:
+    """SIGINT to this process `delay` s after `event` is set (`sent`: [time sent]); a context
+    manager that, on leaving, stops the signal that was not sent yet, so that a run which ended
+    before it cannot be hit by it later (a failing test, not an interrupted pytest)."""
 
-    def go():
-        event.wait(60)
-        time.sleep(delay)
-        sent.append(time.monotonic())
-        os.kill(os.getpid(), signal.SIGINT)
+    def __init__(self, event, delay):
+        self.sent, self._done = [], threading.Event()
 
-    threading.Thread(target=go, daemon=True).start()
-    return sent
+        def go():
+            event.wait(60)
+            if not self._done.wait(delay):
+                self.sent.append(time.monotonic())
+                os.kill(os.getpid(), signal.SIGINT)
+
+        self._thread = threading.Thread(target=go, daemon=True)
+
+    def __enter__(self):
+        self._thread.start()
+        return self.sent
+
+    def __exit__(self, *exc):
+        self._done.set()
+        self._thread.join()
+        return False
 
 
 def test_ctrl_c_stops_a_run_within_half_a_second_and_keeps_its_rows():
     started = threading.Event()
     started.set()
-    sent = _interrupt_after(started, 1.0)
-    with pytest.raises(ftsim.Interrupted) as e:
-        ftsim.run(PANAMA)  # ~2-6 s of work
+    # 0.25 s into the run: the transit takes 0.6-6 s of work (fast quiet host to loaded one; with
+    # 1 s the run ended first on a quiet host).
+    with _interrupt_after(started, 0.25) as sent, pytest.raises(ftsim.Interrupted) as e:
+        ftsim.run(PANAMA)
     stopped = time.monotonic()
     assert stopped - sent[0] < 0.5
     r = e.value.result
@@ -158,8 +171,7 @@ def test_ctrl_c_stops_a_run_within_half_a_second_and_keeps_its_rows():
 def test_ctrl_c_stops_a_two_thread_batch_and_returns_the_finished_cases():
     cases = [{"kind": "run", "scenario": PANAMA, "speed_kn": v} for v in (6, 7, 8, 9, 10, 11)]
     first = threading.Event()
-    sent = _interrupt_after(first, 0.1)
-    with pytest.raises(ftsim.Interrupted) as e:
+    with _interrupt_after(first, 0.1) as sent, pytest.raises(ftsim.Interrupted) as e:
         ftsim.batch(cases, jobs=2, progress=lambda done, n: first.set() if done else None)
     stopped = time.monotonic()
     assert stopped - sent[0] < 0.5
