@@ -22,6 +22,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/output_error.hpp"
 #include "ftsim/fmu/variables.hpp"
+#include "ftsim/io/xml_writer.hpp"
 #include "ftsim/scenario/scenario.hpp"
 
 namespace fs = std::filesystem;
@@ -108,29 +109,6 @@ fs::path common_ancestor(const std::set<fs::path>& files) {
   return base;
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
-}
-
 std::string num(double x) {
   if (std::isinf(x)) return x > 0 ? "INF" : "-INF";  // xs:double
   std::ostringstream s;
@@ -177,8 +155,8 @@ std::string model_description(Kind kind, const std::string& model_name, const st
   const std::string id = kind == Kind::ship ? "ftsim_ship" : "ftsim_controller";
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-    << "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"" << xml_escape(model_name)
-    << "\" guid=\"" << guid << "\" description=\"" << xml_escape(description)
+    << "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"" << io::xml_escape(model_name)
+    << "\" guid=\"" << guid << "\" description=\"" << io::xml_escape(description)
     << "\" generationTool=\"ftsim " << ftsim_version()
     << "\" variableNamingConvention=\"flat\" numberOfEventIndicators=\"0\">\n"
     << "  <CoSimulation modelIdentifier=\"" << id
@@ -213,8 +191,8 @@ std::string model_description(Kind kind, const std::string& model_name, const st
                             : v.causality == Causality::output ? "output"
                                                                : "parameter";
     x << "    <!-- " << k + 1 << " --><ScalarVariable name=\"" << v.name << "\" valueReference=\""
-      << v.value_reference << "\" description=\"" << xml_escape(v.description) << "\" causality=\""
-      << causality << "\" variability=\""
+      << v.value_reference << "\" description=\"" << io::xml_escape(v.description)
+      << "\" causality=\"" << causality << "\" variability=\""
       << (v.causality == Causality::parameter ? "fixed"
           : discrete                          ? "discrete"
                                               : "continuous")
@@ -272,23 +250,6 @@ class Zip {
   zipFile z_ = nullptr;
 };
 
-void layout_from_state(const ftsim_measurement& m, fmu::Layout& l) {
-  for (int j = 0; j < 6; ++j) {
-    l.eta[j] = m.eta[j];
-    l.nu[j] = m.nu[j];
-  }
-  for (int i = 0; i < FTSIM_MAX_RUDDERS && i < m.n_rudders; ++i) l.rudder[i] = m.rudder[i];
-  for (int i = 0; i < FTSIM_MAX_PROPELLERS && i < m.n_propellers; ++i) {
-    l.rps[i] = m.rps[i];
-    l.pitch[i] = m.pitch[i];
-  }
-  l.depth = m.depth;
-  l.current_north = m.current_north;
-  l.current_east = m.current_east;
-  l.bank_port = m.bank_distance_port;
-  l.bank_starboard = m.bank_distance_starboard;
-}
-
 void ship_state(const std::string& scenario, ftsim_ship_info& info, ftsim_measurement& m) {
   ftsim_ship* h = nullptr;
   char msg[1024] = "";
@@ -334,7 +295,7 @@ void make_fmu(Kind kind, const FmuArgs& a) {
     l.n_rudders = info.n_rudders;
     l.n_propellers = info.n_propellers;
     l.has_pitch = info.has_pitch != 0;
-    layout_from_state(m, l);
+    fmu::layout_from_state(m, l);
     stop = info.duration;
     step = info.control_period;
     description = "ftsim's ship model of scenario " + a.scenario +
@@ -346,7 +307,7 @@ void make_fmu(Kind kind, const FmuArgs& a) {
     if (!a.scenario.empty()) {
       ftsim_measurement m;
       ship_state(a.scenario, info, m);
-      layout_from_state(m, l);
+      fmu::layout_from_state(m, l);
       o.control_period = info.control_period;
       o.environment_scenario = a.scenario.c_str();
     }

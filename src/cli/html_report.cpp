@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "ftsim/core/datetime.hpp"
+#include "ftsim/io/xml_writer.hpp"
 
 namespace ftsim::cli {
 
@@ -14,28 +15,8 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        o += "&amp;";
-        break;
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += c;
-    }
-  }
-  return o;
-}
+/// Text for HTML and SVG (the same escapes as XML).
+std::string esc(const std::string& s) { return io::xml_escape(s); }
 
 std::string num(double v, int prec = 4) {
   if (!std::isfinite(v)) return "";

@@ -178,20 +178,7 @@ struct Instance {
         ftsim_ship_close(&ship);
       }
     }
-    for (int j = 0; j < 6; ++j) {
-      l.eta[j] = m.eta[j];
-      l.nu[j] = m.nu[j];
-    }
-    for (int i = 0; i < FTSIM_MAX_RUDDERS && i < m.n_rudders; ++i) l.rudder[i] = m.rudder[i];
-    for (int i = 0; i < FTSIM_MAX_PROPELLERS && i < m.n_propellers; ++i) {
-      l.rps[i] = m.rps[i];
-      l.pitch[i] = m.pitch[i];
-    }
-    l.depth = m.depth;
-    l.current_north = m.current_north;
-    l.current_east = m.current_east;
-    l.bank_port = m.bank_distance_port;
-    l.bank_starboard = m.bank_distance_starboard;
+    ftsim::fmu::layout_from_state(m, l);
     vars = ftsim::fmu::variables(kind, l);
     real.assign(vars.size(), 0.0);
     integer.assign(vars.size(), 0);

@@ -106,6 +106,23 @@ void orders(Table& t, Causality c, const Layout& l) {
 
 }  // namespace
 
+void layout_from_state(const ftsim_measurement& m, Layout& l) {
+  for (int j = 0; j < 6; ++j) {
+    l.eta[j] = m.eta[j];
+    l.nu[j] = m.nu[j];
+  }
+  for (int i = 0; i < FTSIM_MAX_RUDDERS && i < m.n_rudders; ++i) l.rudder[i] = m.rudder[i];
+  for (int i = 0; i < FTSIM_MAX_PROPELLERS && i < m.n_propellers; ++i) {
+    l.rps[i] = m.rps[i];
+    l.pitch[i] = m.pitch[i];
+  }
+  l.depth = m.depth;
+  l.current_north = m.current_north;
+  l.current_east = m.current_east;
+  l.bank_port = m.bank_distance_port;
+  l.bank_starboard = m.bank_distance_starboard;
+}
+
 std::vector<Variable> variables(Kind kind, const Layout& l) {
   Table t;
   if (kind == Kind::ship) {

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "ftsim/c/ftsim.h"
+
 namespace ftsim::fmu {
 
 enum class Kind { ship, controller };
@@ -76,6 +78,10 @@ struct Layout {
   double bank_starboard = std::numeric_limits<double>::infinity();
   double control_period = 0;  // controller: its parameter's start (0 = RunFreq)
 };
+
+/// The state and the environment sample of a measurement (the C interface's ship state) as the
+/// layout's start values; sizes and control_period are left as they are.
+void layout_from_state(const ftsim_measurement& m, Layout& l);
 
 /// The unit's variables in the order of modelDescription.xml (value reference = position).
 std::vector<Variable> variables(Kind kind, const Layout& layout);
