@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The Q-Flex LNG carrier crossing central San Francisco Bay at 8 kn in the real SFBOFS (FVCOM 4.3)
-     nowcast of 2024-05-23: bathymetry h, water level zeta and depth-averaged currents (20 sigma
-     layers) from the mesh's hourly frames. Local frame origin 37.82 N, 122.42 W. -->
+     nowcast of 2024-05-23: bathymetry h, water level zeta and the current over the ship's 12 m
+     draft (current_depth default "draft": the 20 sigma layers weighted by their overlap with the
+     top 12 m) from the mesh's hourly frames. Local frame origin 37.82 N, 122.42 W. -->
 <scenario name="sf_bay_crossing">
   <coeff name="ship" type="string" value="../ships/qflex_lng"/>
   <coeff name="autopilot" type="string" value="../autopilots/qflex_track_sf_bay.xml"/>

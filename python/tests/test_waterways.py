@@ -249,3 +249,166 @@ def test_at_outside_and_bad_points(cli):
     assert r.returncode == 2 and "--at" in r.stderr
     r = cli("mesh", WS, "--crs", "EPSG:999999", check=False)
     assert r.returncode == 2 and "EPSG:999999" in r.stderr
+
+
+def sf_layer_means(T):
+    """Per rule, the SF Bay current per (time, node) computed here from the file's own siglev, h,
+    zeta, u, v: per element the layers weighted by their overlap (in metres below the free surface)
+    with [0, min(T, h + zeta)] (draft), the top layer (surface) or their thickness (depth_mean),
+    then the mean over the node's elements."""
+    d = netCDF4.Dataset(SF)
+    h, zeta = d["h"][:].data.astype(float), d["zeta"][:].data.astype(float)
+    nv = d["nv"][:].data.T - 1
+    u, v = d["u"][:].data.astype(float), d["v"][:].data.astype(float)
+    siglev = d["siglev"][:].data.astype(float)
+    sig_e = siglev[:, nv].mean(axis=2)  # (levels, nele)
+    nn, nt, nl = h.size, zeta.shape[0], u.shape[1]
+    cnt = np.bincount(nv.ravel(), minlength=nn)
+
+    def to_nodes(fe):
+        s = np.zeros(nn)
+        for k in range(3):
+            np.add.at(s, nv[:, k], fe)
+        return s / cnt
+
+    out = {}
+    for rule in ("draft", "surface", "depth_mean"):
+        un, vn = np.zeros((nt, nn)), np.zeros((nt, nn))
+        for k in range(nt):
+            D = (h + zeta[k])[nv].mean(axis=1)  # water column per element (m)
+            top, bot = -sig_e[:-1] * D, -sig_e[1:] * D  # layer bounds below the surface (m)
+            if rule == "draft":
+                w = np.clip(np.minimum(bot, np.minimum(T, D)) - np.maximum(top, 0.0), 0.0, None)
+            elif rule == "surface":
+                w = np.zeros((nl, nv.shape[0]))
+                w[0] = 1.0
+            else:
+                w = bot - top
+            w = w / w.sum(axis=0)
+            un[k], vn[k] = to_nodes((u[k] * w).sum(axis=0)), to_nodes((v[k] * w).sum(axis=0))
+        out[rule] = (un, vn)
+    lon, lat = d["lon"][:].data.astype(float) - 360.0, d["lat"][:].data.astype(float)
+    return lon, lat, out
+
+
+def test_sf_bay_current_over_the_draft(cli):
+    """issue 23: --current-depth draft (T = 12 m, the Q-Flex's) | surface | depth_mean at nodes of
+    the SF Bay file against the numpy oracle, to 1e-9 relative; the rules differ as the data says."""
+    T = 12.0
+    lon, lat, ref = sf_layer_means(T)
+    rng = np.random.default_rng(23)
+    nodes = rng.choice(lon.size, 8, replace=False)
+    frames = [0, 3, 7]
+    pts = []
+    for n in nodes:
+        for k in frames:
+            pts += ["--at", f"{float(lon[n])!r},{float(lat[n])!r},2024-05-23T0{k}:00:00Z"]
+    for rule in ("draft", "surface", "depth_mean"):
+        info = mesh_json(cli, SF, "--current-depth", rule, "--draft", T, *pts)
+        assert f"current_depth={rule}" in info["current_method"], info["current_method"]
+        un, vn = ref[rule]
+        i = 0
+        for n in nodes:
+            for k in frames:
+                p = info["points"][i]
+                i += 1
+                assert p["inside"], p
+                assert p["current_east_ms"] == pytest.approx(un[k, n], rel=1e-9, abs=1e-10)
+                assert p["current_north_ms"] == pytest.approx(vn[k, n], rel=1e-9, abs=1e-10)
+    # --draft alone means the draft rule; neither: the depth mean (today's ftsim mesh output).
+    assert "current_depth=draft" in mesh_json(cli, SF, "--draft", T)["current_method"]
+    assert "current_depth=depth_mean" in mesh_json(cli, SF)["current_method"]
+    # The data: over the top 12 m the current differs from the depth mean by up to 0.433 m/s
+    # (node 20 1-based, h 36.7 m, 03:00: 0.146 against 0.573 m/s; only 40 of the 551 nodes are
+    # deeper than 12 m, elsewhere the two are the same) and from the surface layer by more.
+    spd = {r: np.hypot(*ref[r]) for r in ref}
+    dv = np.hypot(ref["draft"][0] - ref["depth_mean"][0], ref["draft"][1] - ref["depth_mean"][1])
+    ds = np.hypot(ref["draft"][0] - ref["surface"][0], ref["draft"][1] - ref["surface"][1])
+    assert 0.43 < dv.max() < 0.44, dv.max()
+    assert ds.max() > 0.05, ds.max()
+    assert np.all(np.isfinite(spd["draft"]))
+    # A draft deeper than every water column is the depth mean.
+    deep = mesh_json(cli, SF, "--draft", 500, *pts[:6])["points"]
+    shallow = mesh_json(cli, SF, "--current-depth", "depth_mean", *pts[:6])["points"]
+    for a, b in zip(deep, shallow):
+        assert a["current_east_ms"] == pytest.approx(b["current_east_ms"], rel=1e-12, abs=1e-14)
+
+
+def test_current_depth_misspelt_and_missing_draft(cli):
+    r = cli("mesh", SF, "--current-depth", "draught", "--draft", 12, check=False)
+    assert r.returncode == 2 and "current_depth='draught'" in r.stderr and "draft" in r.stderr
+    r = cli("mesh", SF, "--current-depth", "draft", check=False)
+    assert r.returncode == 2 and "--draft" in r.stderr, r.stderr
+    # A 2-D file: every rule is the same value, said in the method (not refused).
+    info = mesh_json(cli, SD, "--crs", "EPSG:32611", "--bed-var", "elevation", "--bed-positive",
+                     "up", "--total-depth-var", "depth", "--current-depth", "surface")
+    if "current_method" in info:
+        assert "2-D current" in info["current_method"]
+
+
+def write_small_fvcom(path, wet_nodes, wet_cells):
+    """Two triangles (4 nodes) near 37.8 N, 122.4 W, 2 frames, 2 sigma layers; u = 1 m/s in the
+    top layer, 0.2 in the bottom one; the flags as given (time, node) / (time, nele)."""
+    d = netCDF4.Dataset(path, "w")
+    d.createDimension("node", 4)
+    d.createDimension("nele", 2)
+    d.createDimension("three", 3)
+    d.createDimension("siglay", 2)
+    d.createDimension("siglev", 3)
+    d.createDimension("time", None)
+    d.createDimension("DateStrLen", 26)
+    lon = np.array([237.60, 237.61, 237.61, 237.60])
+    lat = np.array([37.80, 37.80, 37.81, 37.81])
+    d.createVariable("lon", "f4", ("node",))[:] = lon
+    d.createVariable("lat", "f4", ("node",))[:] = lat
+    d.createVariable("nv", "i4", ("three", "nele"))[:] = np.array([[1, 1], [2, 3], [3, 4]])
+    d.createVariable("h", "f4", ("node",))[:] = np.array([20.0, 20.0, 20.0, 20.0])
+    d.createVariable("siglev", "f4", ("siglev", "node"))[:] = np.array([[0.0] * 4, [-0.5] * 4,
+                                                                        [-1.0] * 4])
+    times = d.createVariable("Times", "S1", ("time", "DateStrLen"))
+    for k, s in enumerate(["2024-05-23T00:00:00.000000", "2024-05-23T01:00:00.000000"]):
+        times[k] = netCDF4.stringtochar(np.array([s], "S26"))
+    d.createVariable("zeta", "f4", ("time", "node"))[:] = np.zeros((2, 4))
+    u = np.zeros((2, 2, 2))
+    u[:, 0, :], u[:, 1, :] = 1.0, 0.2
+    d.createVariable("u", "f4", ("time", "siglay", "nele"))[:] = u
+    d.createVariable("v", "f4", ("time", "siglay", "nele"))[:] = np.zeros((2, 2, 2))
+    if wet_nodes is not None:
+        d.createVariable("wet_nodes", "i4", ("time", "node"))[:] = wet_nodes
+    if wet_cells is not None:
+        d.createVariable("wet_cells", "i4", ("time", "nele"))[:] = wet_cells
+    d.close()
+    return lon.astype(np.float32).astype(float) - 360.0, lat.astype(np.float32).astype(float)
+
+
+def test_fvcom_wet_dry_flags(cli, tmp_path):
+    """The SF Bay file flags every node and cell wet in all 10 frames (checked here), so a small
+    FVCOM file written here carries dry ones: in frame 1 node 3 (1-based 4) and element 2 are dry.
+    A dry node has water depth 0 (`dry`: a ship grounds); a dry cell has no current."""
+    d = netCDF4.Dataset(SF)
+    assert d["wet_nodes"][:].min() == 1 and d["wet_cells"][:].min() == 1
+    wn = np.array([[1, 1, 1, 1], [1, 1, 1, 0]])
+    wc = np.array([[1, 1], [1, 0]])
+    f = tmp_path / "small_fvcom.nc"
+    lon, lat = write_small_fvcom(f, wn, wc)
+    def at(n, k):
+        return ["--at", f"{float(lon[n])!r},{float(lat[n])!r},2024-05-23T0{k}:00:00Z"]
+
+    info = mesh_json(cli, f, "--draft", 5, *at(3, 0), *at(3, 1), *at(0, 1), *at(2, 1))
+    p0, p1, q, r = info["points"]
+    assert not p0["dry"] and p0["water_depth_m"] == pytest.approx(20.0, abs=1e-4)
+    assert p1["dry"] and p1["water_depth_m"] == pytest.approx(0.0, abs=1e-4)
+    # Over the draft (5 m of 20, all in the top layer): 1 m/s where wet; node 4 sits only on the
+    # dry element 2: no current; node 1 (element 1 wet) keeps it.
+    assert p0["current_east_ms"] == pytest.approx(1.0, abs=1e-6)
+    assert p1["current_east_ms"] == pytest.approx(0.0, abs=1e-12)
+    assert q["current_east_ms"] == pytest.approx(1.0, abs=1e-6) and not q["dry"]
+    # Node 3 (1-based) touches both elements: the mean over its wet ones (element 1).
+    assert r["current_east_ms"] == pytest.approx(1.0, abs=1e-6)
+    assert "wet/dry flags read (1 dry node-frames" in info["current_method"]
+    assert "; 1 dry cell-frames" in info["current_method"]
+    # wet_cells alone: a node is dry when all its elements are (FVCOM's rule).
+    lon, lat = write_small_fvcom(f, None, wc)
+    info = mesh_json(cli, f, "--current-depth", "depth_mean", *at(3, 1), *at(2, 1))
+    assert info["points"][0]["dry"] and not info["points"][1]["dry"]
+    assert info["points"][1]["current_east_ms"] == pytest.approx(0.6, abs=1e-6)

@@ -1,7 +1,8 @@
 // ftsim mesh FILE [--crs CRS] [--origin-lat DEG --origin-lon DEG] [--nodes CSV]
 //                 [--at X,Y[,TIME]]... [--at-crs CRS] [--json]
 //                 [--bed-var V --bed-positive up|down --level-var V --total-depth-var V
-//                  --u-var V --v-var V --bedlevtype N --reference-date UTC --format F]
+//                  --u-var V --v-var V --bedlevtype N --reference-date UTC --format F
+//                  --current-depth draft|surface|depth_mean --draft T]
 // Reads a mesh (UGRID / D-Flow FM / FVCOM / SELAFIN), prints its size, frame, the PROJ operation
 // that placed it, its time axis and warnings; optionally writes its nodes in the local frame
 // (x north, y east, bed depth) and samples points (--at): bed depth, water level, water depth,
@@ -21,7 +22,7 @@
 
 namespace {
 struct MeshArgs {
-  std::string file, crs, nodes, at_crs, reference_date;
+  std::string file, crs, nodes, at_crs, reference_date, current_depth;
   ftsim::MeshReadOptions o;
   std::vector<std::string> at;
   bool json = false;
@@ -148,6 +149,12 @@ const ftsim::cli::Registrar reg("mesh", [](CLI::App& app) {
   s->add_option("--bedlevtype", a->o.bedlevtype, "D-Flow FM BedlevType (1, 3, 4, 5, 6)");
   s->add_option("--reference-date", a->reference_date,
                 "SELAFIN: UTC time of time 0 for a file without a date");
+  s->add_option("--current-depth", a->current_depth,
+                "layered files: the current over the draft (needs --draft), the surface layer "
+                "or the depth mean: draft | surface | depth_mean (default: draft with --draft, "
+                "else depth_mean)");
+  s->add_option("--draft", a->o.draft, "ship's draft T (m) for --current-depth draft")
+      ->check(CLI::PositiveNumber);
   s->add_option("--nodes", a->nodes, "write the nodes (x north, y east, bed depth) to this CSV");
   s->add_option("--at", a->at,
                 "sample X,Y[,TIME] (X, Y in --at-crs, default the file's CRS; TIME UTC, default "
@@ -158,6 +165,10 @@ const ftsim::cli::Registrar reg("mesh", [](CLI::App& app) {
   s->callback([a] {
     ftsim::MeshReadOptions o = a->o;
     if (a->lat < 1e8 && a->lon < 1e8) o.origin = ftsim::GeoPoint{a->lat, a->lon};
+    o.current_depth = !a->current_depth.empty() ? a->current_depth
+                      : std::isfinite(o.draft)  ? "draft"
+                                                : "depth_mean";
+    ftsim::check_current_depth(o.current_depth, {"--current-depth", 0, ""});
     if (!a->nodes.empty()) {  // both targets checked at once (never a device, FIFO or link)
       ftsim::output::file_target(a->nodes);
       ftsim::output::file_target(a->nodes + ".triangles.csv");
@@ -175,6 +186,7 @@ const ftsim::cli::Registrar reg("mesh", [](CLI::App& app) {
     j["crs_operation"] = d->crs_operation;
     j["frame_origin"] = {{"lat_deg", d->frame.origin().lat}, {"lon_deg", d->frame.origin().lon}};
     if (d->has_bed()) j["bed_rule"] = d->bed_rule;
+    if (d->has_current()) j["current_method"] = d->current_method;
     if (!d->times.empty()) {
       j["frames"] = d->times.size();
       if (d->undated) {

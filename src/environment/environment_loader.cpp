@@ -216,6 +216,9 @@ CurrentSpec read_current(const io::XmlSection& s, const std::string& base_dir) {
   c.where = s.where();
   if (c.type == "mesh") {
     c.mesh = read_mesh_source(s, base_dir);
+    // The current's vertical rule (issue 23): over the ship's draft unless the file says.
+    c.mesh.options.current_depth = text_field(s, "current_depth", "draft");
+    check_current_depth(c.mesh.options.current_depth, s.where());
   } else if (c.type == "uniform") {
     c.speed = s.real("speed", "m/s");
     c.direction_to = s.real("direction_to", "rad", "deg");
@@ -253,11 +256,13 @@ std::shared_ptr<const DepthField> make_depth_field(const BathymetrySpec& b, Envi
 }
 
 std::unique_ptr<CurrentField> make_current(const CurrentSpec& c, std::optional<double> start,
-                                           EnvironmentData& data) {
+                                           double draft, EnvironmentData& data) {
   if (c.type == "mesh") {
     if (!start)
       throw InputError(c.where, "a mesh current needs the run's start time (start_time, UTC)");
-    return std::make_unique<MeshCurrent>(data.mesh(c.mesh.file, c.mesh.options), *start);
+    MeshReadOptions o = c.mesh.options;
+    if (o.current_depth == "draft") o.draft = draft;  // the ship's static draft T
+    return std::make_unique<MeshCurrent>(data.mesh(c.mesh.file, o), *start);
   }
   if (c.type == "uniform") return std::make_unique<UniformCurrent>(c.speed, c.direction_to);
   if (c.type == "series") return std::make_unique<SeriesCurrent>(c.series);
@@ -431,7 +436,7 @@ std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec, const
     env->depth = std::make_shared<ConstantDepth>(depth);
   }
   env->rho = spec.rho.value_or(ship.rho);
-  if (spec.current) env->current = make_current(*spec.current, spec.start_time, data);
+  if (spec.current) env->current = make_current(*spec.current, spec.start_time, ship.draft, data);
   env->level_offset = spec.water_level_offset;
   if (!std::isfinite(spec.water_level_offset))
     throw InputError(spec.where, "water level offset must be finite");
@@ -492,8 +497,15 @@ std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec, const
   }
   if (const auto* ml = dynamic_cast<const MeshWaterLevel*>(env->level_field.get()))
     note_mesh(ml->data(), "water_level");
-  if (const auto* mc = dynamic_cast<const MeshCurrent*>(env->current.get()))
+  if (const auto* mc = dynamic_cast<const MeshCurrent*>(env->current.get())) {
     note_mesh(mc->data(), "current");
+    // Which current the trajectory's current_north / current_east columns hold (issue 23).
+    const std::string& rule = spec.current->mesh.options.current_depth;
+    env->notes.emplace_back("current_depth",
+                            rule == "draft" ? "draft (mean over 0.." + std::to_string(ship.draft) +
+                                                  " m below the free surface, the ship's draft)"
+                                            : rule);
+  }
   env->wind_speed = spec.wind_speed;
   env->wind_from = spec.wind_from;
   return env;

@@ -10,8 +10,10 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <set>
 
 #include "ftsim/core/datetime.hpp"
+#include "ftsim/core/nearest_name.hpp"
 #include "ftsim/core/registry.hpp"
 #include "ftsim/core/shared_library.hpp"
 #include "ftsim/core/text.hpp"
@@ -464,7 +466,135 @@ RawMesh read_ugrid(const NcFile& f, const std::string& topo, const MeshReadOptio
 }
 
 // ---------------------------------------------------------------- FVCOM
-RawMesh read_fvcom(const NcFile& f) {
+/// A (time, X) variable as frames of `n` values, or none when the file lacks it.
+std::vector<std::vector<long long>> int_frames(const NcFile& f, const std::string& name,
+                                               std::size_t nt, std::size_t n) {
+  std::vector<std::vector<long long>> out;
+  if (!f.has(name)) return out;
+  const auto all = f.integers(name);
+  if (all.size() != nt * n)
+    throw InputError(f.where(name), "expected (time, " + std::to_string(n) + " values)");
+  for (std::size_t k = 0; k < nt; ++k)
+    out.emplace_back(all.begin() + static_cast<long>(k * n),
+                     all.begin() + static_cast<long>((k + 1) * n));
+  return out;
+}
+
+/// FVCOM's wet/dry flags (wet_nodes, wet_cells: 1 water, 0 land) per frame. Without wet_nodes a
+/// node is dry when every element around it is (FVCOM's own rule); without both, all wet.
+struct WetDry {
+  std::vector<std::vector<long long>> nodes, cells;  // [frame][node], [frame][element]
+  bool any() const { return !nodes.empty() || !cells.empty(); }
+};
+WetDry read_wet_dry(const NcFile& f, const RawMesh& m, std::size_t nt, std::size_t ne) {
+  WetDry w;
+  const std::size_t nn = m.x.size();
+  w.nodes = int_frames(f, "wet_nodes", nt, nn);
+  w.cells = int_frames(f, "wet_cells", nt, ne);
+  if (w.nodes.empty() && !w.cells.empty())
+    for (const auto& wc : w.cells) {
+      std::vector<long long> wn(nn, 0);
+      for (std::size_t e = 0; e < ne; ++e)
+        if (wc[e] != 0)
+          for (int k = 0; k < 3; ++k)
+            wn[static_cast<std::size_t>(m.cell_nodes[3 * e + static_cast<std::size_t>(k)])] = 1;
+      w.nodes.push_back(std::move(wn));
+    }
+  return w;
+}
+
+/// Element values onto the nodes: the mean over the node's wet elements; a node with none is 0
+/// (no flow on land).
+std::vector<double> wet_faces_to_nodes(const std::vector<double>& face,
+                                       const std::vector<long long>* wet, const RawMesh& m) {
+  if (!wet) return faces_to_nodes(face, m);
+  std::vector<double> masked(face);
+  bool all_dry = true;
+  for (std::size_t e = 0; e < masked.size(); ++e) {
+    if ((*wet)[e] == 0) masked[e] = kNaN;
+    all_dry = all_dry && (*wet)[e] == 0;
+  }
+  std::vector<double> out =
+      all_dry ? std::vector<double>(m.x.size(), kNaN) : faces_to_nodes(masked, m);
+  for (double& v : out)
+    if (std::isnan(v)) v = 0.0;
+  return out;
+}
+
+/// The sigma levels of each element (mean of its nodes' siglev; 0 at the surface, -1 at the
+/// bed), [element][level]; equal layers when the file has no siglev.
+std::vector<double> element_levels(const NcFile& f, const RawMesh& m, std::size_t nl,
+                                   std::size_t ne) {
+  const std::size_t nn = m.x.size();
+  std::vector<double> sig((nl + 1) * ne);
+  for (std::size_t e = 0; e < ne; ++e)
+    for (std::size_t l = 0; l <= nl; ++l)
+      sig[e * (nl + 1) + l] = -static_cast<double>(l) / static_cast<double>(nl);
+  if (!f.has("siglev")) return sig;
+  const auto lev = f.doubles("siglev");
+  if (lev.size() != (nl + 1) * nn) throw InputError(f.where("siglev"), "expected (siglev, node)");
+  for (std::size_t e = 0; e < ne; ++e)
+    for (std::size_t l = 0; l <= nl; ++l) {
+      double s = 0;
+      for (int k = 0; k < 3; ++k)
+        s += lev[l * nn +
+                 static_cast<std::size_t>(m.cell_nodes[3 * e + static_cast<std::size_t>(k)])];
+      sig[e * (nl + 1) + l] = s / 3.0;
+    }
+  for (std::size_t e = 0; e < ne; ++e)
+    for (std::size_t l = 0; l < nl; ++l)
+      if (!(sig[e * (nl + 1) + l] >= sig[e * (nl + 1) + l + 1]))
+        throw InputError(f.where("siglev"), "sigma levels not decreasing");
+  return sig;
+}
+
+/// The weights of one element's layers under the current's vertical rule (they sum to 1).
+/// `sig` = its nl + 1 sigma levels, `depth` = h + zeta there (m), `draft` (m). depth_mean: each
+/// layer by its thickness; surface: the top layer; draft: each layer by its overlap with
+/// [0, min(draft, depth)] below the free surface (sigma z = zeta + sigma (h + zeta)), i.e. the
+/// mean current over the ship's draft. A dry column (depth <= 0) takes the top layer.
+void layer_weights(const std::string& rule, const double* sig, std::size_t nl, double depth,
+                   double draft, double* w) {
+  double tot = 0;
+  for (std::size_t l = 0; l < nl; ++l) {
+    if (rule == "surface") {
+      w[l] = l == 0 ? 1.0 : 0.0;
+    } else if (rule == "draft") {
+      const double reach = depth > 0 ? std::min(draft / depth, 1.0) : 0.0;  // in sigma, down
+      w[l] = std::max(0.0, std::min(-sig[l + 1], reach) - std::max(-sig[l], 0.0));
+    } else {
+      w[l] = sig[l] - sig[l + 1];
+    }
+    tot += w[l];
+  }
+  if (!(tot > 0)) {
+    if (rule == "depth_mean") throw InputError("FVCOM: zero water column (siglev)");
+    for (std::size_t l = 0; l < nl; ++l) w[l] = l == 0 ? 1.0 : 0.0;
+    return;
+  }
+  for (std::size_t l = 0; l < nl; ++l) w[l] /= tot;
+}
+
+/// What the current is, for output descriptions (summary.json current_method, ftsim mesh).
+std::string layered_method(const std::string& rule, double draft, std::size_t nl) {
+  const std::string layers = std::to_string(nl) + " sigma layers";
+  std::string r;
+  if (rule == "draft") {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "current_depth=draft: mean over the draft (0..%.3f m below the free surface) "
+                  "of the %s, each weighted by its overlap",
+                  draft, layers.c_str());
+    r = buf;
+  } else if (rule == "surface") {
+    r = "current_depth=surface: the top of the " + layers;
+  } else {
+    r = "current_depth=depth_mean: depth mean of the " + layers + " (thickness-weighted)";
+  }
+  return r + ", element values averaged onto the nodes";
+}
+
+RawMesh read_fvcom(const NcFile& f, const MeshReadOptions& opt) {
   RawMesh m;
   m.format = "fvcom";
   m.where = f.where();
@@ -494,59 +624,76 @@ RawMesh read_fvcom(const NcFile& f) {
       m.level.emplace_back(z.begin() + static_cast<long>(k * nn),
                            z.begin() + static_cast<long>((k + 1) * nn));
   }
-  if (f.has("ua") && f.has("va")) {  // depth-averaged velocities written by FVCOM
-    m.current_method = "depth mean (FVCOM ua, va), element values averaged onto the nodes";
+  const WetDry wet = read_wet_dry(f, m, nt, ne);
+  auto wet_cells = [&](std::size_t k) { return wet.cells.empty() ? nullptr : &wet.cells[k]; };
+  const bool layered = f.has("u") && f.has("v");
+  if (!layered && f.has("ua") && f.has("va")) {  // depth-averaged velocities written by FVCOM
+    m.current_method =
+        "depth mean (FVCOM ua, va: one layer, so current_depth=" + opt.current_depth +
+        " is the same value), element values averaged onto the nodes";
     const auto ua = f.doubles("ua"), va = f.doubles("va");
     for (std::size_t k = 0; k < nt; ++k) {
       std::vector<double> fu(ua.begin() + static_cast<long>(k * ne),
                              ua.begin() + static_cast<long>((k + 1) * ne));
       std::vector<double> fv(va.begin() + static_cast<long>(k * ne),
                              va.begin() + static_cast<long>((k + 1) * ne));
-      m.u_east.push_back(faces_to_nodes(fu, m));
-      m.v_north.push_back(faces_to_nodes(fv, m));
+      m.u_east.push_back(wet_faces_to_nodes(fu, wet_cells(k), m));
+      m.v_north.push_back(wet_faces_to_nodes(fv, wet_cells(k), m));
     }
-  } else if (f.has("u") && f.has("v")) {
-    // Depth average over the sigma layers, each weighted by its thickness (siglev differences,
-    // mean over the element's nodes; equal layers give the plain mean).
+  } else if (layered) {
+    // Per element and frame: the layers weighted by the vertical rule (layer_weights).
     const auto su = f.shape("u");
     if (su.size() != 3 || su[0] != nt || su[2] != ne)
       throw InputError(f.where("u"), "expected u(time, siglay, nele)");
     const std::size_t nl = su[1];
-    std::vector<double> wts(nl * ne, 1.0 / static_cast<double>(nl));
-    if (f.has("siglev")) {
-      const auto lev = f.doubles("siglev");
-      if (lev.size() != (nl + 1) * nn)
-        throw InputError(f.where("siglev"), "expected (siglev, node)");
-      for (std::size_t e = 0; e < ne; ++e) {
-        double tot = 0;
-        for (std::size_t l = 0; l < nl; ++l) {
-          double th = 0;
-          for (int k = 0; k < 3; ++k) {
-            const auto n =
-                static_cast<std::size_t>(m.cell_nodes[3 * e + static_cast<std::size_t>(k)]);
-            th += (lev[l * nn + n] - lev[(l + 1) * nn + n]) / 3.0;
-          }
-          if (!(th >= 0)) throw InputError(f.where("siglev"), "sigma levels not decreasing");
-          wts[l * ne + e] = th;
-          tot += th;
-        }
-        if (!(tot > 0)) throw InputError(f.where("siglev"), "zero water column");
-        for (std::size_t l = 0; l < nl; ++l) wts[l * ne + e] /= tot;
-      }
-    }
-    m.current_method = "depth mean of the " + std::to_string(nl) +
-                       " sigma layers (thickness-weighted), element values averaged onto the nodes";
+    const std::string& rule = opt.current_depth;
+    if (rule == "draft" && !(opt.draft > 0))
+      throw InputError(f.where("u"),
+                       "current_depth=draft needs the ship's draft (ftsim mesh: --draft T), or "
+                       "current_depth=\"surface\"|\"depth_mean\"");
+    if (rule == "draft" && (m.bed.empty() || m.level.empty()))
+      throw InputError(f.where("u"), "current_depth=draft needs h and zeta (the water column)");
+    const std::vector<double> sig = element_levels(f, m, nl, ne);
+    m.current_method = layered_method(rule, opt.draft, nl);
     const auto u = f.doubles("u"), v = f.doubles("v");
+    std::vector<double> w(nl);
     for (std::size_t k = 0; k < nt; ++k) {
       std::vector<double> fu(ne, 0.0), fv(ne, 0.0);
-      for (std::size_t l = 0; l < nl; ++l)
-        for (std::size_t e = 0; e < ne; ++e) {
-          fu[e] += wts[l * ne + e] * u[(k * nl + l) * ne + e];  // NaN propagates: no data
-          fv[e] += wts[l * ne + e] * v[(k * nl + l) * ne + e];
+      for (std::size_t e = 0; e < ne; ++e) {
+        double depth = 0;  // h + zeta, mean of the element's nodes
+        if (rule == "draft")
+          for (int j = 0; j < 3; ++j) {
+            const auto n =
+                static_cast<std::size_t>(m.cell_nodes[3 * e + static_cast<std::size_t>(j)]);
+            depth += (m.bed[n] + m.level[k][n]) / 3.0;
+          }
+        layer_weights(rule, &sig[e * (nl + 1)], nl, depth, opt.draft, w.data());
+        for (std::size_t l = 0; l < nl; ++l) {
+          if (w[l] == 0) continue;
+          fu[e] += w[l] * u[(k * nl + l) * ne + e];  // NaN propagates: no data
+          fv[e] += w[l] * v[(k * nl + l) * ne + e];
         }
-      m.u_east.push_back(faces_to_nodes(fu, m));
-      m.v_north.push_back(faces_to_nodes(fv, m));
+      }
+      m.u_east.push_back(wet_faces_to_nodes(fu, wet_cells(k), m));
+      m.v_north.push_back(wet_faces_to_nodes(fv, wet_cells(k), m));
     }
+  }
+  // A dry node (wet_nodes 0): the free surface at the bed, water depth 0, so the sampled depth
+  // says dry there (a ship grounds, as on any dry cell); linear in time to the wet frames.
+  if (wet.any()) {
+    std::size_t dry_nodes = 0, dry_cells = 0;
+    for (std::size_t k = 0; k < nt; ++k) {
+      for (std::size_t n = 0; n < nn; ++n)
+        if (wet.nodes[k][n] == 0) {
+          ++dry_nodes;
+          if (!m.level.empty() && !m.bed.empty()) m.level[k][n] = -m.bed[n];
+        }
+      if (!wet.cells.empty())
+        for (std::size_t e = 0; e < ne; ++e) dry_cells += wet.cells[k][e] == 0;
+    }
+    m.current_method += "; FVCOM wet/dry flags read (" + std::to_string(dry_nodes) +
+                        " dry node-frames: water depth 0; " + std::to_string(dry_cells) +
+                        " dry cell-frames: no current)";
   }
   return m;
 }
@@ -589,7 +736,7 @@ const bool kMeshFormatsRegistered = [] {
                     return topo.empty() && f->has("nv") && f->has("lon");
                   },
                   [](const std::string&, const NcFile* f, const std::string&,
-                     const MeshReadOptions&) { return read_fvcom(*f); }});
+                     const MeshReadOptions& opt) { return read_fvcom(*f, opt); }});
   r.add("ugrid",
         {true,
          [](const std::string&, const NcFile*, const std::string& topo) { return !topo.empty(); },
@@ -605,7 +752,8 @@ const bool kMeshFormatsRegistered = [] {
 
 }  // namespace
 
-RawMesh read_raw_mesh(const std::string& path, const MeshReadOptions& opt) {
+namespace {
+RawMesh read_raw_mesh_as_given(const std::string& path, const MeshReadOptions& opt) {
   (void)kMeshFormatsRegistered;
   std::ifstream probe(path, std::ios::binary);
   if (!probe) throw InputError({path, 0, ""}, "mesh file not found");
@@ -632,6 +780,31 @@ RawMesh read_raw_mesh(const std::string& path, const MeshReadOptions& opt) {
   throw InputError(f.where(),
                    "not a mesh ftsim can read (no UGRID mesh_topology, no D-Flow FM "
                    "NetNode_x/NetElemNode, no FVCOM nv/lon/lat)");
+}
+
+}  // namespace
+
+void check_current_depth(const std::string& rule, const SourceLocation& where) {
+  static const std::set<std::string> known = {"draft", "surface", "depth_mean"};
+  if (!known.count(rule))
+    throw InputError(where, "current_depth='" + rule + "'" + text::did_you_mean(rule, known) +
+                                " (known: draft, surface, depth_mean)");
+}
+
+namespace {
+/// A 2-D current (one value over the water column: UGRID / D-Flow FM 2-D, SELAFIN, FVCOM ua/va)
+/// is the same under every vertical rule: said, not refused.
+RawMesh note_vertical_rule(RawMesh m, const MeshReadOptions& opt) {
+  if (!m.u_east.empty() && m.format != "fvcom")
+    m.current_method +=
+        "; a 2-D current (one layer), so current_depth=" + opt.current_depth + " is the same value";
+  return m;
+}
+}  // namespace
+
+RawMesh read_raw_mesh(const std::string& path, const MeshReadOptions& opt) {
+  check_current_depth(opt.current_depth, {path, 0, "current_depth"});
+  return note_vertical_rule(read_raw_mesh_as_given(path, opt), opt);
 }
 
 }  // namespace ftsim

@@ -1,5 +1,6 @@
 #include "ftsim/scenario/resources.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <future>
@@ -72,11 +73,14 @@ std::shared_ptr<const MeshData> Resources::mesh(const std::string& path,
                                                 const MeshReadOptions& opt) {
   char org[64] = "";
   if (opt.origin) std::snprintf(org, sizeof org, "%.10f,%.10f", opt.origin->lat, opt.origin->lon);
-  const std::string key = "mesh|" + canonical_key(path) + "|" + opt.format + "|" + opt.crs + "|" +
-                          org + "|" + opt.bed_variable + "|" + opt.bed_positive + "|" +
-                          opt.level_variable + "|" + opt.total_depth_variable + "|" +
-                          opt.u_variable + "|" + opt.v_variable + "|" +
-                          std::to_string(opt.bedlevtype) + "|" + std::to_string(opt.reference_time);
+  char draft[32] = "";  // the current over the draft depends on it (MeshReadOptions::draft)
+  if (std::isfinite(opt.draft)) std::snprintf(draft, sizeof draft, "%.17g", opt.draft);
+  const std::string key =
+      "mesh|" + canonical_key(path) + "|" + opt.format + "|" + opt.crs + "|" + org + "|" +
+      opt.bed_variable + "|" + opt.bed_positive + "|" + opt.level_variable + "|" +
+      opt.total_depth_variable + "|" + opt.u_variable + "|" + opt.v_variable + "|" +
+      std::to_string(opt.bedlevtype) + "|" + std::to_string(opt.reference_time) + "|" +
+      opt.current_depth + "|" + draft;
   return std::static_pointer_cast<const MeshData>(
       get(key, &Loads::meshes, [&] { return load_mesh(path, opt); }));
 }

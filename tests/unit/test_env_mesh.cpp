@@ -244,6 +244,62 @@ TEST(EnvMesh, FvcomSanFranciscoBay) {
   EXPECT_THROW(c.at(9.5 * 3600.0, x0, y0), SimulationError);
 }
 
+// issue 23: the current's vertical rule from the environment file (default: over the draft), a
+// misspelt value named, and the rule the run used stated (summary.json's environment notes).
+// The values themselves against numpy: python/tests/test_waterways.py.
+TEST(EnvMesh, FvcomCurrentOverTheDraft) {
+  Particulars p;
+  p.lpp = 309.1;
+  p.beam = 50;
+  p.draft = 12;
+  const std::string dir = data("sf_central_bay");
+  auto env_with = [&](const std::string& attr) {
+    EnvironmentSpec spec = read_environment(
+        io::parse_xml(R"(<environment><current type="mesh" file="sfbofs_fvcom_20240523.nc")" +
+                      attr + "/></environment>"),
+        dir);
+    spec.start_time = parse_utc("2024-05-23T03:00:00Z");
+    return make_environment(spec, p);
+  };
+  auto note = [](const Environment& e, const std::string& key) {
+    const auto* ce = dynamic_cast<const ConfinedEnvironment*>(&e);
+    for (const auto& [k, v] : ce->notes)
+      if (k == key) return v;
+    return std::string();
+  };
+  const auto draft = env_with(""), depth_mean = env_with(R"( current_depth="depth_mean")");
+  EXPECT_NE(note(*draft, "current_depth").find("draft (mean over 0..12"), std::string::npos);
+  EXPECT_NE(note(*draft, "current_method").find("current_depth=draft"), std::string::npos);
+  EXPECT_EQ(note(*depth_mean, "current_depth"), "depth_mean");
+  // Node 20 (1-based; h 36.7 m) at 03:00: the top 12 m flow at 0.146 m/s, the column at 0.573.
+  MeshReadOptions o;
+  o.origin = GeoPoint{37.82, -122.42};  // any frame: the node is sampled in its own
+  o.current_depth = "draft";
+  o.draft = 12;
+  const auto d = load_mesh(data("sf_central_bay/sfbofs_fvcom_20240523.nc"), o);
+  o.current_depth = "depth_mean";
+  const auto m = load_mesh(data("sf_central_bay/sfbofs_fvcom_20240523.nc"), o);
+  const double x = d->mesh->x()[19], y = d->mesh->y()[19], t = d->times[3];
+  const Vec3 vd = MeshCurrent(d, t).at(0, x, y).velocity,
+             vm = MeshCurrent(m, t).at(0, x, y).velocity;
+  EXPECT_NEAR(std::hypot(vd[0], vd[1]), 0.146, 5e-4);
+  EXPECT_NEAR(std::hypot(vm[0], vm[1]), 0.573, 5e-4);
+  // A misspelt rule: a named error with the suggestion; a field the bathymetry does not read is
+  // an unknown field there.
+  try {
+    env_with(R"( current_depth="depth-mean")");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'depth_mean'"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(read_environment(io::parse_xml(R"(<environment>
+      <bathymetry type="mesh" file="sfbofs_fvcom_20240523.nc" current_depth="draft"/>
+      </environment>)"),
+                                dir),
+               InputError);
+}
+
 TEST(EnvMesh, UgridSanDiegoBay) {
   MeshReadOptions o;
   o.bed_variable = "elevation";

@@ -54,7 +54,16 @@ struct MeshReadOptions {
   int bedlevtype = 0;
   // SELAFIN: the date of time 0 when the file has none (UTC s since 1970; NaN = not given).
   double reference_time = std::numeric_limits<double>::quiet_NaN();
+  // The current's vertical rule for a layered file (FVCOM sigma layers; issue 23): "depth_mean"
+  // (thickness-weighted over the water column), "surface" (the top layer) or "draft" (the mean
+  // over 0..draft below the free surface, needs `draft`). A 2-D file has one value for all three.
+  // The environment file's default is "draft" with the ship's draft (environment_loader.cpp).
+  std::string current_depth = "depth_mean";
+  double draft = std::numeric_limits<double>::quiet_NaN();  // m, for current_depth = "draft"
 };
+
+/// The values of MeshReadOptions::current_depth; InputError (with did-you-mean) for another.
+void check_current_depth(const std::string& rule, const SourceLocation& where);
 
 struct MeshData {
   std::shared_ptr<const TriMesh> mesh;
