@@ -552,8 +552,9 @@ std::vector<double> element_levels(const NcFile& f, const RawMesh& m, std::size_
 /// `sig` = its nl + 1 sigma levels, `depth` = h + zeta there (m), `draft` (m). depth_mean: each
 /// layer by its thickness; surface: the top layer; draft: each layer by its overlap with
 /// [0, min(draft, depth)] below the free surface (sigma z = zeta + sigma (h + zeta)), i.e. the
-/// mean current over the ship's draft. A dry column (depth <= 0) takes the top layer.
-void layer_weights(const std::string& rule, const double* sig, std::size_t nl, double depth,
+/// mean current over the ship's draft. A dry column (depth <= 0) takes the top layer. False when
+/// the sigma levels enclose no water column (depth_mean's weights are all zero).
+bool layer_weights(const std::string& rule, const double* sig, std::size_t nl, double depth,
                    double draft, double* w) {
   double tot = 0;
   for (std::size_t l = 0; l < nl; ++l) {
@@ -568,11 +569,12 @@ void layer_weights(const std::string& rule, const double* sig, std::size_t nl, d
     tot += w[l];
   }
   if (!(tot > 0)) {
-    if (rule == "depth_mean") throw InputError("FVCOM: zero water column (siglev)");
+    if (rule == "depth_mean") return false;
     for (std::size_t l = 0; l < nl; ++l) w[l] = l == 0 ? 1.0 : 0.0;
-    return;
+    return true;
   }
   for (std::size_t l = 0; l < nl; ++l) w[l] /= tot;
+  return true;
 }
 
 /// What the current is, for output descriptions (summary.json current_method, ftsim mesh).
@@ -667,7 +669,8 @@ RawMesh read_fvcom(const NcFile& f, const MeshReadOptions& opt) {
                 static_cast<std::size_t>(m.cell_nodes[3 * e + static_cast<std::size_t>(j)]);
             depth += (m.bed[n] + m.level[k][n]) / 3.0;
           }
-        layer_weights(rule, &sig[e * (nl + 1)], nl, depth, opt.draft, w.data());
+        if (!layer_weights(rule, &sig[e * (nl + 1)], nl, depth, opt.draft, w.data()))
+          throw InputError(f.where("siglev"), "zero water column at element " + std::to_string(e));
         for (std::size_t l = 0; l < nl; ++l) {
           if (w[l] == 0) continue;
           fu[e] += w[l] * u[(k * nl + l) * ne + e];  // NaN propagates: no data
