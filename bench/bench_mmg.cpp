@@ -7,7 +7,7 @@
 
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/dynamics.hpp"
 #include "ftsim/sim/pilot.hpp"
 #include "ftsim/sim/simulation.hpp"

@@ -16,8 +16,8 @@
 #include "ftsim/autopilot/pmtc/volg_baan.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/steady_state.hpp"
 
 namespace {

@@ -8,8 +8,8 @@
 
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/dynamics.hpp"
 #include "ftsim/study/batch.hpp"
 

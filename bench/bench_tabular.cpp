@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "ftsim/core/units.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/dynamics.hpp"
 #include "ftsim/sim/simulation.hpp"
 #include "ftsim/sim/steady_state.hpp"

@@ -2,8 +2,8 @@
 // control, track) and the unknown-field check, against the KVLCC2 L7 model.
 #include "ftsim/autopilot/io/autopilot_config.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/pilotfile/pilot_registry.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,7 +1,7 @@
 // <environment> section: uniform depth, water level, bathymetry (grid / points / canal files
 // under bathymetry/), currents, wind; then the Environment built from the typed spec.
 #include "ftsim/environment/environment_loader.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,5 +1,5 @@
 // Ship file with its components (the KVLCC2 folder's hull.xml beside it).
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

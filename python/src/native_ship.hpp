@@ -1,7 +1,7 @@
 #pragma once
 // The Ship of the Python module (ftsim.Ship): a ship model loaded from its folder, and, for a
 // ship whose tables were edited in memory (Ship.with_factor / with_table), the edited files the
-// model was loaded from (nothing is written: model/ship_loader.hpp's load_ship with a reader, as
+// model was loaded from (nothing is written: shipfile/ship_loader.hpp's load_ship with a reader, as
 // calibration loads its candidates).
 #include <memory>
 #include <string>

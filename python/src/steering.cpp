@@ -2,7 +2,7 @@
 // ftsim.Controller on the handles of the C interface (include/ftsim/c/ftsim.h), opened from
 // memory by capi/in_memory.hpp: the same code a C host or an FMU runs, not a second loop. And the
 // ship's tables in memory (Ship.tables, Ship.with_factor, Ship.with_table): the ship's files
-// parsed once, edited, and loaded by model/ship_loader.hpp's load_ship with a reader, as
+// parsed once, edited, and loaded by shipfile/ship_loader.hpp's load_ship with a reader, as
 // calibration loads its candidates; nothing is written.
 #include <nanobind/nanobind.h>
 #include <nanobind/stl/optional.h>
@@ -30,8 +30,8 @@
 #include "ftsim/capi/in_memory.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/io/xml_writer.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/scenario/scenario.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "native_ship.hpp"
 
 namespace nb = nanobind;

@@ -26,9 +26,9 @@
 #include "ftsim/io/csv.hpp"
 #include "ftsim/io/xml_writer.hpp"
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/record/safe_output.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/steady_state.hpp"
 #include "ftsim/sim/unreachable_speed.hpp"
 

@@ -23,8 +23,8 @@
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/record/safe_output.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 
 namespace ftsim::analysis {
 

@@ -174,7 +174,7 @@ std::string hull_tables_xml(const HullFitResult& fit, const std::string& provena
 #include "ftsim/io/csv.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/io/xml_writer.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 
 namespace ftsim::analysis {
 

@@ -18,10 +18,10 @@
 #include "ftsim/core/path_checks.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/pilotfile/pilot_registry.hpp"
 #include "ftsim/scenario/run_plan.hpp"
 #include "ftsim/scenario/scenario.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/simulation.hpp"
 
 namespace fs = std::filesystem;

@@ -9,8 +9,8 @@
 #include "ftsim/autopilot/metrics.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/pilotfile/pilot_registry.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include "command.hpp"
 #include "ftsim/analysis/calibration.hpp"
 #include "ftsim/core/error.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "regression_records.hpp"
 
 namespace {

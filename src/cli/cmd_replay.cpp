@@ -13,9 +13,9 @@
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/plot/run_plot.hpp"
 #include "ftsim/record/output_folder.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "replay_common.hpp"
 
 namespace {

@@ -35,7 +35,7 @@
 #include "ftsim/core/text.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "replay_common.hpp"
 
 namespace ftsim::cli {

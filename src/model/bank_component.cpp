@@ -10,7 +10,7 @@
 #include <numbers>
 
 #include "ftsim/model/bank_model.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/model/force_components.hpp"
 
 namespace ftsim {
 namespace {
@@ -44,20 +44,10 @@ class BankComponent : public ForceComponent {
   std::vector<double> diameters_;
 };
 
-const ComponentRegistrar reg("bank", [](const io::XmlSection& s, const ShipModel& m) {
-  BankCoefficients c;
-  c.a_y0 = s.real("a_y0");
-  c.a_y1 = s.real("a_y1");
-  c.a_yT = s.real("a_yT");
-  c.a_n0 = s.real("a_n0");
-  c.a_n1 = s.real("a_n1");
-  c.a_nT = s.real("a_nT");
-  c.c_infl0 = s.real_or("c_infl0", c.c_infl0);
-  c.c_infl1 = s.real_or("c_infl1", c.c_infl1);
-  if (!(c.c_infl0 > 0.5) || !(c.c_infl1 >= 0))
-    throw InputError(s.where(), "bank influence width coefficients must give y_infl > B/2");
-  return std::make_unique<BankComponent>(c, m);
-});
-
 }  // namespace
+
+std::unique_ptr<ForceComponent> make_bank_component(const BankCoefficients& c, const ShipModel& m) {
+  return std::make_unique<BankComponent>(c, m);
+}
+
 }  // namespace ftsim

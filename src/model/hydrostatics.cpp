@@ -3,29 +3,7 @@
 
 #include <cmath>
 
-#include "ftsim/model/ship_loader.hpp"
-
 namespace ftsim {
-
-HydrostaticsCoefficients read_hydrostatics(const io::XmlSection& s) {
-  HydrostaticsCoefficients c;
-  // Each field may be left out when another component (the tabular hull's Z_wdot, K_pdot,
-  // M_qdot, Z_w, K_p, M_q) gives that term; load_ship checks that exactly one component does.
-  double* fields[6] = {&c.heave_added_mass, &c.roll_added_inertia, &c.pitch_added_inertia,
-                       &c.heave_damping,    &c.roll_damping,       &c.pitch_damping};
-  for (unsigned i = 0; i < 6; ++i)
-    if (s.has(kHydrostaticsFields[i])) {
-      *fields[i] = s.real(kHydrostaticsFields[i]);
-      c.given |= 1u << i;
-    }
-  for (double a : {c.heave_added_mass, c.roll_added_inertia, c.pitch_added_inertia})
-    if (!(a >= 0)) throw InputError(s.where(), "hydrostatics: added-mass fractions must be >= 0");
-  for (double z : {c.heave_damping, c.roll_damping, c.pitch_damping})
-    if (!(z >= 0 && z < 1))
-      throw InputError(s.where(),
-                       "hydrostatics: damping (fraction of critical) must lie in [0, 1)");
-  return c;
-}
 
 Hydrostatics::Hydrostatics(HydrostaticsCoefficients c, const ShipModel& m) : c_(c) {
   const Particulars& p = m.particulars;
@@ -60,11 +38,5 @@ Vec6 Hydrostatics::forces(const ForceInput& in, ForceScratch&) const {
   f[kPitch] = -c55_ * in.eta[kPitch] - damping_[2] * in.nu_r[kPitch];
   return f;
 }
-
-namespace {
-const ComponentRegistrar kReg("hydrostatics", [](const io::XmlSection& s, const ShipModel& m) {
-  return std::unique_ptr<ForceComponent>(std::make_unique<Hydrostatics>(read_hydrostatics(s), m));
-});
-}  // namespace
 
 }  // namespace ftsim

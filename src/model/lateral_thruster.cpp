@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "ftsim/core/units.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/model/force_components.hpp"
 
 namespace ftsim {
 
@@ -52,31 +52,14 @@ class LateralThruster : public ForceComponent {
   std::string name_ = "bow_thruster";
 };
 
-const ComponentRegistrar kReg("lateral_thruster", [](const io::XmlSection& sec,
-                                                     const ShipModel& m) {
-  auto c = std::make_unique<LateralThruster>();
-  const auto id = sec.attribute("propeller");
-  if (!id) throw InputError(sec.where(), "lateral_thruster needs a propeller=\"<id>\" attribute");
-  const long k = io::parse_integer(*id, sec.where());
-  if (k < 1 || k > static_cast<long>(m.propellers.size()))
-    throw InputError(sec.where(), "propeller " + *id + " is not defined in the ship");
-  const PropellerSpec& p = m.propellers[static_cast<std::size_t>(k - 1)];
-  if (p.kind != PropellerKind::Bow && p.kind != PropellerKind::Stern)
-    throw InputError(sec.where(), "lateral_thruster on propeller " + *id +
-                                      ", whose kind is not bow or stern (set <coeff name=\"kind\" "
-                                      "type=\"string\" value=\"bow\"/> in the <propeller>)");
-  c->index = static_cast<int>(k - 1);
-  c->bollard = sec.real("bollard_thrust", "N", "N");
-  if (!(c->bollard > 0)) throw InputError(sec.where(), "bollard_thrust must be > 0");
-  if (const io::XmlTable* t = sec.find_table("speed_factor")) {
-    math::Axis a;
-    a.name = "speed_factor:U/u_jet";
-    a.breakpoints = t->column("U/u_jet", "-");
-    c->speed_factor = math::Table1D(a, t->column("factor", "-"), t->where());
-  }
-  return std::unique_ptr<ForceComponent>(std::move(c));
-});
-
 }  // namespace
+
+std::unique_ptr<ForceComponent> make_lateral_thruster(LateralThrusterCoefficients c) {
+  auto t = std::make_unique<LateralThruster>();
+  t->index = static_cast<int>(c.propeller);
+  t->bollard = c.bollard_thrust;
+  t->speed_factor = std::move(c.speed_factor);
+  return t;
+}
 
 }  // namespace ftsim

@@ -4,40 +4,8 @@
 
 #include "ftsim/core/units.hpp"
 #include "ftsim/model/mmg.hpp"
-#include "ftsim/model/ship_loader.hpp"
 
 namespace ftsim {
-
-MmgHullCoefficients read_mmg_hull(const io::XmlSection& s) {
-  MmgHullCoefficients c;
-  // Every coefficient is required: a missing or garbled one is an InputError naming it.
-  c.r0 = s.real("R0");
-  c.xvv = s.real("Xvv");
-  c.xvr = s.real("Xvr");
-  c.xrr = s.real("Xrr");
-  c.xvvvv = s.real("Xvvvv");
-  c.yv = s.real("Yv");
-  c.yr = s.real("Yr");
-  c.yvvv = s.real("Yvvv");
-  c.yvvr = s.real("Yvvr");
-  c.yvrr = s.real("Yvrr");
-  c.yrrr = s.real("Yrrr");
-  c.nv = s.real("Nv");
-  c.nr = s.real("Nr");
-  c.nvvv = s.real("Nvvv");
-  c.nvvr = s.real("Nvvr");
-  c.nvrr = s.real("Nvrr");
-  c.nrrr = s.real("Nrrr");
-  c.mx = s.real("mx");
-  c.my = s.real("my");
-  c.jz = s.real("Jz");
-  c.z_h = s.real("z_H", "m");
-  if (!(c.mx >= 0) || !(c.my >= 0) || !(c.jz >= 0))
-    throw InputError(s.where(), "mmg_hull: added masses mx, my, Jz must not be negative");
-  if (!(c.r0 >= 0))
-    throw InputError(s.where(), "mmg_hull: R0 (resistance coefficient) must not be negative");
-  return c;
-}
 
 MmgHull::MmgHull(MmgHullCoefficients c, const Particulars& p)
     : c_(c),
@@ -86,12 +54,5 @@ Vec6 MmgHull::forces(const ForceInput& in, ForceScratch&) const {
   f[kRoll] = -c_.z_h * f[kSway];  // side force acting z_H below the origin
   return f;
 }
-
-namespace {
-const ComponentRegistrar kReg("mmg_hull", [](const io::XmlSection& s, const ShipModel& m) {
-  return std::unique_ptr<ForceComponent>(
-      std::make_unique<MmgHull>(read_mmg_hull(s), m.particulars));
-});
-}  // namespace
 
 }  // namespace ftsim

@@ -2,30 +2,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "component_index.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/model/mmg.hpp"
-#include "ftsim/model/ship_loader.hpp"
 
 namespace ftsim {
-
-MmgPropellerCoefficients read_mmg_propeller(const io::XmlSection& s) {
-  MmgPropellerCoefficients c;
-  c.t_p = s.real("t_P");
-  c.w_p0 = s.real("w_P0");
-  c.k0 = s.real("k0");
-  c.k1 = s.real("k1");
-  c.k2 = s.real("k2");
-  c.c1 = s.real("C1");
-  c.c2_pos = s.real("C2_pos");
-  c.c2_neg = s.real("C2_neg");
-  if (!(c.t_p >= 0 && c.t_p < 1) || !(c.w_p0 >= 0 && c.w_p0 < 1))
-    throw InputError(s.where(), "mmg_propeller: t_P and w_P0 must lie in [0, 1)");
-  if (!(c.c1 >= 0) || !(c.c2_pos > 0) || !(c.c2_neg > 0))
-    throw InputError(s.where(), "mmg_propeller: C1 must be >= 0 and C2_pos, C2_neg > 0");
-  if (!(c.k0 > 0)) throw InputError(s.where(), "mmg_propeller: k0 (K_T at J = 0) must be > 0");
-  return c;
-}
 
 MmgPropeller::MmgPropeller(MmgPropellerCoefficients c, const ShipModel& m, std::size_t index)
     : c_(c),
@@ -77,21 +57,5 @@ Vec6 MmgPropeller::forces(const ForceInput& in, ForceScratch& scratch) const {
   f[kYaw] = -spec_.y * X;   // off-centre propeller (twin screw)
   return f;
 }
-
-namespace {
-const ComponentRegistrar kReg("mmg_propeller", [](const io::XmlSection& s, const ShipModel& m) {
-  const std::size_t k = detail::index_attribute(s, "propeller", m.propellers.size());
-  // The pitch of a CPP shifts the advance angle at which the design propeller is read
-  // (docs/tabular_model.md); K_T(J) = k0 + k1 J + k2 J^2 holds in the first quadrant only.
-  if (m.propellers[k].is_cpp())
-    throw InputError(s.where(), "propeller " + std::to_string(m.propellers[k].id) +
-                                    " has pitch_control cpp: controllable pitch needs a "
-                                    "tabular_propeller (four-quadrant C_T* over the advance "
-                                    "angle); the mmg_propeller K_T(J) polynomial is a "
-                                    "first-quadrant fit that a pitch change leaves");
-  return std::unique_ptr<ForceComponent>(
-      std::make_unique<MmgPropeller>(read_mmg_propeller(s), m, k));
-});
-}  // namespace
 
 }  // namespace ftsim

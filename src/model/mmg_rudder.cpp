@@ -2,31 +2,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "component_index.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/model/mmg.hpp"
-#include "ftsim/model/ship_loader.hpp"
 
 namespace ftsim {
-
-MmgRudderCoefficients read_mmg_rudder(const io::XmlSection& s) {
-  MmgRudderCoefficients c;
-  c.t_r = s.real("t_R");
-  c.a_h = s.real("a_H");
-  c.x_h = s.real("x_H");
-  c.gamma_pos = s.real("gamma_R_pos");
-  c.gamma_neg = s.real("gamma_R_neg");
-  c.l_r = s.real("l_R");
-  c.epsilon = s.real("epsilon");
-  c.kappa = s.real("kappa");
-  c.f_alpha = s.real("f_alpha");
-  if (!(c.t_r >= 0 && c.t_r < 1)) throw InputError(s.where(), "mmg_rudder: t_R must lie in [0, 1)");
-  if (!(c.epsilon > 0) || !(c.f_alpha > 0) || !(c.kappa >= 0 && c.kappa <= 1))
-    throw InputError(s.where(), "mmg_rudder: epsilon, f_alpha must be > 0 and kappa in [0, 1]");
-  if (!(c.gamma_pos >= 0) || !(c.gamma_neg >= 0))
-    throw InputError(s.where(), "mmg_rudder: gamma_R_pos and gamma_R_neg must be >= 0");
-  return c;
-}
 
 MmgRudder::MmgRudder(MmgRudderCoefficients c, const ShipModel& m, std::size_t rudder,
                      std::size_t propeller)
@@ -100,20 +79,5 @@ Vec6 MmgRudder::forces(const ForceInput& in, ForceScratch& scratch) const {
   f[kRoll] = -spec_.z * f[kSway];
   return f;
 }
-
-namespace {
-const ComponentRegistrar kReg("mmg_rudder", [](const io::XmlSection& s, const ShipModel& m) {
-  const std::size_t r = detail::index_attribute(s, "rudder", m.rudders.size());
-  const std::size_t p = detail::index_attribute(s, "propeller", m.propellers.size());
-  // The rudder reads the propeller's thrust and inflow from the scratch, so the propeller
-  // component must be evaluated first (components run in file order).
-  const std::string prop = "propeller" + std::to_string(m.propellers[p].id);
-  if (!m.find_component(prop))
-    throw InputError(s.where(), "mmg_rudder uses propeller " + std::to_string(m.propellers[p].id) +
-                                    ", but no '" + prop +
-                                    "' component is listed before it in the ship file");
-  return std::unique_ptr<ForceComponent>(std::make_unique<MmgRudder>(read_mmg_rudder(s), m, r, p));
-});
-}  // namespace
 
 }  // namespace ftsim

@@ -15,18 +15,10 @@
 #include <cmath>
 
 #include "ftsim/model/bank_model.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/model/force_components.hpp"
 
 namespace ftsim {
 namespace {
-
-bool flag(const io::XmlSection& s, const std::string& name, bool fallback) {
-  if (!s.has(name)) return fallback;
-  const std::string v = s.string(name);
-  if (v == "true" || v == "1" || v == "yes") return true;
-  if (v == "false" || v == "0" || v == "no") return false;
-  throw InputError(s.where(*s.find(name)), "expected true or false, found '" + v + "'");
-}
 
 class SquatComponent : public ForceComponent {
  public:
@@ -63,20 +55,11 @@ class SquatComponent : public ForceComponent {
   double bz_ = 0, bm_ = 0;
 };
 
-const ComponentRegistrar reg("squat", [](const io::XmlSection& s, const ShipModel& m) {
-  SquatCoefficients c;
-  c.c_sinkage = s.real_or("c_sinkage", c.c_sinkage);
-  c.c_trim = s.real_or("c_trim", c.c_trim);
-  c.channel_factor = flag(s, "channel_factor", true);
-  c.fr_max = s.real_or("fr_max", c.fr_max);
-  if (!(c.c_sinkage >= 0)) throw InputError(s.where(), "c_sinkage must be >= 0");
-  if (!(c.fr_max > 0 && c.fr_max < 1)) throw InputError(s.where(), "fr_max must be in (0, 1)");
-  const double zeta = s.real_or("damping_ratio", 0.5);
-  const auto& p = m.particulars;
-  if (!(p.waterplane_area > 0) || !(p.gm_l > 0) || !(p.volume > 0))
-    throw InputError(s.where(), "squat needs the particulars Aw, GM_L and volume > 0");
-  return std::make_unique<SquatComponent>(c, flag(s, "restoring", false), zeta, m);
-});
-
 }  // namespace
+
+std::unique_ptr<ForceComponent> make_squat_component(const SquatCoefficients& c, bool restoring,
+                                                     double damping_ratio, const ShipModel& m) {
+  return std::make_unique<SquatComponent>(c, restoring, damping_ratio, m);
+}
+
 }  // namespace ftsim

@@ -5,13 +5,10 @@
 
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
-#include "ftsim/model/ship_loader.hpp"
 
 namespace ftsim {
 
 namespace {
-constexpr const char* kDofNames[6] = {"X", "Y", "Z", "K", "M", "N"};
-constexpr const char* kAngleNames[3] = {"beta", "gamma", "chi"};
 constexpr const char* kTermNames[5] = {"beta", "gamma", "chi", "damping", "retardation"};
 
 double at_depth(const math::Table1D& t, double th) { return t.empty() ? 0.0 : t(th); }
@@ -268,93 +265,5 @@ Vec6 TabularHull::acceleration_forces(const ForceInput& in, const Vec6& a) const
   f[kPitch] = k4 * c(3) * std::abs(a[kSway]) + k5 * c(4) * std::abs(a[kYaw]);
   return f;
 }
-
-namespace {
-
-/// A table of coefficients vs T/h: its "T/h" column and the named ones (absent -> empty).
-template <std::size_t N>
-void read_coefficients(const io::XmlSection& sec, const char* table,
-                       const std::array<std::string_view, N>& names,
-                       std::array<math::Table1D, N>& out) {
-  const io::XmlTable* t = sec.find_table(table);
-  if (!t) return;
-  math::Axis th;
-  th.name = std::string(table) + ":T/h";
-  th.breakpoints = t->column("T/h", "-");
-  bool any = false;
-  for (std::size_t i = 0; i < N; ++i) {
-    const std::string n(names[i]);
-    if (!t->find_col(n)) continue;
-    out[i] = math::Table1D(th, t->column(n, "-"), t->where());
-    any = true;
-  }
-  // An unknown column is left unread: io::check_consumed names it (with "did you mean").
-  if (!any) throw InputError(t->where(), std::string("table '") + table + "' has no coefficient");
-}
-
-}  // namespace
-
-std::unique_ptr<TabularHull> read_tabular_hull(const io::XmlSection& sec, const ShipModel& m) {
-  auto h = std::make_unique<TabularHull>();
-  DepthTableSpec spec;
-  spec.second = {{"eps", "rad", "deg", true}, {"Fn_h", "-", "-", false}};
-  const DepthTableSpec speed_spec{"-", "-", false, {}};
-  int found = 0;
-  for (int d = 0; d < 6; ++d)
-    for (int a = 0; a < 3; ++a) {
-      const std::string n = std::string(kDofNames[d]) + "_" + kAngleNames[a];
-      h->tables[d][a] = read_depth_table(sec, n, spec);
-      found += h->tables[d][a].empty() ? 0 : 1;
-      h->speed_factor[d][a] = read_depth_table(sec, n + "_speed_factor", speed_spec);
-      if (!h->speed_factor[d][a].empty() && h->tables[d][a].empty())
-        throw InputError(sec.find_table(n + "_speed_factor")->where(),
-                         "speed factor for table '" + n + "', which is not given");
-      if (h->tables[d][a].second() == "eps" && m.propellers.empty())
-        throw InputError(sec.find_table(n)->where(),
-                         "table '" + n +
-                             "' takes the propeller loading angle eps but the ship has no "
-                             "propeller");
-    }
-  if (found == 0) throw InputError(sec.where(), "tabular hull has no coefficient tables");
-  for (const auto& t : sec.tables) {
-    bool known = t.name == "added_mass" || t.name == "damping" || t.name == "retardation" ||
-                 t.name == "retardation_kernel";
-    for (int d = 0; d < 6 && !known; ++d)
-      for (int a = 0; a < 3; ++a) {
-        const std::string n = std::string(kDofNames[d]) + "_" + kAngleNames[a];
-        if (t.name == n || t.name == n + "_speed_factor") known = true;
-      }
-    if (!known) throw InputError(t.where(), "unknown table '" + t.name + "' in tabular hull");
-  }
-  read_coefficients(sec, "added_mass", TabularHull::kAddedMassNames, h->added_mass);
-  read_coefficients(sec, "damping", TabularHull::kDampingNames, h->damping);
-  read_coefficients(sec, "retardation", TabularHull::kRetardationNames, h->retardation);
-  if (const io::XmlTable* k = sec.find_table("retardation_kernel")) {
-    if (!h->has_acceleration_forces())
-      throw InputError(k->where(), "retardation_kernel without a retardation table");
-    math::Axis s;
-    s.name = "retardation_kernel:t";
-    s.breakpoints = k->column("t", "s", "s");
-    const std::vector<double> kv = k->column("k", "1/s", "1/s");
-    if (s.breakpoints.size() < 2 || s.breakpoints.front() != 0.0)
-      throw InputError(k->where(), "retardation_kernel: the lag t must start at 0 s (>= 2 rows)");
-    double integral = 0.0;
-    for (std::size_t i = 1; i < kv.size(); ++i)
-      integral += 0.5 * (kv[i] + kv[i - 1]) * (s.breakpoints[i] - s.breakpoints[i - 1]);
-    if (std::abs(integral - 1.0) > 0.01)
-      throw InputError(k->where(), "retardation_kernel: the integral of k over t is " +
-                                       std::to_string(integral) +
-                                       ", must be 1 (the coefficients give the size, the kernel "
-                                       "the time shape)");
-    h->retardation_kernel = math::Table1D(s, kv, k->where());
-  }
-  return h;
-}
-
-namespace {
-const ComponentRegistrar kReg("tabular_hull", [](const io::XmlSection& s, const ShipModel& m) {
-  return std::unique_ptr<ForceComponent>(read_tabular_hull(s, m));
-});
-}  // namespace
 
 }  // namespace ftsim

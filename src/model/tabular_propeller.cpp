@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "ftsim/core/units.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/model/tabular_hull.hpp"
 
 namespace ftsim {
@@ -177,96 +176,5 @@ void TabularPropeller::add_mass(const ForceInput& in, Mat6& M) const {
   M(kYaw, kSway) -= a(4) * l4;
   M(kYaw, kYaw) -= a(5) * l5;
 }
-
-std::unique_ptr<TabularPropeller> read_tabular_propeller(const io::XmlSection& sec,
-                                                         const ShipModel& m) {
-  auto p = std::make_unique<TabularPropeller>();
-  const auto id = sec.attribute("propeller");
-  if (!id) throw InputError(sec.where(), "tabular_propeller needs a propeller=\"<id>\" attribute");
-  const long k = io::parse_integer(*id, sec.where());
-  if (k < 1 || k > static_cast<long>(m.propellers.size()))
-    throw InputError(sec.where(), "propeller " + *id + " is not defined in the ship");
-  p->index = static_cast<int>(k - 1);
-  p->ct_star = read_depth_table(sec, "CT_star", {}, true);
-  p->thrust_deduction = read_depth_table(sec, "thrust_deduction", {}, true);
-  if (sec.has("w")) {
-    const double w0 = sec.real("w", "-");
-    math::Axis one{{0.0}, math::EdgePolicy::Clamp, 0, "w"};
-    p->wake = DepthTable(math::Table2D(one, one, {{w0}}, sec.where()));
-    p->wake_constant = true;
-  } else {
-    p->wake = read_depth_table(sec, "wake", {}, true);
-  }
-  if (m.propellers[static_cast<std::size_t>(p->index)].is_cpp() &&
-      sec.find_table("induced_added_mass"))
-    throw InputError(sec.find_table("induced_added_mass")->where(),
-                     "induced_added_mass scales with |n/n_max| (3.72)-(3.76), which a "
-                     "controllable-pitch propeller at constant shaft rate does not vary: not "
-                     "modelled for pitch_control cpp");
-  p->xi1 = sec.real_or("xi1", 0.0);
-  p->xi3 = sec.real_or("xi3", 0.0);
-  p->xi4 = sec.real_or("xi4", 0.0);
-  // Propeller-induced hull forces (3.72)-(3.76), all optional.
-  static const char* dofs[5] = {"Y", "Z", "K", "M", "N"};
-  static const char* angles[2] = {"beta", "gamma"};
-  DepthTableSpec spec;
-  spec.second = {{"eps", "rad", "deg", true}};
-  bool any_y = false, any_z = false;
-  for (int d = 0; d < 5; ++d)
-    for (int a = 0; a < 2; ++a) {
-      p->induced[d][a] = read_depth_table(sec, std::string(dofs[d]) + "_PT_" + angles[a], spec);
-      if (p->induced[d][a].empty()) continue;
-      if (d == 0) any_y = true;
-      if (d == 1) any_z = true;
-    }
-  if (any_y) p->k1 = sec.real("K1", "-");
-  if (any_z) p->k3 = sec.real("K3", "-");
-  if (const io::XmlTable* t = sec.find_table("propeller_oscillation")) {
-    static const char* cols[11] = {"omega", "Y_PTA", "Z_PTA", "K_PTA", "M_PTA", "N_PTA",
-                                   "phi_Y", "phi_Z", "phi_K", "phi_M", "phi_N"};
-    math::Axis e;
-    e.name = "propeller_oscillation:eps";
-    e.breakpoints = t->column("eps", "rad", "deg");
-    e.edge = math::EdgePolicy::Periodic;
-    e.period = 2.0 * units::pi;
-    const bool wrap =
-        e.breakpoints.size() > 1 && e.breakpoints.back() - e.breakpoints.front() >= e.period - 1e-9;
-    if (wrap) e.breakpoints.pop_back();
-    for (int c = 0; c < 11; ++c) {
-      if (!t->find_col(cols[c])) {
-        if (c == 0) throw InputError(t->where(), "propeller_oscillation needs the column omega");
-        continue;
-      }
-      std::vector<double> v = t->column(cols[c],
-                                        c == 0  ? "rad/s"
-                                        : c < 6 ? "-"
-                                                : "rad",
-                                        c == 0  ? "rad/s"
-                                        : c < 6 ? "-"
-                                                : "deg");
-      if (wrap) v.pop_back();
-      p->oscillation[static_cast<std::size_t>(c)] = math::Table1D(e, v, t->where());
-    }
-    p->k2 = sec.real("K2", "-");
-  }
-  if (const io::XmlTable* t = sec.find_table("induced_added_mass")) {
-    static const char* cols[6] = {"Y_vdot_n", "Y_rdot_n", "K_vdot_n",
-                                  "K_rdot_n", "N_vdot_n", "N_rdot_n"};
-    math::Axis th;
-    th.name = "induced_added_mass:T/h";
-    th.breakpoints = t->column("T/h", "-");
-    for (int c = 0; c < 6; ++c)
-      if (t->find_col(cols[c]))
-        p->induced_added_mass[static_cast<std::size_t>(c)] =
-            math::Table1D(th, t->column(cols[c], "-"), t->where());
-  }
-  return p;
-}
-
-namespace {
-const ComponentRegistrar kReg("tabular_propeller", [](const io::XmlSection& s, const ShipModel& m) {
-  return std::unique_ptr<ForceComponent>(read_tabular_propeller(s, m));
-});
-}  // namespace
 
 }  // namespace ftsim

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "ftsim/core/units.hpp"
-#include "ftsim/model/ship_loader.hpp"
 
 namespace ftsim {
 
@@ -102,52 +101,5 @@ Vec6 TabularRudder::forces(const ForceInput& in, ForceScratch& scratch) const {
   }
   return f;
 }
-
-std::unique_ptr<TabularRudder> read_tabular_rudder(const io::XmlSection& sec, const ShipModel& m) {
-  auto r = std::make_unique<TabularRudder>();
-  const auto id = sec.attribute("rudder");
-  if (!id) throw InputError(sec.where(), "tabular_rudder needs a rudder=\"<id>\" attribute");
-  const long k = io::parse_integer(*id, sec.where());
-  if (k < 1 || k > static_cast<long>(m.rudders.size()))
-    throw InputError(sec.where(), "rudder " + *id + " is not defined in the ship");
-  r->index = static_cast<int>(k - 1);
-  if (const auto pid = sec.attribute("propeller")) {
-    const long kp = io::parse_integer(*pid, sec.where());
-    if (kp < 1 || kp > static_cast<long>(m.propellers.size()))
-      throw InputError(sec.where(), "propeller " + *pid + " is not defined in the ship");
-    r->propeller = static_cast<int>(kp - 1);
-  }
-  r->c_n = read_depth_table(sec, "C_N", {}, true);
-  auto depth_coeff = [&](const char* name) {
-    if (const io::XmlTable* t = sec.find_table(std::string(name) + "_depth")) {
-      math::Axis th;
-      th.name = std::string(name) + ":T/h";
-      th.breakpoints = t->column("T/h", "-");
-      return math::Table1D(th, t->column(name, "-"), t->where());
-    }
-    return math::Table1D({{0.0}, math::EdgePolicy::Clamp, 0, name}, {sec.real(name, "-")},
-                         sec.where());
-  };
-  r->a_h = depth_coeff("a_H");
-  r->x_h = depth_coeff("x_H");
-  r->z_h = sec.real_or("z_H", 0.0, "m");
-  // t_R: the MMG factor (1 - t_R) on the normal-force part of X_R, only where the file asks
-  // for it; without it X_R = F_X as in thesis (3.77).
-  r->t_r = sec.real_or("t_R", 0.0, "-");
-  r->c_d = read_depth_table(sec, "C_D");
-  r->z_hx = sec.real_or("z_HX", m.rudders[static_cast<std::size_t>(r->index)].z, "m");
-  r->eps_r = sec.real("epsilon", "-");
-  r->kappa = sec.real("kappa", "-");
-  r->gamma_plus = sec.real("gamma_R_plus", "-");
-  r->gamma_minus = sec.real("gamma_R_minus", "-");
-  r->l_r = sec.real("l_R", "-");
-  return r;
-}
-
-namespace {
-const ComponentRegistrar kReg("tabular_rudder", [](const io::XmlSection& s, const ShipModel& m) {
-  return std::unique_ptr<ForceComponent>(read_tabular_rudder(s, m));
-});
-}  // namespace
 
 }  // namespace ftsim

@@ -17,7 +17,7 @@
 #include <numbers>
 
 #include "ftsim/math/table.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/model/force_components.hpp"
 
 namespace ftsim {
 namespace {
@@ -54,23 +54,11 @@ class WindComponent : public ForceComponent {
   math::Table1D cx_, cy_, cn_;
 };
 
-const ComponentRegistrar reg("wind", [](const io::XmlSection& s, const ShipModel& m) {
-  const double af = s.real("frontal_area", "m2");
-  const double al = s.real("lateral_area", "m2");
-  const double len = s.real_or("length", m.particulars.lpp, "m");
-  if (!(af > 0) || !(al > 0) || !(len > 0))
-    throw InputError(s.where(), "wind areas and length must be positive");
-  const io::XmlTable& t = s.require_table("windage");
-  const auto ang = t.column("angle", "rad", "deg");
-  if (ang.size() < 2 || std::abs(ang.front()) > 1e-9 ||
-      std::abs(ang.back() - std::numbers::pi) > 1e-9)
-    throw InputError(t.where(), "windage angles must run from 0 to 180 deg");
-  math::Axis axis{ang, math::EdgePolicy::Clamp, 0.0, "apparent wind angle"};
-  return std::make_unique<WindComponent>(af, al, len,
-                                         math::Table1D(axis, t.column("cx", "-"), t.where()),
-                                         math::Table1D(axis, t.column("cy", "-"), t.where()),
-                                         math::Table1D(axis, t.column("cn", "-"), t.where()));
-});
-
 }  // namespace
+
+std::unique_ptr<ForceComponent> make_wind_component(WindageCoefficients c) {
+  return std::make_unique<WindComponent>(c.frontal_area, c.lateral_area, c.length, std::move(c.cx),
+                                         std::move(c.cy), std::move(c.cn));
+}
+
 }  // namespace ftsim

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <future>
 
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 
 namespace ftsim {
 

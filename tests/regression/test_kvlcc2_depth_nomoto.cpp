@@ -9,7 +9,7 @@
 #include "ftsim/analysis/nomoto.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/manoeuvres/pilots.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/simulation.hpp"
 #include "ftsim/sim/steady_state.hpp"
 

@@ -14,7 +14,7 @@
 #include <utility>
 
 #include "ftsim/analysis/calibration.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 
 namespace {
 

@@ -18,7 +18,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/plausibility.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 
 namespace fs = std::filesystem;
 using ftsim::test::CliResult;

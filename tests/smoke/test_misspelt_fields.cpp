@@ -13,9 +13,9 @@
 #include "ftsim/autopilot/io/track.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/pilotfile/pilot_registry.hpp"
 #include "ftsim/scenario/scenario.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 
 namespace fs = std::filesystem;
 using namespace ftsim;

@@ -13,7 +13,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/pilot.hpp"
 #include "ftsim/sim/simulation.hpp"
 #include "ftsim/sim/steady_state.hpp"

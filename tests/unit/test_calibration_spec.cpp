@@ -10,7 +10,7 @@
 
 #include "ftsim/analysis/calibration.hpp"
 #include "ftsim/core/error.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 
 namespace fs = std::filesystem;
 using namespace ftsim;

@@ -14,9 +14,9 @@
 #include "ftsim/environment/environment.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/model/tabular_propeller.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/actuators.hpp"
 #include "ftsim/sim/steady_state.hpp"
 

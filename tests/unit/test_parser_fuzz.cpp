@@ -10,7 +10,7 @@
 #include "ftsim/autopilot/io/autopilot_config.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 
 namespace fs = std::filesystem;
 using namespace ftsim;

@@ -13,7 +13,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
 #include "ftsim/io/csv.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/simulation.hpp"
 
 namespace fs = std::filesystem;

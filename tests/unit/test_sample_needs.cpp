@@ -18,8 +18,8 @@
 #include "ftsim/autopilot/guidance/los.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/environment/environment_loader.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/scenario/scenario.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/dynamics.hpp"
 
 using namespace ftsim;

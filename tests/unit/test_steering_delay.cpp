@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "ftsim/core/units.hpp"
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/simulation.hpp"
 #include "ftsim/sim/steady_state.hpp"
 

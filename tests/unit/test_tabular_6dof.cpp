@@ -13,12 +13,12 @@
 
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/model/depth_table.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/model/tabular_hull.hpp"
 #include "ftsim/model/tabular_propeller.hpp"
 #include "ftsim/model/tabular_rudder.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/shipfile/depth_table_reader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/dynamics.hpp"
 #include "ftsim/sim/steady_state.hpp"
 

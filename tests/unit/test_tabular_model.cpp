@@ -5,9 +5,9 @@
 
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_dialect.hpp"
-#include "ftsim/model/depth_table.hpp"
-#include "ftsim/model/ship_loader.hpp"
 #include "ftsim/model/tabular_hull.hpp"
+#include "ftsim/shipfile/depth_table_reader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/dynamics.hpp"
 
 using namespace ftsim;

@@ -1,7 +1,7 @@
 #pragma once
 // The C interface's handles (include/ftsim/c/ftsim.h) opened from what a C++ caller already has
 // in memory: a scenario read or built (a manoeuvre, a dict) and a ship model edited in memory
-// (tables scaled, model/ship_loader.hpp's load_ship with a reader). The Python module's
+// (tables scaled, shipfile/ship_loader.hpp's load_ship with a reader). The Python module's
 // ftsim.Simulation and ftsim.Controller (python/src/native.cpp) open their handles here, so they
 // run the very code of the C interface. Not part of the C ABI (C++ types; not exported by
 // libftsim.so.0, src/capi/ftsim.map).

@@ -21,7 +21,6 @@
 #include <string>
 #include <vector>
 
-#include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/math/table.hpp"
 
 namespace ftsim {
@@ -70,12 +69,5 @@ class DepthTable {
   math::Axis th_;
   std::string second_;
 };
-
-/// Read a depth table from `sec` by name; missing -> empty table (if !required) or InputError.
-DepthTable read_depth_table(const io::XmlSection& sec, const std::string& name,
-                            const DepthTableSpec& spec = {}, bool required = false);
-
-/// Parse the T/h value from a column name "T/h=0.833" (InputError naming the column if not).
-double parse_t_over_h(const io::XmlColumn& col, const io::XmlTable& t);
 
 }  // namespace ftsim

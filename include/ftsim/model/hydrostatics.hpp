@@ -13,7 +13,6 @@
 //       C_55 = Delta GM_L, M_ii the rigid-body diagonal about the origin.
 // Values used for the KVLCC2 ships (engineering estimates, see docs/kvlcc2.md): heave 1.0 / 0.20,
 // roll 0.20 / 0.05, pitch 1.0 / 0.20 (added-mass fraction / zeta).
-#include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_model.hpp"
 
 namespace ftsim {
@@ -28,8 +27,6 @@ struct HydrostaticsCoefficients {
 inline constexpr const char* kHydrostaticsFields[6] = {"heave_added_mass",    "roll_added_inertia",
                                                        "pitch_added_inertia", "heave_damping",
                                                        "roll_damping",        "pitch_damping"};
-
-HydrostaticsCoefficients read_hydrostatics(const io::XmlSection& s);
 
 class Hydrostatics : public ForceComponent {
  public:

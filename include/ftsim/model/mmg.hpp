@@ -16,7 +16,6 @@
 // that stays finite as U -> 0 (see mmg_hull.cpp).
 #include <memory>
 
-#include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_model.hpp"
 
 namespace ftsim {
@@ -53,10 +52,6 @@ struct MmgRudderCoefficients {
   double kappa = 0;    // propeller slipstream constant
   double f_alpha = 0;  // rudder lift gradient coefficient
 };
-
-MmgHullCoefficients read_mmg_hull(const io::XmlSection& s);
-MmgPropellerCoefficients read_mmg_propeller(const io::XmlSection& s);
-MmgRudderCoefficients read_mmg_rudder(const io::XmlSection& s);
 
 /// Speed below which v' and r' are evaluated with a floor, U_min = kMmgSpeedFloor sqrt(g L):
 /// the forces are then q U^2 f(v/U_min, rL/U_min), finite and -> 0 as U -> 0 (Froude-similar).

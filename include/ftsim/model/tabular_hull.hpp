@@ -108,8 +108,6 @@ class TabularHull : public ForceComponent {
   std::array<int, 5> term_index_{-1, -1, -1, -1, -1};
 };
 
-std::unique_ptr<TabularHull> read_tabular_hull(const io::XmlSection& sec, const ShipModel& m);
-
 /// Circular mean of the advance angles eps* of the propellers `props` (0 without).
 double mean_advance_angle(const ForceScratch& scratch, const std::vector<int>& props);
 

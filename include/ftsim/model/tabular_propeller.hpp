@@ -84,7 +84,4 @@ double blade_pitch_angle(double pitch_ratio);
 /// pitch ratio P/D and advance angle eps*: eps* + phi(P/D_design) - phi(P/D), in (-pi, pi].
 double cpp_equivalent_advance_angle(double eps, double design_pitch_ratio, double pitch_ratio);
 
-std::unique_ptr<TabularPropeller> read_tabular_propeller(const io::XmlSection& sec,
-                                                         const ShipModel& m);
-
 }  // namespace ftsim

@@ -57,6 +57,4 @@ class TabularRudder : public ForceComponent {
   bool cn_one_arg_ = false, cd_shares_ = false, ah_shares_th_ = false, xh_shares_th_ = false;
 };
 
-std::unique_ptr<TabularRudder> read_tabular_rudder(const io::XmlSection& sec, const ShipModel& m);
-
 }  // namespace ftsim

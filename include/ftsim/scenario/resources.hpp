@@ -23,7 +23,7 @@ class Resources final : public EnvironmentData {
   Resources(const Resources&) = delete;
   Resources& operator=(const Resources&) = delete;
 
-  /// The ship of a folder (or ship file), loaded on first use (model/ship_loader.hpp).
+  /// The ship of a folder (or ship file), loaded on first use (shipfile/ship_loader.hpp).
   std::shared_ptr<const ShipModel> ship(const std::string& folder);
   /// Use `model` as the ship of `folder` (a ship built or edited in memory, e.g. calibration);
   /// replaces what was there.

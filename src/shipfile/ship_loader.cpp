@@ -1,4 +1,4 @@
-#include "ftsim/model/ship_loader.hpp"
+#include "ftsim/shipfile/ship_loader.hpp"
 
 #include <algorithm>
 #include <cmath>
