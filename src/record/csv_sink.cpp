@@ -25,6 +25,21 @@ void append_number(std::string& out, double v) {
   out.append(buf, write_shortest(buf, v));  // shortest round-trip form
 }
 
+void append_event_line(std::string& out, const Event& e) {
+  append_number(out, e.t);
+  out += ',';
+  out += e.kind;
+  out += ',';
+  for (char c : e.detail) out += c == ',' || c == '\n' ? ';' : c;
+  out += ',';
+  append_number(out, e.x);
+  out += ',';
+  append_number(out, e.y);
+  out += '\n';
+}
+
+void EventCsvSink::end() { output::write_file(path_, text_); }
+
 CsvSink::CsvSink(std::string path) : path_(std::move(path)), part_(path_ + ".part") {}
 
 CsvSink::~CsvSink() {

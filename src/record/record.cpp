@@ -58,6 +58,10 @@ void TeeSink::row(std::span<const double> values) {
   for (auto* s : sinks_)
     if (s) s->row(values);
 }
+void TeeSink::event(const Event& e) {
+  for (auto* s : sinks_)
+    if (s) s->event(e);
+}
 void TeeSink::end() {
   for (auto* s : sinks_)
     if (s) s->end();

@@ -106,22 +106,13 @@ nlohmann::json summarize(const RunPlan& plan, const RunOutput& o) {
   return j;
 }
 
-void write_run_files(const RunOutput& out, const std::string& dir) {
+void write_run_files(const RunOutput& out, const std::string& dir, bool events_streamed) {
   if (!out.result.trajectory.columns.empty())
     io::write_trajectory_csv((fs::path(dir) / "trajectory.csv").string(), out.result.trajectory);
   io::write_file_atomic((fs::path(dir) / "summary.json").string(), out.summary.dump(2) + "\n");
-  std::string ev = "t [s],kind,detail,x [m],y [m]\n";
-  for (const auto& e : out.result.events) {
-    std::string detail = e.detail;
-    for (char& c : detail)
-      if (c == ',' || c == '\n') c = ';';  // keep the CSV one line per event, no quoting needed
-    append_number(ev, e.t);                // shortest round-trip, whatever the magnitude
-    ev += "," + e.kind + "," + detail + ",";
-    append_number(ev, e.x);
-    ev += ',';
-    append_number(ev, e.y);
-    ev += '\n';
-  }
+  if (events_streamed) return;
+  std::string ev = kEventCsvHeader;
+  for (const auto& e : out.result.events) append_event_line(ev, e);
   io::write_file_atomic((fs::path(dir) / "events.csv").string(), ev);
 }
 

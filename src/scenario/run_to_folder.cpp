@@ -13,10 +13,11 @@ RunOutput run_to_folder(
   RunOutput run;
   {
     CsvSink csv(folder.file("trajectory.csv"));
-    TeeSink tee({&csv, also});
+    EventCsvSink events(folder.file("events.csv"));
+    TeeSink tee({&csv, &events, also});
     run = run_scenario(s, std::move(ship), RunRecording{&tee, false});
   }
-  write_run_files(run, folder.path());
+  write_run_files(run, folder.path(), /*events_streamed=*/true);
   for (const auto& [name, text] : extra) io::write_file_atomic(folder.file(name), text);
   if (before_commit) before_commit(folder, run);
   folder.commit();

@@ -322,6 +322,12 @@ struct SimulationRun::Impl {
     sink->row(row);
   }
 
+  /// An event: kept in the result and streamed to the sink as it happens.
+  void add_event(Event e) {
+    if (sink) sink->event(e);
+    res.events.push_back(std::move(e));
+  }
+
   bool check_events(double t) {
     const Vec6 eta = x.head<6>();
     for (int i = 0; i < 12; ++i)
@@ -348,14 +354,14 @@ struct SimulationRun::Impl {
         std::string detail = std::string("state '") + kStateNames[i] +
                              "' became non-finite at t = " + std::to_string(t) + " s";
         detail += " (force term '" + term + " at the last finite state)";
-        res.events.push_back({t, "non_finite_state", detail, 0, 0});
+        add_event({t, "non_finite_state", detail, 0, 0});
         res.end_reason = "non-finite state";
         res.failure = detail;
         return true;
       }
     const auto& e = bd.env;
     if (e.outside_domain) {
-      res.events.push_back({t, "outside_domain", "ship left the waterway / grid", eta[0], eta[1]});
+      add_event({t, "outside_domain", "ship left the waterway / grid", eta[0], eta[1]});
       if (cfg.stop_outside_domain) {
         res.end_reason = "outside domain";
         return true;
@@ -370,10 +376,10 @@ struct SimulationRun::Impl {
     const char* where[3] = {"bow", "midship", "stern"};
     for (int k = 0; k < 3; ++k)
       if (keel[k] >= bed[k]) {
-        res.events.push_back({t, "grounding",
-                              std::string("keel below the bed at the ") + where[k] + " (depth " +
-                                  std::to_string(bed[k]) + " m)",
-                              eta[0], eta[1]});
+        add_event({t, "grounding",
+                   std::string("keel below the bed at the ") + where[k] + " (depth " +
+                       std::to_string(bed[k]) + " m)",
+                   eta[0], eta[1]});
         if (cfg.stop_on_grounding) {
           res.end_reason = "grounding";
           return true;
@@ -386,10 +392,9 @@ struct SimulationRun::Impl {
     const bool new_contact = touching && !in_bank_contact;
     in_bank_contact = touching;
     if (new_contact) {
-      res.events.push_back(
-          {t, "bank_contact",
-           e.bank.dist_port < e.bank.dist_starboard ? "port bank" : "starboard bank", eta[0],
-           eta[1]});
+      add_event({t, "bank_contact",
+                 e.bank.dist_port < e.bank.dist_starboard ? "port bank" : "starboard bank", eta[0],
+                 eta[1]});
       if (cfg.stop_on_bank_contact) {
         res.end_reason = "bank contact";
         return true;
@@ -405,7 +410,7 @@ struct SimulationRun::Impl {
       if (tick % cfg.control_every == 0 && tick > 0) {
         measure(t0);
         pilot->update(me, dt * cfg.control_every, cmd);
-        for (auto& ev : pilot->take_events()) res.events.push_back(ev);
+        for (auto& ev : pilot->take_events()) add_event(ev);
       } else if (tick == 0) {
         pilot->update(me, dt * cfg.control_every, cmd);
       }

@@ -66,13 +66,15 @@ void run_pool(const std::vector<PoolCase>& cases, int jobs, const std::string& o
         RunOutput out;
         {
           CsvSink csv(folder.file("trajectory.csv"));
-          out = run_scenario(*c.scenario, resources, RunRecording{&csv, hooks.keep_trajectory});
+          EventCsvSink events(folder.file("events.csv"));
+          TeeSink tee({&csv, &events});
+          out = run_scenario(*c.scenario, resources, RunRecording{&tee, hooks.keep_trajectory});
         }
-        // The rows are in trajectory.csv already: write only the summary and events (the kept
-        // rows, if any, are moved aside meanwhile).
+        // The rows and events are in trajectory.csv and events.csv already: write only the
+        // summary (the kept rows, if any, are moved aside meanwhile).
         auto kept = std::move(out.result.trajectory);
         out.result.trajectory = {};
-        write_run_files(out, folder.path());
+        write_run_files(out, folder.path(), /*events_streamed=*/true);
         out.result.trajectory = std::move(kept);
         if (hooks.on_run) hooks.on_run(i, out, folder.path());
         folder.commit();

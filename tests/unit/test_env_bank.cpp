@@ -171,3 +171,51 @@ TEST(EnvBank, KvlccCloseToAQuayWallEndsTheRunWithABankContactEvent) {
   EXPECT_GE(std::abs(e.y) + 29.0 + 160.0 * std::abs(std::sin(psi)), 100.0 - 0.5);
   EXPECT_LT(std::abs(e.y) + 29.0, 100.0 + 1.0);  // midship itself never went through the wall
 }
+
+TEST(EnvBank, TheBankContactReachesTheSinkAsItHappens) {
+  // Events go through the run's sink like rows (record/record.hpp): the contact arrives after
+  // the rows before it and before end(), equal to the result's event.
+  struct Recorder : RowSink {
+    std::vector<Event> events;
+    double last_row_t = -1, row_t_at_event = -1;
+    bool ended = false, event_before_end = false;
+    void begin(const std::vector<Column>&) override {}
+    void row(std::span<const double> v) override { last_row_t = v[0]; }
+    void event(const Event& e) override {
+      events.push_back(e);
+      row_t_at_event = last_row_t;
+      event_before_end = !ended;
+    }
+    void end() override { ended = true; }
+  };
+  const auto ship = envtest::kvlcc2_with(envtest::kBankComponent, "bank_contact");
+  auto env = std::make_unique<ConfinedEnvironment>();
+  CanalSectionSpec s;
+  s.x = {0, 30000};
+  s.y = {0, 0};
+  s.bottom_width = 200;
+  s.depth = 26;
+  s.slope_port = s.slope_starboard = 0;
+  env->depth = std::make_unique<CanalSection>(s, SourceLocation{});
+  const SteadyApproach a = steady_approach(*ship, *env, 4.0, std::nullopt, 0.0, 2000.0, 55.0);
+  SimConfig cfg;
+  cfg.dt = default_dt(ship->particulars);
+  cfg.t_max = 1500;
+  Commands c;
+  c.rudder = {0.0};
+  c.rps = {a.rps};
+  FixedPilot pilot(c);
+  Recorder rec;
+  const RunResult r = Simulation(*ship, *env, cfg).run(a.init, pilot, rec);
+  ASSERT_EQ(r.end_reason, "bank contact");
+  ASSERT_EQ(rec.events.size(), r.events.size());
+  const Event& e = rec.events.back();
+  EXPECT_EQ(e.kind, "bank_contact");
+  EXPECT_EQ(e.t, r.events.back().t);
+  EXPECT_EQ(e.y, r.events.back().y);
+  EXPECT_TRUE(rec.event_before_end);
+  EXPECT_TRUE(rec.ended);
+  EXPECT_LT(rec.row_t_at_event, e.t) << "the row of the contact's own tick comes after it";
+  EXPECT_GT(rec.row_t_at_event, e.t - 2.0) << "the rows up to the contact came first";
+  EXPECT_EQ(rec.last_row_t, e.t) << "the run ends with the row at the contact";
+}

@@ -14,6 +14,25 @@ namespace ftsim {
 /// Append the shortest round-trip text of v to out (empty for NaN).
 void append_number(std::string& out, double v);
 
+/// The events.csv header and one event's line: t [s], kind, detail (',' and newlines replaced by
+/// ';': one line per event, no quoting), x [m], y [m]; numbers as append_number.
+inline constexpr const char* kEventCsvHeader = "t [s],kind,detail,x [m],y [m]\n";
+void append_event_line(std::string& out, const Event& e);
+
+/// events.csv of a run, from the events streamed to it (rows are ignored): written at end()
+/// through a temporary file and a rename (output::write_file); nothing without end().
+class EventCsvSink : public RowSink {
+ public:
+  explicit EventCsvSink(std::string path) : path_(std::move(path)), text_(kEventCsvHeader) {}
+  void begin(const std::vector<Column>&) override {}
+  void row(std::span<const double>) override {}
+  void event(const Event& e) override { append_event_line(text_, e); }
+  void end() override;
+
+ private:
+  std::string path_, text_;
+};
+
 class CsvSink : public RowSink {
  public:
   explicit CsvSink(std::string path);

@@ -4,7 +4,9 @@
 // sim/, so the run loop, readers and writers share these types without a cycle).
 //
 // A run calls begin(columns) once, row(values) for every recorded row (values.size() ==
-// columns.size(); NaN = not defined), and end() when it finished normally. A sink that is
+// columns.size(); NaN = not defined), event(e) for every event as it happens (grounding, bank
+// contact, the pilot's events; between rows, possibly at the start before any row), and end()
+// when it finished normally. A sink that is
 // destroyed without end() (the run threw) discards what it wrote.
 #include <span>
 #include <string>
@@ -40,6 +42,7 @@ class RowSink {
   virtual ~RowSink() = default;
   virtual void begin(const std::vector<Column>& columns) = 0;
   virtual void row(std::span<const double> values) = 0;
+  virtual void event(const Event& e) { (void)e; }
   virtual void end() {}
 };
 
@@ -68,6 +71,7 @@ class TeeSink : public RowSink {
   explicit TeeSink(std::vector<RowSink*> sinks) : sinks_(std::move(sinks)) {}
   void begin(const std::vector<Column>& columns) override;
   void row(std::span<const double> values) override;
+  void event(const Event& e) override;
   void end() override;
 
  private:

@@ -81,8 +81,9 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship 
 RunOutput run_scenario(const Scenario& s, Resources& resources, const RunRecording& rec = {});
 
 /// summary.json and events.csv into an existing folder (trajectory.csv too unless the run streamed
-/// its rows, i.e. out.result.trajectory has no columns). OutputError on failure.
-void write_run_files(const RunOutput& out, const std::string& dir);
+/// its rows, i.e. out.result.trajectory has no columns; events.csv not if `events_streamed`: an
+/// EventCsvSink of the run wrote it). OutputError on failure.
+void write_run_files(const RunOutput& out, const std::string& dir, bool events_streamed = false);
 
 /// Write DIR/trajectory.csv, DIR/summary.json and DIR/events.csv through an OutputFolder: into
 /// a fresh temporary folder renamed into place, so DIR never mixes two runs' files.
