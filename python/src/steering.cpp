@@ -445,13 +445,7 @@ Ship ship_from(const Ship& base, ftsim::analysis::ShipFiles files) {
   std::shared_ptr<const ftsim::ShipModel> model;
   {
     nb::gil_scoped_release unlocked;
-    model = ftsim::load_ship(
-        (dir / "ship.xml").string(), shared->at("ship.xml"), [&](const std::string& name) {
-          const auto it = shared->find(name);
-          if (it == shared->end())
-            throw ftsim::InputError({(dir / name).string(), 0, ""}, "ship file not found");
-          return it->second;
-        });
+    model = ftsim::analysis::ship_from_files(*shared, dir.string());
   }
   return Ship{base.folder, std::move(model), std::move(shared)};
 }

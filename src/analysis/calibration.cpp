@@ -630,6 +630,16 @@ double calibration_cost(const std::vector<TargetResult>& rs) {
 
 // ------------------------------------------------------------------ fitting
 
+std::shared_ptr<const ShipModel> ship_from_files(const ShipFiles& files, const std::string& dir) {
+  return load_ship(
+      (fs::path(dir) / "ship.xml").string(), files.at("ship.xml"), [&](const std::string& name) {
+        const auto it = files.find(name);
+        if (it == files.end())
+          throw InputError({(fs::path(dir) / name).string(), 0, ""}, "ship file not found");
+        return it->second;
+      });
+}
+
 namespace {
 
 /// The base ship with a stage's factors, loaded from the edited sections in memory: nothing is
@@ -639,13 +649,7 @@ std::shared_ptr<const ShipModel> ship_with(const ShipFiles& base, const Calibrat
                                            const std::vector<double>& f, const std::string& dir) {
   ShipFiles files = base;
   apply_factors(files, st.parameters, f);
-  return load_ship(
-      (fs::path(dir) / "ship.xml").string(), files.at("ship.xml"), [&](const std::string& name) {
-        const auto it = files.find(name);
-        if (it == files.end())
-          throw InputError({(fs::path(dir) / name).string(), 0, ""}, "ship file not found");
-        return it->second;
-      });
+  return ship_from_files(files, dir);
 }
 
 double round_factor(double f) {

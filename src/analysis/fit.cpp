@@ -168,15 +168,7 @@ struct Problem {
   std::shared_ptr<std::atomic<int>> evaluations = std::make_shared<std::atomic<int>>(0);
 
   std::shared_ptr<const ShipModel> ship(const std::vector<double>& f) const {
-    ShipFiles files = fitted_files(*spec, base, f);
-    const std::string dir = spec->output_ship;
-    return load_ship(
-        (fs::path(dir) / "ship.xml").string(), files.at("ship.xml"), [&](const std::string& name) {
-          const auto it = files.find(name);
-          if (it == files.end())
-            throw InputError({(fs::path(dir) / name).string(), 0, ""}, "ship file not found");
-          return it->second;
-        });
+    return ship_from_files(fitted_files(*spec, base, f), spec->output_ship);
   }
 
   /// Weighted residuals of segment s with `ship` into out (per_sample x (n - 1) values).

@@ -306,15 +306,7 @@ double si_factor(const std::string& unit, const std::string& si_unit,
 
 double to_si(double value, const std::string& unit, const std::string& si_unit,
              const std::string& default_unit, const SourceLocation& where) {
-  std::string u = trim(unit);
-  if (u.empty() || u == "-") u = default_unit.empty() ? si_unit : default_unit;
-  auto conv = units::lookup_unit(u);
-  if (!conv) throw InputError(where, "unknown unit '" + u + "'");
-  auto want = units::lookup_unit(si_unit);
-  const std::string want_si = want ? want->si_unit : si_unit;
-  if (conv->si_unit != want_si)
-    throw InputError(where, "unit '" + u + "' is not a unit of " + want_si);
-  return value * conv->factor;
+  return value * si_factor(unit, si_unit, default_unit, where);
 }
 
 std::optional<std::size_t> XmlTable::find_col(const std::string& col) const {

@@ -53,6 +53,31 @@ BankForce force_at(const ConfinedEnvironment& env, double offset, double speed, 
   return bank_force(fitted(), e, p.lpp, p.beam, p.draft, speed, vt2);
 }
 
+/// The KVLCC2 at 4 m/s with the rudder amidships, 55 m off the centre of a 200 m canal with
+/// vertical quay walls (depth 26 m): the bank draws it into the wall (into `sink`, if any).
+RunResult run_towards_a_quay_wall(RowSink* sink) {
+  const auto ship = envtest::kvlcc2_with(envtest::kBankComponent, "bank_contact");
+  auto env = std::make_unique<ConfinedEnvironment>();
+  CanalSectionSpec s;
+  s.x = {0, 30000};
+  s.y = {0, 0};
+  s.bottom_width = 200;  // quay walls at +-100 m
+  s.depth = 26;
+  s.slope_port = s.slope_starboard = 0;
+  env->depth = std::make_unique<CanalSection>(s, SourceLocation{});
+  const SteadyApproach a = steady_approach(*ship, *env, 4.0, std::nullopt, 0.0, 2000.0, 55.0);
+  SimConfig cfg;
+  cfg.dt = default_dt(ship->particulars);
+  cfg.t_max = 1500;
+  Commands c;
+  c.rudder = {0.0};
+  c.rps = {a.rps};
+  FixedPilot pilot(c);
+  const Simulation sim(*ship, *env, cfg);
+  if (!sink) return sim.run(a.init, pilot);
+  return sim.run(a.init, pilot, *sink);
+}
+
 }  // namespace
 
 TEST(EnvBank, CentrelineOfASymmetricCanalGivesExactlyZero) {
@@ -142,24 +167,7 @@ TEST(EnvBank, KvlccOffTheCentreIsDrawnTowardsTheNearBank) {
 }
 
 TEST(EnvBank, KvlccCloseToAQuayWallEndsTheRunWithABankContactEvent) {
-  const auto ship = envtest::kvlcc2_with(envtest::kBankComponent, "bank_contact");
-  auto env = std::make_unique<ConfinedEnvironment>();
-  CanalSectionSpec s;
-  s.x = {0, 30000};
-  s.y = {0, 0};
-  s.bottom_width = 200;  // quay walls at +-100 m
-  s.depth = 26;
-  s.slope_port = s.slope_starboard = 0;
-  env->depth = std::make_unique<CanalSection>(s, SourceLocation{});
-  const SteadyApproach a = steady_approach(*ship, *env, 4.0, std::nullopt, 0.0, 2000.0, 55.0);
-  SimConfig cfg;
-  cfg.dt = default_dt(ship->particulars);
-  cfg.t_max = 1500;
-  Commands c;
-  c.rudder = {0.0};
-  c.rps = {a.rps};
-  FixedPilot pilot(c);
-  const RunResult r = Simulation(*ship, *env, cfg).run(a.init, pilot);
+  const RunResult r = run_towards_a_quay_wall(nullptr);
   ASSERT_EQ(r.end_reason, "bank contact");
   const Event& e = r.events.back();
   EXPECT_EQ(e.kind, "bank_contact");
@@ -188,25 +196,8 @@ TEST(EnvBank, TheBankContactReachesTheSinkAsItHappens) {
     }
     void end() override { ended = true; }
   };
-  const auto ship = envtest::kvlcc2_with(envtest::kBankComponent, "bank_contact");
-  auto env = std::make_unique<ConfinedEnvironment>();
-  CanalSectionSpec s;
-  s.x = {0, 30000};
-  s.y = {0, 0};
-  s.bottom_width = 200;
-  s.depth = 26;
-  s.slope_port = s.slope_starboard = 0;
-  env->depth = std::make_unique<CanalSection>(s, SourceLocation{});
-  const SteadyApproach a = steady_approach(*ship, *env, 4.0, std::nullopt, 0.0, 2000.0, 55.0);
-  SimConfig cfg;
-  cfg.dt = default_dt(ship->particulars);
-  cfg.t_max = 1500;
-  Commands c;
-  c.rudder = {0.0};
-  c.rps = {a.rps};
-  FixedPilot pilot(c);
   Recorder rec;
-  const RunResult r = Simulation(*ship, *env, cfg).run(a.init, pilot, rec);
+  const RunResult r = run_towards_a_quay_wall(&rec);
   ASSERT_EQ(r.end_reason, "bank contact");
   ASSERT_EQ(rec.events.size(), r.events.size());
   const Event& e = rec.events.back();

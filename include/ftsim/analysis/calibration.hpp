@@ -16,6 +16,7 @@
 // (thesis 7.4.1). Each stage is fitted with NLopt (derivative-free) minimising
 // sum_i w_i (error_i / tolerance_i)^2; stages touch disjoint columns, so they run in parallel.
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -119,6 +120,9 @@ using ShipFiles = std::map<std::string, io::XmlSection>;
 ShipFiles load_ship_files(const std::string& base_dir);
 void apply_factors(ShipFiles& files, const std::vector<CalibrationParameter>& params,
                    const std::vector<double>& factors);
+/// The ship of `files` as if they were the folder `dir` (nothing is read or written: a file
+/// ship.xml references that is not in `files` is an InputError naming it in `dir`).
+std::shared_ptr<const ShipModel> ship_from_files(const ShipFiles& files, const std::string& dir);
 /// Write the files into dir (created if needed), each with the header comment.
 void write_ship_files(const ShipFiles& files, const std::string& dir, const std::string& header);
 
