@@ -1,7 +1,7 @@
 #include "ftsim/scenario/run_to_folder.hpp"
 
 #include "ftsim/io/csv.hpp"
-#include "ftsim/record/csv_sink.hpp"
+#include "ftsim/record/folder_sinks.hpp"
 
 namespace ftsim {
 
@@ -12,10 +12,8 @@ RunOutput run_to_folder(
   OutputFolder folder(dir);
   RunOutput run;
   {
-    CsvSink csv(folder.file("trajectory.csv"));
-    EventCsvSink events(folder.file("events.csv"));
-    TeeSink tee({&csv, &events, also});
-    run = run_scenario(s, std::move(ship), RunRecording{&tee, false});
+    FolderSinks files(folder, default_folder_sinks(), also);
+    run = run_scenario(s, std::move(ship), RunRecording{&files, false});
   }
   write_run_files(run, folder.path(), /*events_streamed=*/true);
   for (const auto& [name, text] : extra) io::write_file_atomic(folder.file(name), text);

@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "ftsim/core/error.hpp"
-#include "ftsim/record/csv_sink.hpp"
+#include "ftsim/record/folder_sinks.hpp"
 #include "ftsim/record/output_folder.hpp"
 #include "ftsim/record/safe_output.hpp"
 
@@ -65,13 +65,11 @@ void run_pool(const std::vector<PoolCase>& cases, int jobs, const std::string& o
         OutputFolder folder(output::inside(out_dir, c.id));  // a plain name, never a path
         RunOutput out;
         {
-          CsvSink csv(folder.file("trajectory.csv"));
-          EventCsvSink events(folder.file("events.csv"));
-          TeeSink tee({&csv, &events});
-          out = run_scenario(*c.scenario, resources, RunRecording{&tee, hooks.keep_trajectory});
+          FolderSinks files(folder, hooks.case_files);
+          out = run_scenario(*c.scenario, resources, RunRecording{&files, hooks.keep_trajectory});
         }
-        // The rows and events are in trajectory.csv and events.csv already: write only the
-        // summary (the kept rows, if any, are moved aside meanwhile).
+        // The rows and events went to the case files already: write only the summary (the kept
+        // rows, if any, are moved aside meanwhile).
         auto kept = std::move(out.result.trajectory);
         out.result.trajectory = {};
         write_run_files(out, folder.path(), /*events_streamed=*/true);

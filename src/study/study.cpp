@@ -18,6 +18,7 @@
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/csv.hpp"
+#include "ftsim/record/folder_sinks.hpp"
 #include "ftsim/record/output_folder.hpp"
 #include "ftsim/record/safe_output.hpp"
 #include "study_stats.hpp"
@@ -191,13 +192,13 @@ Manifest load_manifest(const std::string& path) {
   const io::XmlSection x = io::load_xml(path);
   if (text::lower(x.tag) != "study")
     throw InputError(x.where(), "root element must be <study>, found <" + x.tag + ">");
-  static const std::set<std::string> fields = {"name",    "description", "scenario",
-                                               "combine", "ukc_min",     "bin"};
+  static const std::set<std::string> fields = {"name",    "description", "scenario",  "combine",
+                                               "ukc_min", "bin",         "case_files"};
   for (const auto& c : x.coeffs)
     if (!fields.count(text::lower(c.name)))
       throw InputError(x.where(c), "unknown study field '" + c.name +
                                        "' (known: name, description, scenario, combine, "
-                                       "ukc_min, bin)");
+                                       "ukc_min, bin, case_files)");
   for (const auto& s : x.sections)
     if (text::lower(s.tag) != "axis")
       throw InputError(s.where(), "unknown section <" + s.tag + "> in a study (expected <axis>)");
@@ -215,6 +216,12 @@ Manifest load_manifest(const std::string& path) {
   if (x.has("ukc_min")) m.ukc_min_pct = 100.0 * x.real("ukc_min", "-", "%");
   m.bin = x.real_or("bin", 500.0, "m", "m");
   if (!(m.bin > 0)) throw InputError(x.where(x.require("bin")), "bin must be positive");
+  if (x.has("case_files")) {
+    std::istringstream words(x.string("case_files"));
+    m.case_files.clear();
+    for (std::string w; words >> w;) m.case_files.push_back(text::lower(w));
+    check_folder_sinks(m.case_files, x.where(x.require("case_files")));
+  }
   std::set<std::string> names;
   for (const auto& s : x.sections) {
     m.axes.push_back(read_axis(s, base));
@@ -371,6 +378,7 @@ RunSummary run_cases(const Manifest& m, const std::vector<Case>& all_cases,
   std::vector<std::string> status(todo.size());
   PoolHooks h;
   h.keep_trajectory = true;  // the statistics along the route need the rows
+  h.case_files = m.case_files;
   h.on_run = [&](std::size_t i, const RunOutput& out, const std::string& folder) {
     const json rec = case_record(out, *todo[i], m.bin);
     io::write_file_atomic((fs::path(folder) / "case.json").string(), rec.dump(1) + "\n");

@@ -247,3 +247,48 @@ TEST(Study, KilledStudyCompletesWithResumeWithoutRedoingCases) {
   EXPECT_EQ(st["cases"], 8);
   EXPECT_EQ(st["ok"], 8);
 }
+
+TEST(Study, CaseFilesChooseWhatEachCaseFolderGets) {
+  // case_files (record/folder_sinks.hpp, by name): a study without trajectory.csv per case has
+  // the same statistics (they come from the rows in memory), byte for byte.
+  const auto d = fresh_dir("case_files");
+  fs::create_directories(d / "all");
+  fs::create_directories(d / "events");
+  const auto all = study::load_manifest(write_study(d / "all", kZip, 60));
+  const auto ev = study::load_manifest(write_study(d / "events", kZip, 60, R"(
+  <coeff name="case_files" type="string" value="events"/>)"));
+  EXPECT_EQ(all.case_files, (std::vector<std::string>{"trajectory", "events"}));
+  EXPECT_EQ(ev.case_files, (std::vector<std::string>{"events"}));
+  study::RunOptions o;
+  o.jobs = 2;
+  for (const auto* m : {&all, &ev}) {
+    const auto cases = study::expand(*m);
+    const auto out = (fs::path(m->file).parent_path() / "out").string();
+    EXPECT_EQ(study::run_cases(*m, cases, cases, out, o).failed, 0u);
+    study::finalize_study(out);
+  }
+  for (const char* id : {"c0000", "c0001", "c0002"}) {
+    EXPECT_TRUE(fs::exists(d / "all/out" / id / "trajectory.csv")) << id;
+    EXPECT_FALSE(fs::exists(d / "events/out" / id / "trajectory.csv")) << id;
+    for (const char* f : {"events.csv", "summary.json", "case.json"}) {
+      EXPECT_TRUE(fs::exists(d / "events/out" / id / f)) << id << "/" << f;
+      EXPECT_EQ(slurp(d / "all/out" / id / f), slurp(d / "events/out" / id / f)) << id << f;
+    }
+  }
+  for (const char* f : {"cases.csv", "stats/along_route_ukc.csv", "stats/windows.csv"})
+    EXPECT_EQ(slurp(d / "all/out" / f), slurp(d / "events/out" / f)) << f;
+  // A misspelt name is refused with the line and the known names.
+  fs::create_directories(d / "bad");
+  try {
+    study::load_manifest(write_study(d / "bad", kZip, 60, R"(
+  <coeff name="case_files" type="string" value="trajectry events"/>)"));
+    FAIL() << "a misspelt case file was accepted";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("study.xml:3"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("did you mean 'trajectory'"), std::string::npos) << msg;
+  }
+  EXPECT_THROW(study::load_manifest(write_study(d / "bad", kZip, 60, R"(
+  <coeff name="case_files" type="string" value="events events"/>)")),
+               InputError);
+}

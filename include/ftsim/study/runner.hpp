@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ftsim/record/folder_sinks.hpp"
 #include "ftsim/scenario/run_plan.hpp"
 
 namespace ftsim::study {
@@ -31,6 +32,8 @@ struct PoolHooks {
   /// Keep the rows in RunOutput::result.trajectory (a study's statistics need them); else they
   /// only stream to the case's trajectory.csv.
   bool keep_trajectory = false;
+  /// The files each case folder gets from the run's stream (record/folder_sinks.hpp).
+  std::vector<std::string> case_files = default_folder_sinks();
   /// A run finished (possibly with RunResult::failure set): called on the worker thread with the
   /// folder being written (add files such as case.json there) before it is committed. Throwing
   /// makes the case fail (its folder is discarded).

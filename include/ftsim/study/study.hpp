@@ -42,6 +42,9 @@ struct Manifest {
   std::optional<double>
       ukc_min_pct;     // the UKC rule (thesis 7.7.3.3: 12.5 % in the Western Scheldt)
   double bin = 500.0;  // running-distance bin of the statistics (m)
+  /// Field case_files: the files each case folder gets from the run (record/folder_sinks.hpp;
+  /// default trajectory and events; summary.json and case.json always).
+  std::vector<std::string> case_files = default_folder_sinks();
 };
 
 /// Read a study manifest (docs/studies.md); InputError naming file, line and field.
