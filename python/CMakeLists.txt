@@ -10,7 +10,7 @@ if(NOT nanobind_DIR)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(_native NB_STATIC src/native.cpp src/steering.cpp)
+nanobind_add_module(_native NB_STATIC src/native.cpp src/steering.cpp src/mesh.cpp)
 target_link_libraries(_native PRIVATE ftsim_lib)
 target_compile_options(_native PRIVATE -Wall -Wextra)
 # The one version (project(... VERSION) in CMakeLists.txt; pyproject.toml reads it there too).

@@ -7,6 +7,8 @@
     r.summary             # dict equal to summary.json
     r.events              # DataFrame of events.csv
     ftsim.run("config/scenarios/panama_canal.xml")
+    ftsim.Environment("../shared/data/waterways/western_scheldt/westerscheldt_net.nc").sample(
+        3.6, 51.45, crs="EPSG:4326")  # bed depth, level, water depth, current, inside, dry
     ftsim.batch([{"kind": "zigzag", "ship": "config/ships/kvlcc2", "speed_kn": 12,
                   "rudder": 20, "heading": 20}], client=None)   # or a dask.distributed Client
 
@@ -28,13 +30,14 @@ from ._results import Interrupted, Result, RunWarning
 from ._api import accel, run, scenario_xml, step, stop, turn, zigzag
 from ._batch import batch
 from ._design import evaluate, identify, plan, tune
+from ._environment import Environment
 from ._steer import (STATE_UNITS, Coefficients, Controller, Simulation, Table, Tables,
                      UnknownTableError)
 
 __all__ = [
     "Error", "InputError", "OutputError", "SimulationError", "Interrupted", "RunWarning", "Ship", "Scenario", "Result",
     "zigzag", "turn", "step", "accel", "stop", "run", "scenario_xml", "batch",
-    "identify", "tune", "evaluate", "plan",
+    "identify", "tune", "evaluate", "plan", "Environment",
     "Simulation", "Controller", "Table", "Tables", "Coefficients", "UnknownTableError",
     "STATE_UNITS",
 ]

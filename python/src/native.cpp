@@ -52,7 +52,8 @@ using namespace nb::literals;
 
 namespace ftsim_py {
 void bind_steering(nb::module_& m);  // steering.cpp: Simulation, Controller, ship tables
-}
+void bind_mesh(nb::module_& m);      // mesh.cpp: point queries of mesh files (Environment)
+}  // namespace ftsim_py
 
 namespace {
 
@@ -618,4 +619,5 @@ NB_MODULE(_native, m) {
       "path"_a, "repeats"_a);
   bind_design(m);
   ftsim_py::bind_steering(m);
+  ftsim_py::bind_mesh(m);
 }

@@ -11,7 +11,7 @@ METHODS = [ftsim.Result.frame, ftsim.Result.to_xarray,
            ftsim.Simulation.set_state, ftsim.Controller.__init__, ftsim.Controller.step,
            ftsim.Controller.for_simulation, ftsim.Controller.set_track,
            ftsim.Controller.set_desired_speed, ftsim.Ship.with_factor, ftsim.Ship.with_table,
-           ftsim.Ship.with_coefficient]
+           ftsim.Ship.with_coefficient, ftsim.Environment.__init__, ftsim.Environment.sample]
 
 
 def documented(f):

@@ -14,9 +14,8 @@
 
 #include "command.hpp"
 #include "ftsim/core/datetime.hpp"
-#include "ftsim/core/text.hpp"
 #include "ftsim/environment/mesh_data.hpp"
-#include "ftsim/environment/mesh_fields.hpp"
+#include "ftsim/environment/mesh_sample.hpp"
 #include "ftsim/io/csv.hpp"
 #include "ftsim/record/safe_output.hpp"
 
@@ -30,11 +29,7 @@ struct MeshArgs {
 };
 
 /// "x,y[,time]": time as UTC ("2024-05-23T03:00:00Z") or, for an undated file, seconds.
-struct AtPoint {
-  double x = 0, y = 0;
-  std::optional<double> t;
-};
-AtPoint parse_at(const std::string& s, const ftsim::MeshData& d) {
+ftsim::MeshPoint parse_at(const std::string& s, const ftsim::MeshData& d, const std::string& crs) {
   std::vector<std::string> parts;
   std::string cur;
   for (char c : s) {
@@ -49,7 +44,6 @@ AtPoint parse_at(const std::string& s, const ftsim::MeshData& d) {
   const ftsim::SourceLocation w{"--at", 0, s};
   if (parts.size() < 2 || parts.size() > 3)
     throw ftsim::InputError(w, "--at takes X,Y or X,Y,TIME (found '" + s + "')");
-  AtPoint p;
   auto num = [&](const std::string& v, const char* what) {
     char* end = nullptr;
     const double x = std::strtod(v.c_str(), &end);
@@ -57,73 +51,16 @@ AtPoint parse_at(const std::string& s, const ftsim::MeshData& d) {
       throw ftsim::InputError(w, std::string(what) + " '" + v + "' is not a number");
     return x;
   };
-  p.x = num(parts[0], "X");
-  p.y = num(parts[1], "Y");
-  if (parts.size() == 3) {
-    if (d.undated) {
-      p.t = num(parts[2], "TIME (seconds: the file has no date)");
-    } else {
-      p.t = ftsim::parse_utc(parts[2], w);
-    }
-  }
+  ftsim::MeshPoint p{num(parts[0], "X"), num(parts[1], "Y"), std::nullopt, crs};
+  if (parts.size() == 3) p.t = ftsim::parse_mesh_time(d, parts[2], w);
   return p;
 }
 
-nlohmann::json sample(const ftsim::MeshData& d, const std::shared_ptr<const ftsim::MeshData>& sd,
-                      const MeshArgs& a, const std::string& text) {
-  const AtPoint p = parse_at(text, d);
-  const ftsim::SourceLocation w{"--at", 0, text};
-  double north = p.y, east = p.x;
-  const std::string pcrs = a.at_crs.empty() ? d.crs : a.at_crs;
-  if (ftsim::text::lower(pcrs) != "local") {
-    if (ftsim::text::lower(d.crs) == "local")
-      throw ftsim::InputError(w, "the mesh's coordinates are local: give --at-crs local");
-    std::vector<double> n, e;
-    d.frame.to_local(pcrs, {p.x}, {p.y}, n, e, w);
-    north = n[0];
-    east = e[0];
-  }
-  nlohmann::json j;
+nlohmann::json sample(const std::shared_ptr<const ftsim::MeshData>& d, const MeshArgs& a,
+                      const std::string& text) {
+  const ftsim::MeshPoint p = parse_at(text, *d, a.at_crs);
+  nlohmann::json j = ftsim::to_json(ftsim::sample_mesh_point(d, p, {"--at", 0, text}));
   j["at"] = text;
-  j["crs"] = pcrs;
-  j["x_north_m"] = north;
-  j["y_east_m"] = east;
-  const ftsim::MeshHit h = d.mesh->locate(north, east);
-  j["inside"] = h.inside;
-  if (!h.inside) return j;
-  j["cell"] = h.cell;
-  j["cell_nodes"] = h.count;
-  j["rule"] = ftsim::cell_rule_name(h.rule);
-  double t = 0;
-  if (!d.times.empty()) {
-    t = p.t.value_or(d.times.front());
-    j["time"] = d.undated ? nlohmann::json(t) : nlohmann::json(ftsim::format_utc(t));
-  }
-  double bed = NAN, level = NAN;
-  if (d.has_bed()) {
-    bed = ftsim::MeshBathymetry(sd).bed(north, east).depth;
-    j["bed_depth_m"] = bed;
-    j["bed_rule"] = d.bed_rule;
-  }
-  if (d.has_level() && !d.undated) {
-    level = ftsim::MeshWaterLevel(sd).at(t, north, east).level;
-    j["water_level_m"] = level;
-  }
-  if (d.has_current() && !d.undated) {
-    const ftsim::CurrentQuery q = ftsim::MeshCurrent(sd, 0.0).at(t, north, east);
-    j["current_north_ms"] = q.velocity[0];
-    j["current_east_ms"] = q.velocity[1];
-    j["current_speed_ms"] = std::hypot(q.velocity[0], q.velocity[1]);
-    j["current_method"] =
-        d.current_method + (d.current_on_faces ? "; constant over the cell (face values)"
-                                               : std::string("; ") + ftsim::cell_rule_name(h.rule));
-  }
-  if (d.undated && (d.has_level() || d.has_current()))
-    j["note"] = "levels and currents not sampled: " + ftsim::undated_message();
-  if (std::isfinite(bed) && std::isfinite(level)) {
-    j["water_depth_m"] = bed + level;
-    j["dry"] = !(bed + level > 0.0);
-  }
   return j;
 }
 
@@ -165,10 +102,8 @@ const ftsim::cli::Registrar reg("mesh", [](CLI::App& app) {
   s->callback([a] {
     ftsim::MeshReadOptions o = a->o;
     if (a->lat < 1e8 && a->lon < 1e8) o.origin = ftsim::GeoPoint{a->lat, a->lon};
-    o.current_depth = !a->current_depth.empty() ? a->current_depth
-                      : std::isfinite(o.draft)  ? "draft"
-                                                : "depth_mean";
-    ftsim::check_current_depth(o.current_depth, {"--current-depth", 0, ""});
+    o.current_depth =
+        ftsim::point_current_depth(a->current_depth, o.draft, {"--current-depth", 0, ""});
     if (!a->nodes.empty()) {  // both targets checked at once (never a device, FIFO or link)
       ftsim::output::file_target(a->nodes);
       ftsim::output::file_target(a->nodes + ".triangles.csv");
@@ -198,7 +133,7 @@ const ftsim::cli::Registrar reg("mesh", [](CLI::App& app) {
     }
     j["warnings"] = d->warnings;
     nlohmann::json pts = nlohmann::json::array();
-    for (const auto& at : a->at) pts.push_back(sample(*d, d, *a, at));
+    for (const auto& at : a->at) pts.push_back(sample(d, *a, at));
     if (!a->at.empty()) j["points"] = pts;
     if (a->json) {
       std::cout << j.dump(2) << "\n";
