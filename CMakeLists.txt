@@ -70,6 +70,11 @@ find_library(SUNDIALS_NVECSERIAL_LIB sundials_nvecserial REQUIRED)
 # Waterway meshes: NetCDF (UGRID, D-Flow FM, FVCOM) and PROJ (coordinate reference systems).
 find_package(netCDF CONFIG REQUIRED)
 find_package(PROJ CONFIG REQUIRED)
+# GDAL: survey rasters (src/environment/raster_grid.cpp) and GIS layers (ftsim export,
+# src/cli/gis_export.cpp, docs/gis.md), opened on first use like NetCDF and PROJ
+# (core/shared_library.hpp): the headers only, no link.
+find_package(GDAL CONFIG REQUIRED)
+get_target_property(FTSIM_GDAL_INCLUDE GDAL::GDAL INTERFACE_INCLUDE_DIRECTORIES)
 
 # Every module under src/ (except the CLI) goes into one library; modules are folders.
 file(GLOB_RECURSE FTSIM_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
@@ -94,6 +99,9 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/environment/mesh_readers.c
   COMPILE_DEFINITIONS "FTSIM_NETCDF_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:netCDF::netcdf>\"")
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/environment/geo_frame.cpp PROPERTIES
   COMPILE_DEFINITIONS "FTSIM_PROJ_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:PROJ::proj>\"")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/environment/raster_grid.cpp PROPERTIES
+  COMPILE_OPTIONS "-isystem;${FTSIM_GDAL_INCLUDE}"
+  COMPILE_DEFINITIONS "FTSIM_GDAL_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:GDAL::GDAL>\"")
 # Position-independent in every build: the Python module (python/, built by scikit-build-core in
 # build-python/) links these same objects, so its compile lines equal build/'s and ccache serves
 # them instead of compiling the library a second time. -fno-semantic-interposition (GCC; clang's
@@ -140,11 +148,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 target_link_libraries(ftsim PRIVATE ftsim_lib ftsim_plot CLI11::CLI11 PkgConfig::MINIZIP)
 target_link_options(ftsim PRIVATE -Wl,--as-needed)  # only the libraries it calls (see above)
-# GIS layers (ftsim export, src/cli/gis_export.cpp, docs/gis.md) through GDAL/OGR, opened on
-# first use like NetCDF and PROJ (core/shared_library.hpp): the headers only, no link.
-find_package(GDAL CONFIG REQUIRED)
 # (Only that file's compile line changes: the other objects of the CLI stay shared in ccache.)
-get_target_property(FTSIM_GDAL_INCLUDE GDAL::GDAL INTERFACE_INCLUDE_DIRECTORIES)
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/cli/gis_export.cpp PROPERTIES
   COMPILE_OPTIONS "-isystem;${FTSIM_GDAL_INCLUDE}"
   COMPILE_DEFINITIONS "FTSIM_GDAL_LIBRARY=\"$<TARGET_SONAME_FILE_NAME:GDAL::GDAL>\"")

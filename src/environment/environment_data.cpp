@@ -6,6 +6,11 @@ std::shared_ptr<const DepthGrid> FileEnvironmentData::esri_grid(const std::strin
                                                                 const GridReadOptions& opt) {
   return load_esri_ascii(path, opt);
 }
+std::shared_ptr<const RasterGrid> FileEnvironmentData::raster(const std::string& path,
+                                                              const RasterReadOptions& opt,
+                                                              const SourceLocation& where) {
+  return load_raster(path, opt, where);
+}
 std::shared_ptr<const DepthGrid> FileEnvironmentData::xyz_points(const std::string& path,
                                                                  double cell, double radius) {
   return load_xyz_points(path, cell, radius);

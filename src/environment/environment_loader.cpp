@@ -179,6 +179,38 @@ BathymetrySpec read_bathymetry(const io::XmlSection& sec, const std::string& bas
       throw InputError(sec.where(),
                        "values must be 'depth' or 'elevation', found '" + values + "'");
     b.grid.elevation = values == "elevation";
+  } else if (b.type == "raster") {
+    const auto file = file_field(sec, "file");
+    if (!file) throw InputError(sec.where(), "raster bathymetry needs file=");
+    b.file = resolve(base_dir, *file);
+    RasterReadOptions& o = b.raster;
+    o.crs = text_field(sec, "crs");
+    if (sec.has("band")) {
+      const double band = sec.real("band");
+      if (band != std::round(band) || band < 1 || band > 1e6)
+        throw InputError(sec.where(*sec.find("band")), "band is a positive integer (1 = first)");
+      o.band = static_cast<int>(band);
+    }
+    const bool has_lat = sec.has("origin_lat"), has_lon = sec.has("origin_lon");
+    if (has_lat != has_lon)
+      throw InputError(sec.where(),
+                       "give both origin_lat and origin_lon (the local frame's origin)");
+    if (has_lat)
+      o.origin = GeoPoint{sec.real("origin_lat", "rad", "deg") * 180.0 / std::numbers::pi,
+                          sec.real("origin_lon", "rad", "deg") * 180.0 / std::numbers::pi};
+    if (o.crs == "local") {
+      o.origin_north = sec.real_or("origin_north", 0.0, "m");
+      o.origin_east = sec.real_or("origin_east", 0.0, "m");
+      if (has_lat)
+        throw InputError(sec.where(),
+                         "crs=\"local\" takes origin_north / origin_east, not "
+                         "origin_lat / origin_lon");
+    }
+    const std::string values = text_field(sec, "values", "depth");
+    if (values != "depth" && values != "elevation")
+      throw InputError(sec.where(),
+                       "values must be 'depth' or 'elevation', found '" + values + "'");
+    o.elevation = values == "elevation";
   } else if (b.type == "points") {
     const auto file = file_field(sec, "file");
     if (!file) throw InputError(sec.where(), "points bathymetry needs file=");
@@ -204,8 +236,8 @@ BathymetrySpec read_bathymetry(const io::XmlSection& sec, const std::string& bas
       read_canal(sec, b.canal);
     }
   } else {
-    throw InputError(sec.where(),
-                     "unknown bathymetry type '" + b.type + "' (known: grid, points, canal, mesh)");
+    throw InputError(sec.where(), "unknown bathymetry type '" + b.type +
+                                      "' (known: grid, raster, points, canal, mesh)");
   }
   return b;
 }
@@ -251,6 +283,7 @@ std::shared_ptr<const DepthField> make_depth_field(const BathymetrySpec& b, Envi
   if (b.type == "mesh")
     return std::make_shared<MeshBathymetry>(data.mesh(b.mesh.file, b.mesh.options));
   if (b.type == "grid") return data.esri_grid(b.file, b.grid);
+  if (b.type == "raster") return data.raster(b.file, b.raster, b.where);
   if (b.type == "points") return data.xyz_points(b.file, b.cellsize, b.radius);
   return std::make_shared<CanalSection>(b.canal, b.where);
 }
@@ -495,6 +528,16 @@ std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec, const
       env->frame_origin = mb->data().frame.origin();
     }
   }
+  if (const auto* rg = dynamic_cast<const RasterGrid*>(env->depth.get())) {
+    env->notes.emplace_back("bathymetry_file", rg->file());
+    env->notes.emplace_back("bathymetry_raster_driver", rg->driver());
+    env->notes.emplace_back("bathymetry_crs_operation", rg->crs_operation());
+    env->notes.emplace_back("bathymetry_resampled_cell_m", std::to_string(rg->cell()));
+    if (rg->geographic()) {
+      env->crs = rg->crs();
+      env->frame_origin = rg->frame().origin();
+    }
+  }
   if (const auto* ml = dynamic_cast<const MeshWaterLevel*>(env->level_field.get()))
     note_mesh(ml->data(), "water_level");
   if (const auto* mc = dynamic_cast<const MeshCurrent*>(env->current.get())) {
@@ -505,6 +548,24 @@ std::unique_ptr<Environment> make_environment(const EnvironmentSpec& spec, const
                             rule == "draft" ? "draft (mean over 0.." + std::to_string(ship.draft) +
                                                   " m below the free surface, the ship's draft)"
                                             : rule);
+  }
+  // A raster and the meshes of the same run must share the local frame (each defaults to its own
+  // centre): positions would otherwise disagree by the distance between the two origins.
+  if (const auto* rg = dynamic_cast<const RasterGrid*>(env->depth.get()); rg && rg->geographic()) {
+    auto same_frame = [&](const MeshData& d, const std::string& role) {
+      if (d.crs.empty() || d.crs == "local") return;
+      const GeoPoint a = rg->frame().origin(), b = d.frame.origin();
+      if (std::abs(a.lat - b.lat) > 1e-9 || std::abs(a.lon - b.lon) > 1e-9)
+        throw InputError(spec.bathymetry->where,
+                         "the raster's local frame (origin " + std::to_string(a.lat) + ", " +
+                             std::to_string(a.lon) + ") differs from the " + role + " mesh's (" +
+                             std::to_string(b.lat) + ", " + std::to_string(b.lon) +
+                             "): give both the same origin_lat / origin_lon");
+    };
+    if (const auto* ml = dynamic_cast<const MeshWaterLevel*>(env->level_field.get()))
+      same_frame(ml->data(), "water level");
+    if (const auto* mc = dynamic_cast<const MeshCurrent*>(env->current.get()))
+      same_frame(mc->data(), "current");
   }
   env->wind_speed = spec.wind_speed;
   env->wind_from = spec.wind_from;

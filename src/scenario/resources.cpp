@@ -95,6 +95,19 @@ std::shared_ptr<const DepthGrid> Resources::esri_grid(const std::string& path,
           [&] { return std::shared_ptr<const DepthGrid>(load_esri_ascii(path, opt)); }));
 }
 
+std::shared_ptr<const RasterGrid> Resources::raster(const std::string& path,
+                                                    const RasterReadOptions& opt,
+                                                    const SourceLocation& where) {
+  char o[160] = "";
+  std::snprintf(o, sizeof o, "%d,%d,%.17g,%.17g", opt.band, opt.elevation ? 1 : 0, opt.origin_north,
+                opt.origin_east);
+  char org[64] = "";
+  if (opt.origin) std::snprintf(org, sizeof org, "%.10f,%.10f", opt.origin->lat, opt.origin->lon);
+  return std::static_pointer_cast<const RasterGrid>(
+      get("raster|" + canonical_key(path) + "|" + opt.crs + "|" + o + "|" + org, &Loads::grids,
+          [&] { return load_raster(path, opt, where); }));
+}
+
 std::shared_ptr<const DepthGrid> Resources::xyz_points(const std::string& path, double cell,
                                                        double radius) {
   char o[64];

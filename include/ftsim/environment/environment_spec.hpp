@@ -9,6 +9,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/environment/depth_field.hpp"
 #include "ftsim/environment/mesh_data.hpp"
+#include "ftsim/environment/raster_grid.hpp"
 #include "ftsim/environment/series.hpp"
 
 namespace ftsim {
@@ -19,12 +20,13 @@ struct MeshSourceSpec {
   MeshReadOptions options;
 };
 
-/// <bathymetry type="grid|points|canal|mesh">; file names already resolved.
+/// <bathymetry type="grid|raster|points|canal|mesh">; file names already resolved.
 struct BathymetrySpec {
-  std::string type;     // grid, points, canal, mesh
-  std::string file;     // grid / points
+  std::string type;     // grid, raster, points, canal, mesh
+  std::string file;     // grid / raster / points
   MeshSourceSpec mesh;  // mesh
   GridReadOptions grid;
+  RasterReadOptions raster;
   double cellsize = 0, radius = 0;  // points
   CanalSectionSpec canal;           // canal
   SourceLocation where;

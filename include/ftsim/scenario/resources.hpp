@@ -33,6 +33,8 @@ class Resources final : public EnvironmentData {
                                        const MeshReadOptions& opt) override;
   std::shared_ptr<const DepthGrid> esri_grid(const std::string& path,
                                              const GridReadOptions& opt) override;
+  std::shared_ptr<const RasterGrid> raster(const std::string& path, const RasterReadOptions& opt,
+                                           const SourceLocation& where) override;
   std::shared_ptr<const DepthGrid> xyz_points(const std::string& path, double cell,
                                               double radius) override;
   std::shared_ptr<const GaugeRecord> gauge(const std::string& path) override;
