@@ -13,8 +13,11 @@
 # Instead: instructions (valgrind callgrind, deterministic: the measure of issue 27) of each
 # whole process, and per tick (summary.json's `ticks`), for the Panama transit, the default
 # zigzag and the Western Scheldt transit shortened to $BENCH_WS_DURATION s (default 1000 s of
-# its 10,700 s: callgrind runs ~50x slower than the program). BENCH_CASES=zigzag (a
-# comma-separated subset of panama,zigzag,scheldt) runs only those.
+# its 10,700 s: callgrind runs ~50x slower than the program); then the start-up (issue 27 item
+# 5): `ftsim --help` whole and the share of it spent by the dynamic loader (relocating the
+# shared libraries, before main), and the unit of calibration's cost, one Q-Flex LNG +20/5
+# zigzag at 8 kn in h/T 2.0 (the ship's loading is its start-up). BENCH_CASES=zigzag (a
+# comma-separated subset of panama,zigzag,scheldt,lng,help) runs only those.
 #
 #   tools/bench.sh --ab OLD NEW [ROUNDS]
 # Interleaved A/B of CPU time: each round runs the Panama transit and the default zigzag with
@@ -65,11 +68,13 @@ if [ "${1:-}" = "--instructions" ]; then
   tmp="$(mktemp -d)"
   trap 'rm -rf "$tmp"' EXIT
   ws="${BENCH_WS_DURATION:-1000}"
-  want="${BENCH_CASES:-panama,zigzag,scheldt}"
+  want="${BENCH_CASES:-panama,zigzag,scheldt,lng,help}"
   icases=(
     "panama|panama transit|FTSIM run config/scenarios/panama_canal.xml --out OUT"
     "zigzag|default zigzag 20/20|FTSIM run config/scenarios/default.xml --out OUT"
     "scheldt|western scheldt ${ws} s|FTSIM run config/scenarios/western_scheldt_inbound.xml --duration ${ws} --out OUT"
+    "lng|lng zigzag +20/5 8 kn (calib.)|FTSIM zigzag --ship config/ships/qflex_lng --speed-kn 8 --ukc 100 --rudder 20 --heading 5 --executes 4 --out OUT"
+    "help|ftsim --help|FTSIM --help"
   )
   printf "%-28s | %-40s | %8s | %16s | %10s\n" "case" "ftsim" "ticks" "instructions" "per tick"
   for c in "${icases[@]}"; do
@@ -89,6 +94,15 @@ if [ "${1:-}" = "--instructions" ]; then
         exit 1
       }
       ir=$(sed -n 's/^==[0-9]*== Collected : \([0-9]*\)$/\1/p' "$tmp/err")
+      if [ ! -f "$tmp/out/summary.json" ]; then
+        # No run (--help): the loader's share instead of ticks (everything before main).
+        dl=$(callgrind_annotate --inclusive=yes "$tmp/cg.out" 2>/dev/null |
+          sed -n 's/^ *\([0-9,]*\) .*rtld.c:_dl_start .*/\1/p' | head -1 | tr -d ,)
+        printf "%-28s | %-40s | %8s | %16s | %10s\n" "$name" "$b" "-" \
+          "$(printf "%'d" "$ir" 2>/dev/null || echo "$ir")" \
+          "$(awk -v d="${dl:-0}" -v i="$ir" 'BEGIN{printf "ld.so %.0f%%", 100 * d / i}')"
+        continue
+      fi
       ticks=$(python3 -c "import json;print(json.load(open('$tmp/out/summary.json'))['ticks'])")
       printf "%-28s | %-40s | %8s | %16s | %10s\n" "$name" "$b" "$ticks" \
         "$(printf "%'d" "$ir" 2>/dev/null || echo "$ir")" "$(awk -v i="$ir" -v t="$ticks" 'BEGIN{printf "%.0f", i / t}')"
