@@ -140,9 +140,15 @@ void ConfinedEnvironment::sample_into(double t, const Vec6& eta, const Vec6& nu,
     // bank): the run reports outside_domain instead.
     if (!station_inside[k]) continue;
     // (toes and slopes are the midship station's: the bow and stern give only their lines)
-    const LateralBanks lb =
-        canal ? canal->banks_at(st[k].lateral, bed_threshold, range, k == 0)
-              : depth->banks(px[k], py[k], lat_heading, bed_threshold, step, range);
+    // Without the lines only `present` is asked for: any finite line or toe, found without
+    // bisecting (bank_within: the same offsets searched, the same answer).
+    LateralBanks lb;
+    if (canal)
+      lb = canal->banks_at(st[k].lateral, bed_threshold, range, k == 0);
+    else if (needs.bank_lines)
+      lb = depth->banks(px[k], py[k], lat_heading, bed_threshold, step, range);
+    else if (depth->bank_within(px[k], py[k], lat_heading, bed_threshold, step, range))
+      lb.line_starboard = 0.0;  // (finite: a bank is there; the value is not kept)
     line_port = std::min(line_port, lb.line_port);
     line_stbd = std::min(line_stbd, lb.line_starboard);
     if (k == 0) {

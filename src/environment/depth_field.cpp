@@ -48,6 +48,16 @@ double first_below(const F& f, double level, double step, double range) {
   return std::numeric_limits<double>::infinity();
 }
 
+/// Whether first_below(f, a, ...) or first_below(f, b, ...) is finite: the same offsets (the same
+/// accumulated o += step), stopping at the first one below either level.
+template <class F>
+bool any_below(const F& f, double a, double b, double step, double range) {
+  if (const double d = f(0.0); d < a || d < b) return true;
+  for (double o = step; o <= range + 1e-9 * range; o += step)
+    if (const double d = f(o); d < a || d < b) return true;
+  return false;
+}
+
 /// Keel-level line, toe and slope on one side given the bed depth f(o) at lateral offset o.
 template <class F>
 void side_banks(const F& f, double bed_threshold, double step, double range, double& line,
@@ -101,6 +111,22 @@ LateralBanks DepthField::banks(double x, double y, double heading, double bed_th
       side_banks(depth_at, bed_threshold, step, range, b.line_port, b.toe_port, b.slope_port, 0.01);
   }
   return b;
+}
+
+bool DepthField::bank_within(double x, double y, double heading, double bed_threshold, double step,
+                             double range) const {
+  const double sx = -std::sin(heading), sy = std::cos(heading);
+  for (const double sgn : {1.0, -1.0}) {  // starboard, port: banks()'s order
+    auto depth_at = [&](double o) {
+      const BedQuery q = bed(x + sgn * o * sx, y + sgn * o * sy);
+      return q.inside ? q.depth : kBeyondData;
+    };
+    // side_banks()'s two searches: the keel-level line and the toe (bed risen 1 % of the centre).
+    const double centre = depth_at(0.0);
+    if (any_below(depth_at, bed_threshold, centre - 0.01 * std::abs(centre), step, range))
+      return true;
+  }
+  return false;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -660,6 +686,13 @@ void CanalSection::lateral_profile(double x, double y, double, const double* off
 LateralBanks CanalSection::banks(double x, double y, double, double bed_threshold, double,
                                  double range) const {
   return banks_at(project(x, y).lateral, bed_threshold, range);
+}
+
+bool CanalSection::bank_within(double x, double y, double heading, double bed_threshold,
+                               double step, double range) const {
+  const LateralBanks b = banks(x, y, heading, bed_threshold, step, range);
+  return std::isfinite(b.line_port) || std::isfinite(b.line_starboard) ||
+         std::isfinite(b.toe_port) || std::isfinite(b.toe_starboard);
 }
 
 }  // namespace ftsim

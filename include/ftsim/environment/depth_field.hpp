@@ -48,6 +48,10 @@ class DepthField {
   /// to `range`, refined by bisection.
   virtual LateralBanks banks(double x, double y, double heading, double bed_threshold, double step,
                              double range) const;
+  /// Whether banks() would find any line or toe (on either side): the same search without the
+  /// bisections, stopping at the first crossing (an RK4 stage asks only whether a bank is there).
+  virtual bool bank_within(double x, double y, double heading, double bed_threshold, double step,
+                           double range) const;
   /// The canal section this field is, if it is one (its closed-form geometry serves a sample).
   virtual const CanalSection* canal() const { return nullptr; }
 };
@@ -140,6 +144,8 @@ class CanalSection : public DepthField {
                        double* port, double* starboard) const override;
   LateralBanks banks(double x, double y, double heading, double bed_threshold, double step,
                      double range) const override;
+  bool bank_within(double x, double y, double heading, double bed_threshold, double step,
+                   double range) const override;
   const CanalSection* canal() const override { return this; }
   const CanalSectionSpec& spec() const { return s_; }
 
