@@ -56,6 +56,23 @@ std::string text_field(const io::XmlSection& s, const std::string& name,
   return s.string_or(name, fallback);
 }
 
+/// origin_lat + origin_lon (both or neither): the local frame's origin (degrees).
+std::optional<GeoPoint> frame_origin_field(const io::XmlSection& s) {
+  const bool has_lat = s.has("origin_lat"), has_lon = s.has("origin_lon");
+  if (has_lat != has_lon)
+    throw InputError(s.where(), "give both origin_lat and origin_lon (the local frame's origin)");
+  if (!has_lat) return std::nullopt;
+  return GeoPoint{s.real("origin_lat", "rad", "deg") * 180.0 / std::numbers::pi,
+                  s.real("origin_lon", "rad", "deg") * 180.0 / std::numbers::pi};
+}
+
+/// values = "depth" (default) or "elevation": whether the file's values are elevations.
+bool elevation_field(const io::XmlSection& s, const std::string& values) {
+  if (values != "depth" && values != "elevation")
+    throw InputError(s.where(), "values must be 'depth' or 'elevation', found '" + values + "'");
+  return values == "elevation";
+}
+
 /// The mesh file of a type="mesh" section and its read options (every option read, so the strict
 /// check names anything else).
 MeshSourceSpec read_mesh_source(const io::XmlSection& s, const std::string& base_dir) {
@@ -66,12 +83,7 @@ MeshSourceSpec read_mesh_source(const io::XmlSection& s, const std::string& base
   MeshReadOptions& o = m.options;
   o.format = text_field(s, "format", "auto");
   o.crs = text_field(s, "crs");
-  const bool has_lat = s.has("origin_lat"), has_lon = s.has("origin_lon");
-  if (has_lat != has_lon)
-    throw InputError(s.where(), "give both origin_lat and origin_lon (the local frame's origin)");
-  if (has_lat)
-    o.origin = GeoPoint{s.real("origin_lat", "rad", "deg") * 180.0 / std::numbers::pi,
-                        s.real("origin_lon", "rad", "deg") * 180.0 / std::numbers::pi};
+  o.origin = frame_origin_field(s);
   o.bed_variable = text_field(s, "bed_variable");
   o.bed_positive = text_field(s, "bed_positive");
   o.level_variable = text_field(s, "level_variable");
@@ -174,11 +186,7 @@ BathymetrySpec read_bathymetry(const io::XmlSection& sec, const std::string& bas
     b.file = resolve(base_dir, *file);
     b.grid.origin_north = sec.real_or("origin_north", 0.0, "m");
     b.grid.origin_east = sec.real_or("origin_east", 0.0, "m");
-    const std::string values = sec.string_or("values", "depth");
-    if (values != "depth" && values != "elevation")
-      throw InputError(sec.where(),
-                       "values must be 'depth' or 'elevation', found '" + values + "'");
-    b.grid.elevation = values == "elevation";
+    b.grid.elevation = elevation_field(sec, sec.string_or("values", "depth"));
   } else if (b.type == "raster") {
     const auto file = file_field(sec, "file");
     if (!file) throw InputError(sec.where(), "raster bathymetry needs file=");
@@ -191,26 +199,16 @@ BathymetrySpec read_bathymetry(const io::XmlSection& sec, const std::string& bas
         throw InputError(sec.where(*sec.find("band")), "band is a positive integer (1 = first)");
       o.band = static_cast<int>(band);
     }
-    const bool has_lat = sec.has("origin_lat"), has_lon = sec.has("origin_lon");
-    if (has_lat != has_lon)
-      throw InputError(sec.where(),
-                       "give both origin_lat and origin_lon (the local frame's origin)");
-    if (has_lat)
-      o.origin = GeoPoint{sec.real("origin_lat", "rad", "deg") * 180.0 / std::numbers::pi,
-                          sec.real("origin_lon", "rad", "deg") * 180.0 / std::numbers::pi};
+    o.origin = frame_origin_field(sec);
     if (o.crs == "local") {
       o.origin_north = sec.real_or("origin_north", 0.0, "m");
       o.origin_east = sec.real_or("origin_east", 0.0, "m");
-      if (has_lat)
+      if (o.origin)
         throw InputError(sec.where(),
                          "crs=\"local\" takes origin_north / origin_east, not "
                          "origin_lat / origin_lon");
     }
-    const std::string values = text_field(sec, "values", "depth");
-    if (values != "depth" && values != "elevation")
-      throw InputError(sec.where(),
-                       "values must be 'depth' or 'elevation', found '" + values + "'");
-    o.elevation = values == "elevation";
+    o.elevation = elevation_field(sec, text_field(sec, "values", "depth"));
   } else if (b.type == "points") {
     const auto file = file_field(sec, "file");
     if (!file) throw InputError(sec.where(), "points bathymetry needs file=");

@@ -44,27 +44,27 @@ void check_folder_sinks(const std::vector<std::string>& names, const SourceLocat
   }
 }
 
+namespace {
+std::vector<std::unique_ptr<RowSink>> make_sinks(const OutputFolder& folder,
+                                                 const std::vector<std::string>& names) {
+  std::vector<std::unique_ptr<RowSink>> own;
+  for (const auto& n : names) own.push_back(registry().get(n, "case file")(folder));
+  return own;
+}
+std::vector<RowSink*> pointers(const std::vector<std::unique_ptr<RowSink>>& own, RowSink* also) {
+  std::vector<RowSink*> p;
+  for (const auto& s : own) p.push_back(s.get());
+  p.push_back(also);  // (TeeSink skips a null entry)
+  return p;
+}
+}  // namespace
+
 FolderSinks::FolderSinks(const OutputFolder& folder, const std::vector<std::string>& names,
                          RowSink* also)
-    : also_(also) {
-  for (const auto& n : names) own_.push_back(registry().get(n, "case file")(folder));
-}
+    : FolderSinks(make_sinks(folder, names), also) {}
 
-void FolderSinks::begin(const std::vector<Column>& columns) {
-  for (auto& s : own_) s->begin(columns);
-  if (also_) also_->begin(columns);
-}
-void FolderSinks::row(std::span<const double> values) {
-  for (auto& s : own_) s->row(values);
-  if (also_) also_->row(values);
-}
-void FolderSinks::event(const Event& e) {
-  for (auto& s : own_) s->event(e);
-  if (also_) also_->event(e);
-}
-void FolderSinks::end() {
-  for (auto& s : own_) s->end();
-  if (also_) also_->end();
-}
+// The sinks do not move when the vector does: the TeeSink's pointers stay valid.
+FolderSinks::FolderSinks(std::vector<std::unique_ptr<RowSink>> own, RowSink* also)
+    : TeeSink(pointers(own, also)), own_(std::move(own)) {}
 
 }  // namespace ftsim

@@ -27,20 +27,16 @@ std::vector<std::string> folder_sink_names();
 /// a name twice: InputError).
 void check_folder_sinks(const std::vector<std::string>& names, const SourceLocation& where = {});
 
-/// The sinks of `names` writing into `folder`, as one sink (every call forwarded in the order
-/// named, then to `also` if set).
-class FolderSinks : public RowSink {
+/// The sinks of `names` writing into `folder`, as one sink: a TeeSink over them (in the order
+/// named), then `also` if set; it owns the sinks it made.
+class FolderSinks : public TeeSink {
  public:
   FolderSinks(const OutputFolder& folder, const std::vector<std::string>& names,
               RowSink* also = nullptr);
-  void begin(const std::vector<Column>& columns) override;
-  void row(std::span<const double> values) override;
-  void event(const Event& e) override;
-  void end() override;
 
  private:
+  FolderSinks(std::vector<std::unique_ptr<RowSink>> own, RowSink* also);
   std::vector<std::unique_ptr<RowSink>> own_;
-  RowSink* also_ = nullptr;
 };
 
 }  // namespace ftsim
