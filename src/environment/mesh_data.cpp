@@ -8,16 +8,32 @@
 
 namespace ftsim {
 
+FrameRange frames_in_window(const std::vector<double>& times, double from, double to) {
+  FrameRange r{0, times.size()};
+  if (times.empty()) return r;
+  // The last frame at or before `from`, the first at or after `to` (NaN bounds: unbounded).
+  while (r.first + 1 < times.size() && times[r.first + 1] <= from) ++r.first;
+  std::size_t last = times.size() - 1;
+  while (last > r.first && times[last - 1] >= to) --last;
+  r.last = last + 1;
+  return r;
+}
+
 void MeshData::bracket(double t, std::size_t& k, double& w) const {
-  if (times.size() <= 1) {
-    k = 0;
-    w = 0;
-    return;
-  }
+  k = 0;
+  w = 0;
+  // A file of one frame is steady; one frame left by a time window is not (record_*).
+  if (times.size() <= 1 && record_first == record_last) return;
   const double tol = 1e-6;
   if (!(t >= times.front() - tol) || !(t <= times.back() + tol))
     throw SimulationError("time " + format_utc(t) + " is outside the record of " + file + " (" +
-                          format_utc(times.front()) + " .. " + format_utc(times.back()) + ")");
+                          format_utc(times.front()) + " .. " + format_utc(times.back()) +
+                          (times.front() != record_first || times.back() != record_last
+                               ? ": the frames read for this program's time window; the file has " +
+                                     format_utc(record_first) + " .. " + format_utc(record_last) +
+                                     ")"
+                               : ")"));
+  if (times.size() == 1) return;
   std::size_t lo = 0, hi = times.size() - 1;
   while (hi - lo > 1) {
     const std::size_t mid = (lo + hi) / 2;
@@ -142,6 +158,13 @@ std::shared_ptr<const MeshData> build_mesh_data(RawMesh raw, const MeshReadOptio
   d->bed = std::move(raw.bed);
   zero_nan(d->bed);
   d->times = std::move(raw.times);
+  if (raw.record) {
+    d->record_first = raw.record->first;
+    d->record_last = raw.record->second;
+  } else if (!d->times.empty()) {
+    d->record_first = d->times.front();
+    d->record_last = d->times.back();
+  }
   d->level = std::move(raw.level);
   for (auto& f : d->level) zero_nan(f);
   d->bed_on_faces = raw.bed_on_faces;

@@ -38,6 +38,9 @@ FTSIM_LAZY_FUNCTION(netcdf(), nc_get_var_double)
 FTSIM_LAZY_FUNCTION(netcdf(), nc_get_var_longlong)
 FTSIM_LAZY_FUNCTION(netcdf(), nc_get_var_text)
 FTSIM_LAZY_FUNCTION(netcdf(), nc_get_vara_double)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_get_vara_float)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_get_vara_longlong)
+FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_vartype)
 FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_att)
 FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_dimlen)
 FTSIM_LAZY_FUNCTION(netcdf(), nc_inq_dimname)
@@ -168,6 +171,40 @@ class NcFile {
     if (rc != NC_NOERR)
       throw InputError(where(name), std::string("cannot read: ") + nc_strerror(rc));
     mask(name, out);
+    return out;
+  }
+  /// Whether a variable is stored as float: float_slab() then reads it in half the memory of
+  /// slab() with the same values (a float converts to double exactly).
+  bool is_float(const std::string& name) const {
+    nc_type t = NC_NAT;
+    nc_inq_vartype(id_, var(name), &t);
+    return t == NC_FLOAT;
+  }
+  /// Slab of a float variable as floats, masked as doubles() (NaN).
+  std::vector<float> float_slab(const std::string& name, const std::vector<std::size_t>& start,
+                                const std::vector<std::size_t>& count) const {
+    const std::size_t n = values(name, count);
+    std::vector<float> out(n);
+    const int rc = nc_get_vara_float(id_, var(name), start.data(), count.data(), out.data());
+    if (rc != NC_NOERR)
+      throw InputError(where(name), std::string("cannot read: ") + nc_strerror(rc));
+    const auto fill = num_att(name, "_FillValue");
+    const auto miss = num_att(name, "missing_value");
+    for (float& x : out) {
+      const double d = x;
+      if (!std::isfinite(d) || (fill && d == *fill) || (miss && d == *miss))
+        x = std::numeric_limits<float>::quiet_NaN();
+    }
+    return out;
+  }
+  std::vector<long long> integer_slab(const std::string& name,
+                                      const std::vector<std::size_t>& start,
+                                      const std::vector<std::size_t>& count) const {
+    const std::size_t n = values(name, count);
+    std::vector<long long> out(n);
+    const int rc = nc_get_vara_longlong(id_, var(name), start.data(), count.data(), out.data());
+    if (rc != NC_NOERR)
+      throw InputError(where(name), std::string("cannot read as integers: ") + nc_strerror(rc));
     return out;
   }
   std::vector<long long> integers(const std::string& name) const {
@@ -343,11 +380,29 @@ std::vector<double> time_axis(const NcFile& f, const std::string& var) {
   return t;
 }
 
+/// The frames of a file's time axis that opt's window needs (MeshReadOptions::window_from/_to).
+/// The whole axis must increase (checked here, before frames are left out); m.times becomes the
+/// frames kept and m.record the file's first and last frame when some are left out.
+FrameRange keep_window(RawMesh& m, const MeshReadOptions& opt, const SourceLocation& w) {
+  for (std::size_t k = 1; k < m.times.size(); ++k)
+    if (!(m.times[k] > m.times[k - 1]))
+      throw InputError(w, "time axis not increasing at frame " + std::to_string(k));
+  const FrameRange r = frames_in_window(m.times, opt.window_from, opt.window_to);
+  if (r.size() < m.times.size()) {
+    m.record = std::make_pair(m.times.front(), m.times.back());
+    m.times = std::vector<double>(m.times.begin() + static_cast<long>(r.first),
+                                  m.times.begin() + static_cast<long>(r.last));
+  }
+  return r;
+}
+
 /// A UGRID data variable on nodes or faces, static (node) or (time, node): frames of node or face
 /// values as the variable's `location` says (*on_faces; face values are not moved to the nodes).
+/// Of a time-varying variable only the frames of `window` (a range of the file's time axis,
+/// which *times receives whole).
 std::vector<std::vector<double>> node_frames(const NcFile& f, const std::string& var,
                                              const RawMesh& m, std::vector<double>* times,
-                                             bool* on_faces) {
+                                             bool* on_faces, const MeshReadOptions& opt) {
   const auto sh = f.shape(var);
   const std::size_t n_nodes = m.x.size(), n_faces = m.cell_offsets.size() - 1;
   const std::size_t n = sh.back();
@@ -363,13 +418,14 @@ std::vector<std::vector<double>> node_frames(const NcFile& f, const std::string&
   if (sh.size() == 1) {
     frames.push_back(f.doubles(var));
   } else if (sh.size() == 2) {
+    const auto t = time_axis(f, var);
     if (times) {
-      const auto t = time_axis(f, var);
       if (!times->empty() && *times != t)
         throw InputError(f.where(var), "time axis differs from the other variables'");
       *times = t;
     }
-    for (std::size_t k = 0; k < sh[0]; ++k) frames.push_back(f.slab(var, {k, 0}, {1, n}));
+    const FrameRange r = frames_in_window(t, opt.window_from, opt.window_to);
+    for (std::size_t k = r.first; k < r.last; ++k) frames.push_back(f.slab(var, {k, 0}, {1, n}));
   } else {
     throw InputError(f.where(var), "expected (node|face) or (time, node|face) dimensions");
   }
@@ -423,7 +479,7 @@ RawMesh read_ugrid(const NcFile& f, const std::string& topo, const MeshReadOptio
   const std::string u = pick(opt.u_variable, {"mesh2d_ucx"});
   const std::string v = pick(opt.v_variable, {"mesh2d_ucy"});
   if (!bed.empty()) {
-    const auto fr = node_frames(f, bed, m, nullptr, &m.bed_on_faces);
+    const auto fr = node_frames(f, bed, m, nullptr, &m.bed_on_faces, MeshReadOptions{});
     if (fr.size() != 1) throw InputError(f.where(bed), "bed must be static (no time dimension)");
     std::string pos = opt.bed_positive;
     if (pos.empty()) pos = f.text_att(bed, "positive").value_or("");
@@ -439,10 +495,10 @@ RawMesh read_ugrid(const NcFile& f, const std::string& topo, const MeshReadOptio
   }
   if (!level.empty() && !total.empty())
     throw InputError(f.where(), "give either a water-level or a total-depth variable, not both");
-  if (!level.empty()) m.level = node_frames(f, level, m, &m.times, &m.level_on_faces);
+  if (!level.empty()) m.level = node_frames(f, level, m, &m.times, &m.level_on_faces, opt);
   if (!total.empty()) {
     if (m.bed.empty()) throw InputError(f.where(total), "total depth needs the bed variable too");
-    m.level = node_frames(f, total, m, &m.times, &m.level_on_faces);
+    m.level = node_frames(f, total, m, &m.times, &m.level_on_faces, opt);
     if (m.level_on_faces != m.bed_on_faces)
       throw InputError(f.where(total), "total depth and bed are at different locations (" +
                                            std::string(m.level_on_faces ? "face" : "node") +
@@ -454,43 +510,45 @@ RawMesh read_ugrid(const NcFile& f, const std::string& topo, const MeshReadOptio
     throw InputError(f.where(), "give both velocity components (u east, v north) or neither");
   if (!u.empty()) {
     bool v_faces = false;
-    m.u_east = node_frames(f, u, m, &m.times, &m.current_on_faces);
+    m.u_east = node_frames(f, u, m, &m.times, &m.current_on_faces, opt);
     m.current_method = "as in the file (" + u + ", " + v + ")";
-    m.v_north = node_frames(f, v, m, &m.times, &v_faces);
+    m.v_north = node_frames(f, v, m, &m.times, &v_faces, opt);
     if (v_faces != m.current_on_faces)
       throw InputError(f.where(v), "velocity components at different locations");
   }
   if (m.level.size() == 1 && m.times.empty()) m.times = {0.0};
   if (m.u_east.size() == 1 && m.times.empty()) m.times = {0.0};
+  keep_window(m, opt, m.where);  // the frames node_frames kept
   return m;
 }
 
 // ---------------------------------------------------------------- FVCOM
-/// A (time, X) variable as frames of `n` values, or none when the file lacks it.
+/// A (time, X) variable as the frames `r` of `n` values, or none when the file lacks it.
 std::vector<std::vector<long long>> int_frames(const NcFile& f, const std::string& name,
-                                               std::size_t nt, std::size_t n) {
+                                               std::size_t nt, std::size_t n, FrameRange r) {
   std::vector<std::vector<long long>> out;
   if (!f.has(name)) return out;
-  const auto all = f.integers(name);
-  if (all.size() != nt * n)
+  const auto sh = f.shape(name);
+  if (sh.size() != 2 || sh[0] != nt || sh[1] != n)
     throw InputError(f.where(name), "expected (time, " + std::to_string(n) + " values)");
-  for (std::size_t k = 0; k < nt; ++k)
-    out.emplace_back(all.begin() + static_cast<long>(k * n),
-                     all.begin() + static_cast<long>((k + 1) * n));
+  for (std::size_t k = r.first; k < r.last; ++k)
+    out.push_back(f.integer_slab(name, {k, 0}, {1, n}));
   return out;
 }
 
-/// FVCOM's wet/dry flags (wet_nodes, wet_cells: 1 water, 0 land) per frame. Without wet_nodes a
-/// node is dry when every element around it is (FVCOM's own rule); without both, all wet.
+/// FVCOM's wet/dry flags (wet_nodes, wet_cells: 1 water, 0 land) per frame kept. Without
+/// wet_nodes a node is dry when every element around it is (FVCOM's own rule); without both, all
+/// wet.
 struct WetDry {
   std::vector<std::vector<long long>> nodes, cells;  // [frame][node], [frame][element]
   bool any() const { return !nodes.empty() || !cells.empty(); }
 };
-WetDry read_wet_dry(const NcFile& f, const RawMesh& m, std::size_t nt, std::size_t ne) {
+WetDry read_wet_dry(const NcFile& f, const RawMesh& m, std::size_t nt, std::size_t ne,
+                    FrameRange r) {
   WetDry w;
   const std::size_t nn = m.x.size();
-  w.nodes = int_frames(f, "wet_nodes", nt, nn);
-  w.cells = int_frames(f, "wet_cells", nt, ne);
+  w.nodes = int_frames(f, "wet_nodes", nt, nn, r);
+  w.cells = int_frames(f, "wet_cells", nt, ne, r);
   if (w.nodes.empty() && !w.cells.empty())
     for (const auto& wc : w.cells) {
       std::vector<long long> wn(nn, 0);
@@ -619,26 +677,32 @@ RawMesh read_fvcom(const NcFile& f, const MeshReadOptions& opt) {
     m.times = time_axis(f, "zeta");
   }
   const std::size_t nn = m.x.size(), ne = sh[1], nt = m.times.size();
+  // Only the frames of the window, each read on its own (issue 23 item 6): frame k of the file
+  // is frame k - r.first of m.
+  const FrameRange r = keep_window(m, opt, m.where);
+  const std::size_t nk = r.size();
   if (f.has("zeta")) {
-    const auto z = f.doubles("zeta");
-    if (z.size() != nt * nn) throw InputError(f.where("zeta"), "expected (time, node)");
-    for (std::size_t k = 0; k < nt; ++k)
-      m.level.emplace_back(z.begin() + static_cast<long>(k * nn),
-                           z.begin() + static_cast<long>((k + 1) * nn));
+    const auto zs = f.shape("zeta");
+    if (zs.size() != 2 || zs[0] != nt || zs[1] != nn)
+      throw InputError(f.where("zeta"), "expected (time, node)");
+    for (std::size_t k = r.first; k < r.last; ++k)
+      m.level.push_back(f.slab("zeta", {k, 0}, {1, nn}));
   }
-  const WetDry wet = read_wet_dry(f, m, nt, ne);
+  const WetDry wet = read_wet_dry(f, m, nt, ne, r);
   auto wet_cells = [&](std::size_t k) { return wet.cells.empty() ? nullptr : &wet.cells[k]; };
   const bool layered = f.has("u") && f.has("v");
   if (!layered && f.has("ua") && f.has("va")) {  // depth-averaged velocities written by FVCOM
     m.current_method =
         "depth mean (FVCOM ua, va: one layer, so current_depth=" + opt.current_depth +
         " is the same value), element values averaged onto the nodes";
-    const auto ua = f.doubles("ua"), va = f.doubles("va");
-    for (std::size_t k = 0; k < nt; ++k) {
-      std::vector<double> fu(ua.begin() + static_cast<long>(k * ne),
-                             ua.begin() + static_cast<long>((k + 1) * ne));
-      std::vector<double> fv(va.begin() + static_cast<long>(k * ne),
-                             va.begin() + static_cast<long>((k + 1) * ne));
+    for (const char* c : {"ua", "va"}) {
+      const auto cs = f.shape(c);
+      if (cs.size() != 2 || cs[0] != nt || cs[1] != ne)
+        throw InputError(f.where(c), "expected (time, nele)");
+    }
+    for (std::size_t k = 0; k < nk; ++k) {
+      const auto fu = f.slab("ua", {r.first + k, 0}, {1, ne});
+      const auto fv = f.slab("va", {r.first + k, 0}, {1, ne});
       m.u_east.push_back(wet_faces_to_nodes(fu, wet_cells(k), m));
       m.v_north.push_back(wet_faces_to_nodes(fv, wet_cells(k), m));
     }
@@ -657,9 +721,25 @@ RawMesh read_fvcom(const NcFile& f, const MeshReadOptions& opt) {
       throw InputError(f.where("u"), "current_depth=draft needs h and zeta (the water column)");
     const std::vector<double> sig = element_levels(f, m, nl, ne);
     m.current_method = layered_method(rule, opt.draft, nl);
-    const auto u = f.doubles("u"), v = f.doubles("v");
+    const auto sv = f.shape("v");
+    if (sv != su) throw InputError(f.where("v"), "expected v(time, siglay, nele) as u");
+    // One frame of the layers at a time, as float when the file's are (a whole model output
+    // of u and v as doubles is GBs); the layers are reduced to the vertical rule at once.
+    const bool as_float = f.is_float("u") && f.is_float("v");
+    std::vector<double> ud, vd;
+    std::vector<float> uf, vf;
     std::vector<double> w(nl);
-    for (std::size_t k = 0; k < nt; ++k) {
+    for (std::size_t k = 0; k < nk; ++k) {
+      const std::size_t fk = r.first + k;
+      if (as_float) {
+        uf = f.float_slab("u", {fk, 0, 0}, {1, nl, ne});
+        vf = f.float_slab("v", {fk, 0, 0}, {1, nl, ne});
+      } else {
+        ud = f.slab("u", {fk, 0, 0}, {1, nl, ne});
+        vd = f.slab("v", {fk, 0, 0}, {1, nl, ne});
+      }
+      auto u = [&](std::size_t i) { return as_float ? static_cast<double>(uf[i]) : ud[i]; };
+      auto v = [&](std::size_t i) { return as_float ? static_cast<double>(vf[i]) : vd[i]; };
       std::vector<double> fu(ne, 0.0), fv(ne, 0.0);
       for (std::size_t e = 0; e < ne; ++e) {
         double depth = 0;  // h + zeta, mean of the element's nodes
@@ -673,8 +753,8 @@ RawMesh read_fvcom(const NcFile& f, const MeshReadOptions& opt) {
           throw InputError(f.where("siglev"), "zero water column at element " + std::to_string(e));
         for (std::size_t l = 0; l < nl; ++l) {
           if (w[l] == 0) continue;
-          fu[e] += w[l] * u[(k * nl + l) * ne + e];  // NaN propagates: no data
-          fv[e] += w[l] * v[(k * nl + l) * ne + e];
+          fu[e] += w[l] * u(l * ne + e);  // NaN propagates: no data
+          fv[e] += w[l] * v(l * ne + e);
         }
       }
       m.u_east.push_back(wet_faces_to_nodes(fu, wet_cells(k), m));
@@ -685,7 +765,7 @@ RawMesh read_fvcom(const NcFile& f, const MeshReadOptions& opt) {
   // says dry there (a ship grounds, as on any dry cell); linear in time to the wet frames.
   if (wet.any()) {
     std::size_t dry_nodes = 0, dry_cells = 0;
-    for (std::size_t k = 0; k < nt; ++k) {
+    for (std::size_t k = 0; k < nk; ++k) {
       for (std::size_t n = 0; n < nn; ++n)
         if (wet.nodes[k][n] == 0) {
           ++dry_nodes;

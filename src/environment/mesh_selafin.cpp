@@ -183,22 +183,41 @@ RawMesh read_selafin(const std::string& path, const MeshReadOptions& opt) {
   const int i_h = find({"WATER DEPTH", "HAUTEUR D'EAU"});
   const int i_s = find({"FREE SURFACE", "SURFACE LIBRE"});
   const int i_b = find({"BOTTOM", "FOND"});
-  std::vector<std::vector<std::vector<double>>> frames;  // [frame][var][node]
+  const bool levels = i_s >= 0 || (i_h >= 0 && i_b >= 0);
+  const bool currents = i_u >= 0 && i_v >= 0;
+  // Frame by frame, keeping only what the fields need and only the frames of the time window
+  // (MeshReadOptions::window_from/_to; a dated file): a frame at or before window_from makes the
+  // earlier ones unneeded, a frame after one at or beyond window_to is not kept. Every record is
+  // still read (and checked).
+  const bool windowed = dated && opt.windowed();
+  double first_time = 0, last_time = 0;
+  std::size_t n_frames = 0;
   while (!r.at_end()) {
     std::size_t tsize = size;
-    const auto t = r.reals("time", 1, tsize);
-    m.times.push_back(epoch + t[0]);
-    frames.emplace_back();
+    const double t = epoch + r.reals("time", 1, tsize)[0];
+    if ((levels || currents) && n_frames > 0 && !(t > last_time))
+      throw InputError(m.where, "time axis not increasing at frame " + std::to_string(n_frames));
+    std::vector<std::vector<double>> fr;  // [var][node]
     for (int v = 0; v < nbv[0]; ++v)
-      frames.back().push_back(
+      fr.push_back(
           r.reals(names[static_cast<std::size_t>(v)], static_cast<std::size_t>(npoin), size));
-  }
-  if (i_b >= 0 && !frames.empty()) {
-    m.bed = frames.front()[static_cast<std::size_t>(i_b)];  // BOTTOM is a level (up): negate
-    for (double& b : m.bed) b = -b;
-  }
-  const bool levels = i_s >= 0 || (i_h >= 0 && i_b >= 0);
-  for (const auto& fr : frames) {
+    if (n_frames == 0) {
+      first_time = t;
+      if (i_b >= 0) {
+        m.bed = fr[static_cast<std::size_t>(i_b)];  // BOTTOM is a level (up): negate
+        for (double& b : m.bed) b = -b;
+      }
+    }
+    last_time = t;
+    ++n_frames;
+    if (windowed && !m.times.empty() && m.times.back() >= opt.window_to) continue;
+    if (windowed && t <= opt.window_from) {
+      m.times.clear();
+      m.level.clear();
+      m.u_east.clear();
+      m.v_north.clear();
+    }
+    m.times.push_back(t);
     if (levels) {
       std::vector<double> lv(static_cast<std::size_t>(npoin));
       for (std::size_t n = 0; n < lv.size(); ++n)
@@ -206,11 +225,12 @@ RawMesh read_selafin(const std::string& path, const MeshReadOptions& opt) {
                          : fr[static_cast<std::size_t>(i_h)][n] - m.bed[n];
       m.level.push_back(std::move(lv));
     }
-    if (i_u >= 0 && i_v >= 0) {
-      m.u_east.push_back(fr[static_cast<std::size_t>(i_u)]);
-      m.v_north.push_back(fr[static_cast<std::size_t>(i_v)]);
+    if (currents) {
+      m.u_east.push_back(std::move(fr[static_cast<std::size_t>(i_u)]));
+      m.v_north.push_back(std::move(fr[static_cast<std::size_t>(i_v)]));
     }
   }
+  if (m.times.size() < n_frames) m.record = std::make_pair(first_time, last_time);
   if (i_u >= 0 && i_v >= 0) m.current_method = "depth mean (TELEMAC-2D VELOCITY U, V)";
   if (!levels && !(i_u >= 0 && i_v >= 0)) m.times.clear();  // geometry only: no time axis
   m.undated = !dated && !m.times.empty();

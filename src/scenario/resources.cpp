@@ -69,8 +69,27 @@ void Resources::put_ship(const std::string& folder, std::shared_ptr<const ShipMo
   slots_["ship|" + canonical_key(folder)] = std::move(s);
 }
 
+void Resources::set_time_window(double from, double to) {
+  if (!(from <= to)) throw InputError("time window: need from <= to");
+  std::lock_guard<std::mutex> lock(mu_);
+  window_ = std::make_pair(from, to);
+}
+
+std::optional<std::pair<double, double>> Resources::time_window() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return window_;
+}
+
 std::shared_ptr<const MeshData> Resources::mesh(const std::string& path,
-                                                const MeshReadOptions& opt) {
+                                                const MeshReadOptions& given) {
+  MeshReadOptions opt = given;
+  if (const auto w = time_window(); w && !opt.windowed()) {
+    opt.window_from = w->first;
+    opt.window_to = w->second;
+  }
+  char window[80] = "";
+  if (opt.windowed())
+    std::snprintf(window, sizeof window, "%.17g,%.17g", opt.window_from, opt.window_to);
   char org[64] = "";
   if (opt.origin) std::snprintf(org, sizeof org, "%.10f,%.10f", opt.origin->lat, opt.origin->lon);
   char draft[32] = "";  // the current over the draft depends on it (MeshReadOptions::draft)
@@ -80,7 +99,7 @@ std::shared_ptr<const MeshData> Resources::mesh(const std::string& path,
       opt.bed_variable + "|" + opt.bed_positive + "|" + opt.level_variable + "|" +
       opt.total_depth_variable + "|" + opt.u_variable + "|" + opt.v_variable + "|" +
       std::to_string(opt.bedlevtype) + "|" + std::to_string(opt.reference_time) + "|" +
-      opt.current_depth + "|" + draft;
+      opt.current_depth + "|" + draft + "|" + window;
   return std::static_pointer_cast<const MeshData>(
       get(key, &Loads::meshes, [&] { return load_mesh(path, opt); }));
 }

@@ -180,9 +180,27 @@ RunOutput run_scenario(const Scenario& s, Resources& resources, const RunRecordi
   return execute(prepare(s, resources), rec);
 }
 
+std::optional<std::pair<double, double>> run_time_window(const Scenario& s) {
+  if (!s.start_time || !std::isfinite(*s.start_time)) return std::nullopt;
+  constexpr double kMargin = 3600.0;  // s
+  const double duration = s.duration.value_or(3600.0);
+  if (!std::isfinite(duration)) return std::nullopt;
+  return std::make_pair(*s.start_time - kMargin, *s.start_time + duration + kMargin);
+}
+
+std::optional<std::pair<double, double>> runs_time_window(
+    const std::vector<const Scenario*>& scenarios) {
+  std::optional<std::pair<double, double>> u;
+  for (const Scenario* s : scenarios)
+    if (const auto w = s ? run_time_window(*s) : std::nullopt)
+      u = u ? std::make_pair(std::min(u->first, w->first), std::max(u->second, w->second)) : *w;
+  return u;
+}
+
 RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship,
                        const RunRecording& rec) {
-  Resources resources;
+  Resources resources;  // this run's own: a mesh is read for its time window only
+  if (const auto w = run_time_window(s)) resources.set_time_window(w->first, w->second);
   if (ship) resources.put_ship(s.ship, std::move(ship));
   return run_scenario(s, resources, rec);
 }

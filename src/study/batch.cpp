@@ -82,7 +82,10 @@ std::vector<BatchCase> make_batch(const std::vector<std::string>& files,
 
 std::vector<BatchResult> run_batch(const std::vector<BatchCase>& cases, int jobs,
                                    const std::string& out_dir) {
-  Resources resources;
+  Resources resources;  // the batch's own: meshes read for the cases' times only
+  std::vector<const Scenario*> scenarios;
+  for (const auto& c : cases) scenarios.push_back(&c.scenario);
+  if (const auto w = runs_time_window(scenarios)) resources.set_time_window(w->first, w->second);
   return run_batch(cases, jobs, out_dir, resources);
 }
 

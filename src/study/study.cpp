@@ -421,7 +421,12 @@ RunSummary run_cases(const Manifest& m, const std::vector<Case>& all_cases,
     }
     o.log(line);
   };
-  Resources own;
+  Resources own;  // the study's own (unless given one): meshes read for the cases' times only
+  if (!o.resources) {
+    std::vector<const Scenario*> scenarios;
+    for (const auto& c : pool) scenarios.push_back(c.scenario);
+    if (const auto w = runs_time_window(scenarios)) own.set_time_window(w->first, w->second);
+  }
   run_pool(pool, o.jobs, dir, o.resources ? *o.resources : own, h);
   return sum;
 }

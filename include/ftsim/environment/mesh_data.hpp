@@ -3,10 +3,12 @@
 // depth at the nodes, and per time frame the water level and the depth-averaged current at the
 // nodes. Read from UGRID-1.0 NetCDF (D-Flow FM map files included), the D-Flow FM network file,
 // FVCOM NetCDF and TELEMAC SELAFIN (mesh_readers.cpp). docs/environment.md ("Meshes").
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ftsim/core/error.hpp"
@@ -25,9 +27,11 @@ struct RawMesh {
   std::string crs;     // from the file ("" = unknown)
   std::vector<double> x, y;
   std::vector<std::int32_t> cell_nodes, cell_offsets;
-  std::vector<double> bed;                 // depth below datum, positive DOWN (m); empty = none
-  std::vector<double> times;               // frames, s since 1970-01-01 UTC
-  std::vector<std::vector<double>> level;  // [frame][node] above datum (m)
+  std::vector<double> bed;    // depth below datum, positive DOWN (m); empty = none
+  std::vector<double> times;  // frames read, s since 1970-01-01 UTC
+  /// The file's first and last frame when a time window left frames out (MeshData::record_*).
+  std::optional<std::pair<double, double>> record;
+  std::vector<std::vector<double>> level;            // [frame][node] above datum (m)
   std::vector<std::vector<double>> u_east, v_north;  // [frame][node] m/s, flowing towards
   bool bed_on_faces = false, level_on_faces = false, current_on_faces = false;
   /// Frames whose times are relative to an unknown date (a SELAFIN file without a date record
@@ -60,7 +64,24 @@ struct MeshReadOptions {
   // The environment file's default is "draft" with the ship's draft (environment_loader.cpp).
   std::string current_depth = "depth_mean";
   double draft = std::numeric_limits<double>::quiet_NaN();  // m, for current_depth = "draft"
+  // The time a caller will sample (absolute UTC s, [window_from, window_to]; issue 23 item 6):
+  // only the frames that bracket it are read, i.e. from the last frame at or before window_from
+  // to the first at or after window_to (a model output of days, read for a transit of hours).
+  // Unbounded by default: every frame. Frames are read one at a time (a layered current is
+  // reduced to its vertical rule frame by frame), so memory grows with the frames kept only.
+  double window_from = -std::numeric_limits<double>::infinity();
+  double window_to = std::numeric_limits<double>::infinity();
+  bool windowed() const { return std::isfinite(window_from) || std::isfinite(window_to); }
 };
+
+/// The frames [first, last) of an increasing time axis that the window [from, to] needs: from
+/// the last frame at or before `from` (else the first) to the first at or after `to` (else the
+/// last). Every frame for an unbounded window.
+struct FrameRange {
+  std::size_t first = 0, last = 0;
+  std::size_t size() const { return last - first; }
+};
+FrameRange frames_in_window(const std::vector<double>& times, double from, double to);
 
 /// The values of MeshReadOptions::current_depth; InputError (with did-you-mean) for another.
 void check_current_depth(const std::string& rule, const SourceLocation& where);
@@ -75,8 +96,10 @@ struct MeshData {
   /// Things a user must know about the data (e.g. frames too far apart for the tide): into the
   /// run's summary warnings and `ftsim mesh`'s output.
   std::vector<std::string> warnings;
-  std::vector<double> bed;  // per node, depth below datum (m), finite on active cells
-  std::vector<double> times;
+  std::vector<double> bed;    // per node, depth below datum (m), finite on active cells
+  std::vector<double> times;  // the frames read (MeshReadOptions::window_from/_to)
+  /// The file's whole time axis (first, last frame; equal to times' ends without a window).
+  double record_first = 0, record_last = 0;
   std::vector<std::vector<double>> level, u_north, v_east;  // [frame][node or cell]
   bool bed_on_faces = false, level_on_faces = false, current_on_faces = false;
   bool undated = false;  // RawMesh::undated

@@ -10,7 +10,9 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "ftsim/environment/environment_data.hpp"
 #include "ftsim/model/ship_model.hpp"
@@ -39,6 +41,13 @@ class Resources final : public EnvironmentData {
                                               double radius) override;
   std::shared_ptr<const GaugeRecord> gauge(const std::string& path) override;
 
+  /// The absolute times (UTC s) the runs of this program will sample, when the caller knows
+  /// them (`ftsim run`: the scenario's start to its duration; a study: its earliest departure to
+  /// its latest end): meshes are then read for that window only (MeshReadOptions::window_from,
+  /// issue 23 item 6). Set before the first mesh is read; the default is every frame.
+  void set_time_window(double from, double to);
+  std::optional<std::pair<double, double>> time_window() const;
+
   /// How many files of each kind were read so far (a request served from memory is no load).
   struct Loads {
     int ships = 0, meshes = 0, grids = 0, gauges = 0;
@@ -55,6 +64,7 @@ class Resources final : public EnvironmentData {
   mutable std::mutex mu_;
   std::map<std::string, std::shared_ptr<Slot>> slots_;
   Loads loads_;
+  std::optional<std::pair<double, double>> window_;
 };
 
 /// The canonical form of a path for keys: absolute, symlinks and `..` resolved where the file

@@ -80,6 +80,15 @@ RunOutput run_scenario(const Scenario& s, std::shared_ptr<const ShipModel> ship 
 /// prepare + execute with shared resources.
 RunOutput run_scenario(const Scenario& s, Resources& resources, const RunRecording& rec = {});
 
+/// The absolute times (UTC s) a run of `s` may sample a time-varying mesh field: start_time to
+/// start_time + duration (default 3600 s), widened by one hour on both sides for what looks ahead
+/// (the PMTC's prediction). nullopt without a start_time. A Resources a program owns takes it
+/// (Resources::set_time_window) so that a big model output is read for this window only.
+std::optional<std::pair<double, double>> run_time_window(const Scenario& s);
+/// The union of run_time_window over the scenarios that have one (nullopt: none has).
+std::optional<std::pair<double, double>> runs_time_window(
+    const std::vector<const Scenario*>& scenarios);
+
 /// summary.json and events.csv into an existing folder (trajectory.csv too unless the run streamed
 /// its rows, i.e. out.result.trajectory has no columns; events.csv not if `events_streamed`: an
 /// EventCsvSink of the run wrote it). OutputError on failure.
