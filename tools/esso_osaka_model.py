@@ -18,6 +18,13 @@ L, B, d, DP, AR = 3.0, 0.489, 0.201, 0.084, 0.0106
 MASS, XG, CB = 244.6, 0.094, 0.830
 A_TRANS, A_LAT = 0.135, 0.520
 RHO = 1000.0  # fresh water (the pond); MASS / (CB L B d) = 999 kg/m3 agrees
+# Windage: Blendermann (1994) type "tanker, loaded" (Fossen 2021, Table 10.1): CD_t, CD_l,AF at
+# head (gamma < 90 deg) and stern (gamma > 90 deg) wind, cross-force parameter delta. The
+# centroid of A_LAT is not in the README: S_L = 0 (the lateral area of a loaded tanker is mostly
+# the freeboard strip over the whole length). L_oa is not in the README either: L_pp is used.
+WIND_CDT, WIND_CDL_BOW, WIND_CDL_STERN, WIND_DELTA = 0.70, 0.90, 0.55, 0.40
+WIND_SL = 0.0
+WIND_STEP_DEG = 5
 NU = 1.14e-6  # kinematic viscosity of fresh water at 15 C (ITTC 2011 fresh-water table)
 
 
@@ -83,6 +90,32 @@ def coefficients():
     return c
 
 
+def windage(g):
+    """Blendermann (1994) wind coefficients at the apparent wind angle g (rad, 0..pi, coming
+    FROM, positive from starboard) in ftsim's body-axis signs (X forward, Y starboard, N bow to
+    starboard; src/model/wind_component.cpp):
+      C_X = -CD_l,AF cos g / D,  C_Y = -CD_t sin g / D,  C_N = (s_L / L - 0.18 (g - pi/2)) C_Y,
+      D = 1 - delta/2 (1 - CD_l / CD_t) sin^2(2 g),  CD_l = CD_l,AF A_F / A_L
+    (Fossen 2021, section 10.1, whose angle is positive from port: C_Y and C_N change
+    sign). Forces X = q A_F C_X, Y = q A_L C_Y, N = q A_L L C_N with q = 1/2 rho_a V_a^2."""
+    cdl_af = WIND_CDL_BOW if g <= 0.5 * math.pi else WIND_CDL_STERN
+    cdl = cdl_af * A_TRANS / A_LAT
+    den = 1 - 0.5 * WIND_DELTA * (1 - cdl / WIND_CDT) * math.sin(2 * g) ** 2
+    cx = -cdl_af * math.cos(g) / den
+    cy = -WIND_CDT * math.sin(g) / den
+    cn = (WIND_SL / L - 0.18 * (g - 0.5 * math.pi)) * cy
+    return cx, cy, cn
+
+
+def windage_rows():
+    rows = []
+    for a in range(0, 181, WIND_STEP_DEG):
+        cx, cy, cn = windage(math.radians(a))
+        cx, cy, cn = (0.0 if abs(x) < 5e-6 else x for x in (cx, cy, cn))  # no "-0.00000"
+        rows.append(f"      <row>{a}; {cx:.5f}; {cy:.5f}; {cn:.5f}</row>")
+    return "\n".join(rows)
+
+
 def fmt(x):
     return f"{x:.6g}"
 
@@ -110,10 +143,13 @@ def ship_xml(c):
          ship with the parameter of loading condition. J Soc Nav Archit Jpn 168:141-148.
   [C83]  Clarke D, Gedling P, Hine G (1983) The application of manoeuvring criteria in hull
          design using linear theory. Trans RINA 125:45-68 (added masses).
+  [B94]  Blendermann W (1994) Parameter identification of wind loads on ships. J Wind Eng Ind
+         Aerodyn 51:339-351; the type parameters as tabulated in Fossen T I (2021) Handbook of
+         Marine Craft Hydrodynamics and Motion Control, 2nd ed., Wiley, section 10.1 (windage).
 -->
 <ship name="Esso Osaka (MMG, 3.0 m model, empirical)">
   <coeff name="provenance" type="string"
-         value="Esso Osaka 3.0 m model of the FRT-DS-ESSO free-running tests (Wakita et al. 2022; Miyauchi et al. 2022; CC BY-NC-SA 4.0). MMG model of Yasukawa and Yoshimura (2015); hull derivatives from Kijima et al. (1990), added masses from Clarke et al. (1983), resistance from ITTC-57, propeller open water and wake/flow-straightening constants borrowed from Y&amp;Y's KVLCC2 (docs/esso_osaka.md, tools/esso_osaka_model.py). Not fitted to the records."/>
+         value="Esso Osaka 3.0 m model of the FRT-DS-ESSO free-running tests (Wakita et al. 2022; Miyauchi et al. 2022; CC BY-NC-SA 4.0). MMG model of Yasukawa and Yoshimura (2015); hull derivatives from Kijima et al. (1990), added masses from Clarke et al. (1983), resistance from ITTC-57, propeller open water and wake/flow-straightening constants borrowed from Y&amp;Y's KVLCC2, windage of Blendermann (1994) for a loaded tanker (docs/esso_osaka.md, tools/esso_osaka_model.py). Not fitted to the records."/>
 
   <particulars>
     <coeff name="accept_implausible" type="string" value="max_rate" comment="a replay rig, not a steering gear: the gear must not limit the recorded rudder angle (docs/replay.md), so the rate is far above any real gear's"/>
@@ -204,6 +240,22 @@ def ship_xml(c):
     <coeff name="epsilon" type="real" value="1.09" comment="[YY15] KVLCC2"/>
     <coeff name="kappa" type="real" value="0.50" comment="[YY15] KVLCC2"/>
     <coeff name="f_alpha" type="real" value="{fmt(c['f_alpha'])}" comment="Fujii: 6.13 L/(L + 2.25)"/>
+  </component>
+
+  <!-- Wind [B94], type "tanker, loaded": CD_t {WIND_CDT}, CD_l,AF {WIND_CDL_BOW} (head) / {WIND_CDL_STERN} (stern),
+       delta {WIND_DELTA}; projected areas A_F {A_TRANS} m2, A_L {A_LAT} m2 from the data README; centroid of A_L at
+       midship (s_L = {fmt(WIND_SL)} m, not in the README); L_oa not in the README, L_pp used. The replay feeds the
+       records' true wind; the component forms the apparent wind with the ship's velocity (at the
+       measured velocity it is the records' measured relative wind). Angle 0 = head wind, positive
+       from starboard; rows every {WIND_STEP_DEG} deg (linear between: within 0.002 of the formula). -->
+  <component type="wind">
+    <coeff name="frontal_area" unit="m2" type="real" value="{fmt(A_TRANS)}" comment="data README (transverse projected area)"/>
+    <coeff name="lateral_area" unit="m2" type="real" value="{fmt(A_LAT)}" comment="data README (lateral projected area)"/>
+    <coeff name="length" unit="m" type="real" value="{fmt(L)}" comment="L_pp (no L_oa in the README)"/>
+    <table name="windage">
+      <col name="angle" unit="deg"/> <col name="cx"/> <col name="cy"/> <col name="cn"/>
+{windage_rows()}
+    </table>
   </component>
 
   <!-- Heave, roll, pitch: engineering estimates as for config/ships/kvlcc2_mmg. -->

@@ -50,7 +50,9 @@ TEST(ReplayCli, EssoRecordWritesComparisonSummaryAndPlot) {
   const fs::path out = tmp("out");
   const Result r =
       run_ftsim("replay --ship " + kShip + " --record " + kRecord + " " + esso_options() +
-                " --from 20 --to 120 --out " + out.string() + " --json");
+                " --wind-speed 'wind_velo_true [m/s]' --wind-from 'wind_dir_true [rad]:rad'"
+                " --from 20 --to 120 --out " +
+                out.string() + " --json");
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("samples").get<int>(), 1911);
@@ -60,7 +62,8 @@ TEST(ReplayCli, EssoRecordWritesComparisonSummaryAndPlot) {
     EXPECT_TRUE(j.at(k).is_number()) << k;
     EXPECT_TRUE(j.at("window").at(k).is_number()) << k;
   }
-  // The same numbers through the mapping file (+ wind, which this hull model has no forces for).
+  // The same numbers through the mapping file (it maps the same wind columns: the model's wind
+  // component feels them).
   const Result m = run_ftsim("replay --ship " + kShip + " --record " + kRecord + " --mapping " +
                              kMapping + " --out " + (out.string() + "m") + " --json --no-plot");
   ASSERT_EQ(m.rc, 0) << m.err;

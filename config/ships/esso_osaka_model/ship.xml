@@ -13,10 +13,13 @@
          ship with the parameter of loading condition. J Soc Nav Archit Jpn 168:141-148.
   [C83]  Clarke D, Gedling P, Hine G (1983) The application of manoeuvring criteria in hull
          design using linear theory. Trans RINA 125:45-68 (added masses).
+  [B94]  Blendermann W (1994) Parameter identification of wind loads on ships. J Wind Eng Ind
+         Aerodyn 51:339-351; the type parameters as tabulated in Fossen T I (2021) Handbook of
+         Marine Craft Hydrodynamics and Motion Control, 2nd ed., Wiley, section 10.1 (windage).
 -->
 <ship name="Esso Osaka (MMG, 3.0 m model, empirical)">
   <coeff name="provenance" type="string"
-         value="Esso Osaka 3.0 m model of the FRT-DS-ESSO free-running tests (Wakita et al. 2022; Miyauchi et al. 2022; CC BY-NC-SA 4.0). MMG model of Yasukawa and Yoshimura (2015); hull derivatives from Kijima et al. (1990), added masses from Clarke et al. (1983), resistance from ITTC-57, propeller open water and wake/flow-straightening constants borrowed from Y&amp;Y's KVLCC2 (docs/esso_osaka.md, tools/esso_osaka_model.py). Not fitted to the records."/>
+         value="Esso Osaka 3.0 m model of the FRT-DS-ESSO free-running tests (Wakita et al. 2022; Miyauchi et al. 2022; CC BY-NC-SA 4.0). MMG model of Yasukawa and Yoshimura (2015); hull derivatives from Kijima et al. (1990), added masses from Clarke et al. (1983), resistance from ITTC-57, propeller open water and wake/flow-straightening constants borrowed from Y&amp;Y's KVLCC2, windage of Blendermann (1994) for a loaded tanker (docs/esso_osaka.md, tools/esso_osaka_model.py). Not fitted to the records."/>
 
   <particulars>
     <coeff name="accept_implausible" type="string" value="max_rate" comment="a replay rig, not a steering gear: the gear must not limit the recorded rudder angle (docs/replay.md), so the rate is far above any real gear's"/>
@@ -107,6 +110,58 @@
     <coeff name="epsilon" type="real" value="1.09" comment="[YY15] KVLCC2"/>
     <coeff name="kappa" type="real" value="0.50" comment="[YY15] KVLCC2"/>
     <coeff name="f_alpha" type="real" value="3.03159" comment="Fujii: 6.13 L/(L + 2.25)"/>
+  </component>
+
+  <!-- Wind [B94], type "tanker, loaded": CD_t 0.7, CD_l,AF 0.9 (head) / 0.55 (stern),
+       delta 0.4; projected areas A_F 0.135 m2, A_L 0.52 m2 from the data README; centroid of A_L at
+       midship (s_L = 0 m, not in the README); L_oa not in the README, L_pp used. The replay feeds the
+       records' true wind; the component forms the apparent wind with the ship's velocity (at the
+       measured velocity it is the records' measured relative wind). Angle 0 = head wind, positive
+       from starboard; rows every 5 deg (linear between: within 0.002 of the formula). -->
+  <component type="wind">
+    <coeff name="frontal_area" unit="m2" type="real" value="0.135" comment="data README (transverse projected area)"/>
+    <coeff name="lateral_area" unit="m2" type="real" value="0.52" comment="data README (lateral projected area)"/>
+    <coeff name="length" unit="m" type="real" value="3" comment="L_pp (no L_oa in the README)"/>
+    <table name="windage">
+      <col name="angle" unit="deg"/> <col name="cx"/> <col name="cy"/> <col name="cn"/>
+      <row>0; -0.90000; 0.00000; 0.00000</row>
+      <row>5; -0.90019; -0.06126; -0.01636</row>
+      <row>10; -0.90036; -0.12348; -0.03103</row>
+      <row>15; -0.89929; -0.18742; -0.04416</row>
+      <row>20; -0.89499; -0.25336; -0.05572</row>
+      <row>25; -0.88486; -0.32093; -0.06553</row>
+      <row>30; -0.86596; -0.38886; -0.07330</row>
+      <row>35; -0.83554; -0.45504; -0.07863</row>
+      <row>40; -0.79175; -0.51672; -0.08117</row>
+      <row>45; -0.73423; -0.57106; -0.08073</row>
+      <row>50; -0.66436; -0.61581; -0.07738</row>
+      <row>55; -0.58505; -0.64987; -0.07146</row>
+      <row>60; -0.49996; -0.67352; -0.06348</row>
+      <row>65; -0.41262; -0.68823; -0.05405</row>
+      <row>70; -0.32575; -0.69611; -0.04374</row>
+      <row>75; -0.24096; -0.69945; -0.03296</row>
+      <row>80; -0.15876; -0.70028; -0.02200</row>
+      <row>85; -0.07876; -0.70015; -0.01100</row>
+      <row>90; 0.00000; -0.70000; 0.00000</row>
+      <row>95; 0.04817; -0.70070; 0.01101</row>
+      <row>100; 0.09732; -0.70245; 0.02207</row>
+      <row>105; 0.14825; -0.70417; 0.03318</row>
+      <row>110; 0.20136; -0.70410; 0.04424</row>
+      <row>115; 0.25639; -0.69979; 0.05496</row>
+      <row>120; 0.31229; -0.68842; 0.06488</row>
+      <row>125; 0.36707; -0.66720; 0.07336</row>
+      <row>130; 0.41809; -0.63414; 0.07969</row>
+      <row>135; 0.46255; -0.58870; 0.08323</row>
+      <row>140; 0.49826; -0.53211; 0.08358</row>
+      <row>145; 0.52423; -0.46718; 0.08072</row>
+      <row>150; 0.54090; -0.39746; 0.07492</row>
+      <row>155; 0.54984; -0.32632; 0.06664</row>
+      <row>160; 0.55322; -0.25627; 0.05636</row>
+      <row>165; 0.55328; -0.18868; 0.04446</row>
+      <row>170; 0.55192; -0.12386; 0.03113</row>
+      <row>175; 0.55055; -0.06130; 0.01637</row>
+      <row>180; 0.55000; 0.00000; 0.00000</row>
+    </table>
   </component>
 
   <!-- Heave, roll, pitch: engineering estimates as for config/ships/kvlcc2_mmg. -->
