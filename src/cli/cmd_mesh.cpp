@@ -1,7 +1,8 @@
 // ftsim mesh FILE [--crs CRS] [--origin-lat DEG --origin-lon DEG] [--nodes CSV]
 //                 [--at X,Y[,TIME]]... [--at-crs CRS] [--json]
 //                 [--bed-var V --bed-positive up|down --level-var V --total-depth-var V
-//                  --u-var V --v-var V --bedlevtype N --reference-date UTC --format F
+//                  --u-var V --v-var V --speed-var V --direction-var V
+//                  --direction-convention to|from --bedlevtype N --reference-date UTC --format F
 //                  --current-depth draft|surface|depth_mean --draft T]
 // Reads a mesh (UGRID / D-Flow FM / FVCOM / SELAFIN), prints its size, frame, the PROJ operation
 // that placed it, its time axis and warnings; optionally writes its nodes in the local frame
@@ -83,6 +84,14 @@ const ftsim::cli::Registrar reg("mesh", [](CLI::App& app) {
                 "UGRID: total water depth variable (level = depth - bed depth)");
   s->add_option("--u-var", a->o.u_variable, "UGRID: east velocity variable");
   s->add_option("--v-var", a->o.v_variable, "UGRID: north velocity variable");
+  s->add_option("--speed-var", a->o.speed_variable,
+                "UGRID: current speed variable (with --direction-var; D-Flow FM mesh2d_ucmag)");
+  s->add_option("--direction-var", a->o.direction_variable,
+                "UGRID: current direction variable, clockwise from north (mesh2d_ucdir)");
+  s->add_option("--direction-convention", a->o.direction_convention,
+                "to | from: where the flow goes or comes from (default: the variable's "
+                "standard_name)")
+      ->check(CLI::IsMember({"to", "from"}));
   s->add_option("--bedlevtype", a->o.bedlevtype, "D-Flow FM BedlevType (1, 3, 4, 5, 6)");
   s->add_option("--reference-date", a->reference_date,
                 "SELAFIN: UTC time of time 0 for a file without a date");

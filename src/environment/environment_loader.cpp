@@ -90,6 +90,13 @@ MeshSourceSpec read_mesh_source(const io::XmlSection& s, const std::string& base
   o.total_depth_variable = text_field(s, "total_depth_variable");
   o.u_variable = text_field(s, "u_variable");
   o.v_variable = text_field(s, "v_variable");
+  o.speed_variable = text_field(s, "speed_variable");
+  o.direction_variable = text_field(s, "direction_variable");
+  o.direction_convention = text_field(s, "direction_convention");
+  if (!o.direction_convention.empty() && o.direction_convention != "to" &&
+      o.direction_convention != "from")
+    throw InputError(s.where(),
+                     "direction_convention='" + o.direction_convention + "' (known: to, from)");
   if (s.has("bedlevtype")) {
     const double b = s.real("bedlevtype");
     if (b != std::round(b))

@@ -4,11 +4,13 @@
 // naming the file and the variable.
 #include <netcdf.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <set>
 
@@ -433,6 +435,149 @@ std::vector<std::vector<double>> node_frames(const NcFile& f, const std::string&
   return frames;
 }
 
+bool layer_weights(const std::string& rule, const double* sig, std::size_t nl, double depth,
+                   double draft, double* w);
+
+/// How a UGRID / D-Flow FM file gives the current: east and north components, or a speed and a
+/// direction (D-Flow FM's mesh2d_ucmag, mesh2d_ucdir).
+struct UgridCurrent {
+  std::string a, b;  // u, v or speed, direction
+  bool speed_direction = false;
+  bool direction_from = false;   // the direction the flow comes from (else goes to)
+  double direction_scale = 1.0;  // to rad
+};
+
+/// The sigma interfaces of a layered variable's nl layers, top first (0 at the free surface,
+/// decreasing to -1 at the bed): a variable of nl + 1 values with standard_name
+/// ocean_sigma_coordinate (D-Flow FM mesh2d_interface_sigma, given bed first). Z layers
+/// (D-Flow FM mesh2d_interface_z) are refused by name: their water column moves through them.
+std::vector<double> sigma_interfaces(const NcFile& f, const std::string& var, std::size_t nl) {
+  std::string found;
+  for (const auto& name : f.var_names()) {
+    const auto sh = f.shape(name);
+    if (sh.size() != 1 || sh[0] != nl + 1) continue;
+    const std::string sn = f.text_att(name, "standard_name").value_or("");
+    if (sn == "ocean_sigma_coordinate") found = name;
+    if (sn == "altitude" || name.find("interface_z") != std::string::npos)
+      if (found.empty())
+        throw InputError(f.where(var),
+                         "layers in z (" + name +
+                             "): ftsim reads sigma layers (ocean_sigma_coordinate interfaces); "
+                             "give the depth-averaged velocities (u_variable=\"mesh2d_ucxa\", "
+                             "v_variable=\"mesh2d_ucya\")");
+  }
+  if (found.empty())
+    throw InputError(f.where(var), std::to_string(nl) + " layers but no variable of their " +
+                                       std::to_string(nl + 1) +
+                                       " sigma interfaces (standard_name ocean_sigma_coordinate)");
+  std::vector<double> sig = f.doubles(found);
+  if (sig.front() < sig.back()) std::reverse(sig.begin(), sig.end());
+  if (!(std::abs(sig.front()) < 1e-9 && std::abs(sig.back() + 1) < 1e-9))
+    throw InputError(f.where(found), "sigma interfaces must run from -1 (bed) to 0 (surface)");
+  for (std::size_t l = 0; l < nl; ++l)
+    if (!(sig[l] > sig[l + 1])) throw InputError(f.where(found), "sigma interfaces not monotonic");
+  return sig;
+}
+
+/// The current of a UGRID / D-Flow FM file on faces or nodes, 2-D (time, n) or layered (time, n,
+/// layer) or (time, layer, n): per frame of the window, east and north (from a speed and a
+/// direction where the file gives those), the layers combined by opt.current_depth (the rule of
+/// FVCOM's layers: layer_weights; the water depth for "draft" from the level and the bed).
+void read_ugrid_current(const NcFile& f, const UgridCurrent& c, const MeshReadOptions& opt,
+                        RawMesh& m) {
+  const auto sa = f.shape(c.a), sb = f.shape(c.b);
+  if (sa != sb) throw InputError(f.where(c.b), "has other dimensions than '" + c.a + "'");
+  const std::size_t n_nodes = m.x.size(), n_faces = m.cell_offsets.size() - 1;
+  std::string loc = f.text_att(c.a, "location").value_or("");
+  const auto dims = f.dim_names(c.a);
+  if (sa.size() < 2 || sa.size() > 3)
+    throw InputError(f.where(c.a), "expected (time, node|face) or (time, node|face, layer)");
+  // The horizontal dimension: the one of the location's size.
+  std::size_t hd = 1;
+  if (sa.size() == 3 && sa[1] != n_faces && sa[1] != n_nodes) hd = 2;
+  const std::size_t n = sa[hd];
+  if (loc.empty()) loc = n == n_nodes ? "node" : (n == n_faces ? "face" : "");
+  if ((loc != "node" && loc != "face") || n != (loc == "node" ? n_nodes : n_faces))
+    throw InputError(f.where(c.a), "location '" + loc + "' with " + std::to_string(n) +
+                                       " values per frame (the mesh has " +
+                                       std::to_string(n_nodes) + " nodes, " +
+                                       std::to_string(n_faces) + " faces)");
+  m.current_on_faces = loc == "face";
+  const auto t = time_axis(f, c.a);
+  if (!m.times.empty() && m.times != t)
+    throw InputError(f.where(c.a), "time axis differs from the other variables'");
+  m.times = t;
+  const FrameRange r = frames_in_window(t, opt.window_from, opt.window_to);
+  const std::size_t nl = sa.size() == 3 ? sa[hd == 1 ? 2 : 1] : 1;
+  const std::vector<double> sig =
+      sa.size() == 3 ? sigma_interfaces(f, c.a, nl) : std::vector<double>{0.0, -1.0};
+  const std::string& rule = opt.current_depth;
+  if (sa.size() == 3 && rule == "draft" && !(opt.draft > 0))
+    throw InputError(f.where(c.a),
+                     "current_depth=draft needs the ship's draft (ftsim mesh: --draft T), or "
+                     "current_depth=\"surface\"|\"depth_mean\"");
+  if (sa.size() == 3 && rule == "draft" && (m.bed.empty() || m.level.empty()))
+    throw InputError(f.where(c.a), "current_depth=draft needs the bed and the water level");
+  std::vector<double> w(nl, 1.0);
+  for (std::size_t k = r.first; k < r.last; ++k) {
+    const std::size_t kk = k - r.first;  // in m.level (read for the same window)
+    std::vector<std::size_t> start(sa.size(), 0), count(sa);
+    start[0] = k;
+    count[0] = 1;
+    const auto va = f.slab(c.a, start, count), vb = f.slab(c.b, start, count);
+    std::vector<double> east(n, 0.0), north(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (sa.size() == 3) {
+        double depth = 0;  // water depth at this node or face (m)
+        if (rule == "draft") {
+          auto at = [&](const std::vector<double>& v, bool on_faces) {
+            if (on_faces == m.current_on_faces) return v[i];
+            if (!m.current_on_faces) return kNaN;  // a node's value from faces: not defined here
+            double acc = 0;
+            const auto k0 = m.cell_offsets[i], k1 = m.cell_offsets[i + 1];
+            for (auto j = k0; j < k1; ++j)
+              acc += v[static_cast<std::size_t>(m.cell_nodes[static_cast<std::size_t>(j)])];
+            return acc / (k1 - k0);
+          };
+          depth = at(m.level[kk], m.level_on_faces) + at(m.bed, m.bed_on_faces);
+        }
+        if (!layer_weights(rule, sig.data(), nl, depth, opt.draft, w.data()))
+          throw InputError(f.where(c.a), "zero water column");
+      }
+      for (std::size_t l = 0; l < nl; ++l) {  // l from the top
+        if (w[l] == 0) continue;
+        const std::size_t lf = nl - 1 - l;  // the file's layers: the bed first (D-Flow FM)
+        const std::size_t idx = sa.size() == 2 ? i : (hd == 1 ? i * nl + lf : lf * n + i);
+        double e = va[idx], no = vb[idx];
+        if (c.speed_direction) {
+          const double dir =
+              vb[idx] * c.direction_scale + (c.direction_from ? std::numbers::pi : 0.0);
+          e = va[idx] * std::sin(dir);  // clockwise from north, towards
+          no = va[idx] * std::cos(dir);
+        }
+        east[i] += w[l] * e;  // NaN propagates: no data
+        north[i] += w[l] * no;
+      }
+    }
+    m.u_east.push_back(std::move(east));
+    m.v_north.push_back(std::move(north));
+  }
+  std::string what = c.speed_direction
+                         ? "speed " + c.a + " and direction " + c.b + " (" +
+                               (c.direction_from ? "from" : "towards") + ", clockwise from north)"
+                         : "components " + c.a + ", " + c.b;
+  if (sa.size() == 3) {
+    std::string r2 = rule == "draft" ? "current_depth=draft: mean over the draft (0.." +
+                                           std::to_string(opt.draft) + " m below the surface)"
+                     : rule == "surface"
+                         ? "current_depth=surface: the top layer"
+                         : "current_depth=depth_mean: depth mean (thickness-weighted)";
+    m.current_method = r2 + " of the " + std::to_string(nl) + " sigma layers of the " + what;
+  } else {
+    m.current_method = "as in the file (" + what + ")";
+  }
+}
+
 RawMesh read_ugrid(const NcFile& f, const std::string& topo, const MeshReadOptions& opt) {
   RawMesh m;
   m.format = "ugrid";
@@ -508,13 +653,52 @@ RawMesh read_ugrid(const NcFile& f, const std::string& topo, const MeshReadOptio
   }
   if (u.empty() != v.empty())
     throw InputError(f.where(), "give both velocity components (u east, v north) or neither");
-  if (!u.empty()) {
+  const std::string speed = u.empty() ? pick(opt.speed_variable, {"mesh2d_ucmag"}) : "";
+  const std::string dir = u.empty() ? pick(opt.direction_variable, {"mesh2d_ucdir"}) : "";
+  if (!u.empty() && (!opt.speed_variable.empty() || !opt.direction_variable.empty()))
+    throw InputError(f.where(),
+                     "give the current as components (u_variable, v_variable) or as "
+                     "speed and direction (speed_variable, direction_variable), not both");
+  if (speed.empty() != dir.empty())
+    throw InputError(f.where(),
+                     "a current by speed and direction needs both variables (" +
+                         (speed.empty() ? std::string("speed_variable") : "direction_variable") +
+                         ")");
+  if (!u.empty() && f.shape(u).size() == 3) {
+    UgridCurrent c;
+    c.a = u;
+    c.b = v;
+    read_ugrid_current(f, c, opt, m);
+  } else if (!u.empty()) {
     bool v_faces = false;
     m.u_east = node_frames(f, u, m, &m.times, &m.current_on_faces, opt);
     m.current_method = "as in the file (" + u + ", " + v + ")";
     m.v_north = node_frames(f, v, m, &m.times, &v_faces, opt);
     if (v_faces != m.current_on_faces)
       throw InputError(f.where(v), "velocity components at different locations");
+  } else if (!speed.empty()) {
+    UgridCurrent c;
+    c.a = speed;
+    c.b = dir;
+    c.speed_direction = true;
+    const std::string sn = f.text_att(dir, "standard_name").value_or("");
+    std::string conv = opt.direction_convention;
+    if (conv.empty()) {
+      if (sn == "sea_water_velocity_to_direction") conv = "to";
+      if (sn == "sea_water_velocity_from_direction") conv = "from";
+    }
+    if (conv != "to" && conv != "from")
+      throw InputError(f.where(dir),
+                       "the direction's convention is not stated (standard_name '" + sn +
+                           "'): give direction_convention=\"to\" (where the flow goes, "
+                           "clockwise from north) or \"from\"");
+    c.direction_from = conv == "from";
+    const std::string units = text::lower(f.text_att(dir, "units").value_or(""));
+    if (units == "degree" || units == "degrees" || units == "degree_north" || units == "deg")
+      c.direction_scale = std::numbers::pi / 180.0;
+    else if (units != "rad" && units != "radian" && units != "radians")
+      throw InputError(f.where(dir), "direction units '" + units + "' (expected degree or rad)");
+    read_ugrid_current(f, c, opt, m);
   }
   if (m.level.size() == 1 && m.times.empty()) m.times = {0.0};
   if (m.u_east.size() == 1 && m.times.empty()) m.times = {0.0};

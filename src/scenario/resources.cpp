@@ -98,6 +98,7 @@ std::shared_ptr<const MeshData> Resources::mesh(const std::string& path,
       "mesh|" + canonical_key(path) + "|" + opt.format + "|" + opt.crs + "|" + org + "|" +
       opt.bed_variable + "|" + opt.bed_positive + "|" + opt.level_variable + "|" +
       opt.total_depth_variable + "|" + opt.u_variable + "|" + opt.v_variable + "|" +
+      opt.speed_variable + "|" + opt.direction_variable + "|" + opt.direction_convention + "|" +
       std::to_string(opt.bedlevtype) + "|" + std::to_string(opt.reference_time) + "|" +
       opt.current_depth + "|" + draft + "|" + window;
   return std::static_pointer_cast<const MeshData>(

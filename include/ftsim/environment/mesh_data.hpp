@@ -51,6 +51,10 @@ struct MeshReadOptions {
   std::string level_variable;  // water level at nodes or faces
   std::string total_depth_variable;    // total water depth (level = depth - bed depth)
   std::string u_variable, v_variable;  // east / north velocity at nodes or faces
+  // Or the current as a speed and a direction (D-Flow FM mesh2d_ucmag, mesh2d_ucdir), the
+  // direction's convention "to" (where the flow goes) or "from", clockwise from north; default
+  // from its standard_name (sea_water_velocity_to_direction / _from_direction), else refused.
+  std::string speed_variable, direction_variable, direction_convention;
   // D-Flow FM's BedlevType (the .mdu's, 0 = not given): 1 the bed at cell centres (a face
   // variable, tiles); 3, 4, 5 tiles of the mean, min, max of the cell's node values; 6 the node
   // values interpolated in each cell. Not given: by the bed variable's location (node:
