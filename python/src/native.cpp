@@ -30,6 +30,7 @@
 #include "ftsim/analysis/identification.hpp"
 #include "ftsim/analysis/pid_tuning.hpp"
 #include "ftsim/autopilot/metrics.hpp"
+#include "ftsim/autopilot/pilots/heading_pilots.hpp"
 #include "ftsim/core/blas_threads.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/output_error.hpp"
@@ -505,11 +506,9 @@ NB_MODULE(_native, m) {
       .def_ro("autopilot_file", &ftsim::Scenario::autopilot_file)
       .def_prop_ro("speed_kn",
                    [](const ftsim::Scenario& s) { return ftsim::units::to_kn(s.speed); })
-      .def_prop_ro("manoeuvre",
-                   [](const ftsim::Scenario& s) {
-                     return s.pilot ? s.pilot->type()
-                                    : ftsim::manoeuvres::manoeuvre_type(s.autopilot);
-                   })
+      .def_prop_ro(
+          "manoeuvre",
+          [](const ftsim::Scenario& s) { return s.pilot ? s.pilot->type() : std::string(); })
       .def(
           "with_duration",
           [](const ftsim::Scenario& s, double duration) {
@@ -525,9 +524,9 @@ NB_MODULE(_native, m) {
           "track",
           [](const ftsim::Scenario& s) -> std::optional<std::string> {
             // The autopilot's track (from the file or the input list), against the autopilot.
-            const auto* t = s.autopilot.find("track");
-            if (!t || t->value.empty()) return std::nullopt;
-            std::string track = t->value;
+            const auto* cfg = s.pilot ? ftsim::autopilot::config_of(*s.pilot) : nullptr;
+            if (!cfg || cfg->track_written.empty()) return std::nullopt;
+            std::string track = cfg->track_written;
             if (!s.autopilot_file.empty() && track.front() != '/')
               track = (std::filesystem::path(s.autopilot_file).parent_path() / track).string();
             return track;

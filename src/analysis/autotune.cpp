@@ -8,6 +8,7 @@
 
 #include "ftsim/analysis/autopilot_edit.hpp"
 #include "ftsim/analysis/grey_relational.hpp"
+#include "ftsim/autopilot/io/autopilot_config.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/study/batch.hpp"
@@ -15,23 +16,12 @@
 namespace ftsim::analysis {
 
 Scenario with_autopilot_values(const Scenario& s, const std::map<std::string, double>& values) {
+  if (!s.pilot) throw InputError("autotune: the scenario '" + s.name + "' has no autopilot");
   Scenario c = s;
+  // Typed edits of a copy of the spec, in SI (the fields' units: autopilot_fields()).
   for (const auto& [name, v] : values) {
-    io::XmlCoeff* hit = nullptr;
-    for (auto& k : c.autopilot.coeffs)
-      if (text::lower(k.name) == text::lower(name)) hit = &k;
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    if (hit) {
-      hit->value = buf;
-    } else {
-      io::XmlCoeff k;
-      k.name = name;
-      k.type = name == "ControllerType" || name == "Strategy" ? "integer" : "real";
-      k.value =
-          name == "ControllerType" || name == "Strategy" ? std::to_string(std::lround(v)) : buf;
-      c.autopilot.coeffs.push_back(k);
-    }
+    const auto* f = autopilot::autopilot_fields().find(name);
+    c.pilot = c.pilot->with_field(name, v, f ? f->si : "");
   }
   return c;
 }

@@ -21,6 +21,7 @@
 #include "ftsim/pilotfile/pilot_registry.hpp"
 #include "ftsim/scenario/run_plan.hpp"
 #include "ftsim/scenario/scenario.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/simulation.hpp"
 
@@ -465,7 +466,11 @@ ftsim_status open_controller(const char* autopilot_file, const char* ship_folder
     h->jobs = o.jobs;
     if (o.track_file) h->set_track(o.track_file);
     h->period =
-        o.control_period > 0 ? o.control_period : capi::autopilot_period(h->autopilot, *h->ship);
+        o.control_period > 0
+            ? o.control_period
+            : capi::autopilot_period(
+                  *read_autopilot(h->autopilot, fs::path(h->autopilot_file).parent_path().string()),
+                  *h->ship);
     h->restart();
   });
   if (st == FTSIM_OK) *out = h.release();

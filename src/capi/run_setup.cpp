@@ -20,9 +20,9 @@ std::unique_ptr<Environment> scenario_environment(const Scenario& s, const ShipM
   return make_environment(env_spec, m.particulars);
 }
 
-double autopilot_period(const io::XmlSection& autopilot, const ShipModel& m) {
+double autopilot_period(const PilotSpec& autopilot, const ShipModel& m) {
   Scenario s;
-  s.autopilot = autopilot;
+  s.pilot = std::shared_ptr<const PilotSpec>(&autopilot, [](const PilotSpec*) {});  // not owned
   const SimConfig c = run_config(s, m);
   return c.dt * c.control_every;
 }

@@ -16,6 +16,7 @@
 #include "ftsim/analysis/identification.hpp"
 #include "ftsim/autopilot/controllers/tuning.hpp"
 #include "ftsim/autopilot/io/autopilot_config.hpp"
+#include "ftsim/autopilot/pilots/heading_pilots.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/input_file.hpp"
 #include "ftsim/core/units.hpp"
@@ -52,7 +53,12 @@ std::vector<TunedField> start_fields(const AutotuneArgs& a, const Scenario& firs
                        std::to_string(v) + ")");
     f.push_back({name, v, v / a.range, v * a.range});
   };
-  const auto cfg = autopilot::read_autopilot_config(first.autopilot);
+  const autopilot::AutopilotConfig* tuned =
+      first.pilot ? autopilot::config_of(*first.pilot) : nullptr;
+  if (!tuned)
+    throw InputError("autotune tunes a heading controller: the autopilot of '" + first.name +
+                     "' is " + (first.pilot ? "a " + first.pilot->type() : "missing"));
+  const autopilot::AutopilotConfig& cfg = *tuned;
   if (a.controller == 30) {
     field("MaxMainError", cfg.fuzzy.max_main_error);
     field("MaxDerivedError", cfg.fuzzy.max_derived_error);

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "ftsim/autopilot/pilots/heading_pilots.hpp"
 #include "ftsim/c/ftsim.h"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/output_error.hpp"
@@ -270,8 +271,8 @@ void make_fmu(Kind kind, const FmuArgs& a) {
       if (autopilot.empty()) autopilot = s.autopilot_file;
       if (ship.empty()) ship = s.ship;
       if (track.empty())
-        if (const auto* t = s.autopilot.find("track")) {
-          track = t->value;
+        if (const auto* cfg = s.pilot ? autopilot::config_of(*s.pilot) : nullptr) {
+          track = cfg->track_written;
           if (!track.empty() && !s.autopilot_file.empty() && track.front() != '/')
             track = (fs::path(s.autopilot_file).parent_path() / track).string();
         }

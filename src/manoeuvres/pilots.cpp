@@ -151,22 +151,34 @@ namespace {
 SourceLocation spec_location(const PilotSpec& s) { return {"<" + s.type() + " spec>", 0, ""}; }
 }  // namespace
 
+namespace {
+/// A spec read from a file without the ship: made from its copy resolved on ctx.model.
+template <class Spec>
+std::unique_ptr<Pilot> made_resolved(const Spec& s, const PilotContext& ctx) {
+  return (ctx.model ? s.for_ship(*ctx.model) : as_read_without_ship(s))->make(ctx);
+}
+}  // namespace
+
 std::unique_ptr<Pilot> ZigzagSpec::make(const PilotContext& ctx) const {
+  if (common.file) return made_resolved(*this, ctx);
   check_ranges(*this, spec_location(*this));
   if (ctx.model) check_against_ship(common, rudder, std::nullopt, *ctx.model, spec_location(*this));
   return std::make_unique<ZigzagPilot>(*this);
 }
 std::unique_ptr<Pilot> TurningCircleSpec::make(const PilotContext& ctx) const {
+  if (common.file) return made_resolved(*this, ctx);
   check_ranges(*this, spec_location(*this));
   if (ctx.model) check_against_ship(common, rudder, std::nullopt, *ctx.model, spec_location(*this));
   return std::make_unique<TurningCirclePilot>(*this);
 }
 std::unique_ptr<Pilot> RudderStepSpec::make(const PilotContext& ctx) const {
+  if (common.file) return made_resolved(*this, ctx);
   check_ranges(*this, spec_location(*this));
   if (ctx.model) check_against_ship(common, rudder, std::nullopt, *ctx.model, spec_location(*this));
   return std::make_unique<RudderStepPilot>(*this);
 }
 std::unique_ptr<Pilot> SpeedChangeSpec::make(const PilotContext& ctx) const {
+  if (common.file) return made_resolved(*this, ctx);
   check_ranges(*this, spec_location(*this));
   // The manoeuvre's options against each other and the approach (docs/bad_inputs.md): a STOP
   // whose end speed is not below the approach speed would "stop" at its first tick; one that
@@ -206,7 +218,9 @@ std::unique_ptr<Pilot> SpeedChangeSpec::make(const PilotContext& ctx) const {
 namespace {
 template <class Spec>
 PilotReader reader(Spec (*read)(const io::XmlSection&, const ShipModel*)) {
+  // Without a ship (a scenario's load) what needs it is kept for for_ship (prepare).
   return [read](const io::XmlSection& f, const PilotContext& ctx) -> PilotSpecPtr {
+    if (!ctx.model) return read_manoeuvre_for_later(f);
     return std::make_shared<Spec>(read(f, ctx.model));
   };
 }

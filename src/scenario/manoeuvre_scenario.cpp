@@ -119,9 +119,6 @@ Scenario manoeuvre_scenario(const ManoeuvreRequest& r, const std::string& autopi
   return s;
 }
 
-std::string autopilot_xml(const Scenario& s) {
-  if (s.pilot) return s.pilot->to_xml();
-  return io::xml_document(s.autopilot, "");
-}
+std::string autopilot_xml(const Scenario& s) { return s.pilot ? s.pilot->to_xml() : ""; }
 
 }  // namespace ftsim

@@ -55,14 +55,13 @@ SimConfig run_config(const Scenario& s, const ShipModel& m) {
   // The autopilot's RunFreq (thesis Table 7.8) sets the control period unless the scenario does
   // (both: they must agree); the default step then divides that period.
   std::optional<double> control_period = s.control_period;
-  if (const auto* rf = s.pilot ? nullptr : s.autopilot.find("RunFreq")) {
-    const double f = s.autopilot.real("RunFreq", "1/s", "1/s");
-    if (!(f > 0)) throw InputError(s.autopilot.where(*rf), "RunFreq must be > 0 Hz");
+  if (const auto rf = s.pilot ? s.pilot->run_frequency() : std::nullopt) {
+    const double f = rf->hz;
+    if (!(f > 0)) throw InputError(rf->where, "RunFreq must be > 0 Hz");
     if (control_period && std::abs(*control_period * f - 1.0) > 1e-9)
-      throw InputError(s.autopilot.where(*rf),
-                       "RunFreq " + rf->value +
-                           " Hz disagrees with the scenario's control_period " +
-                           std::to_string(*control_period) + " s");
+      throw InputError(rf->where, "RunFreq " + rf->written +
+                                      " Hz disagrees with the scenario's control_period " +
+                                      std::to_string(*control_period) + " s");
     control_period = 1.0 / f;
   }
   const double dt_ship = default_dt(m.particulars);
@@ -90,7 +89,8 @@ RunPlan prepare(const Scenario& s, Resources& resources) {
   const ShipModel& m = *p.ship;
   check_approach(s, m);
   const double heading = units::wrap_2pi(s.heading);
-  const std::string type = s.pilot ? s.pilot->type() : manoeuvres::manoeuvre_type(s.autopilot);
+  if (!s.pilot) throw InputError("the scenario '" + s.name + "' has no autopilot");
+  const std::string type = s.pilot->type();
   if (!(s.speed > 0) && type != "ACCELERATION")
     throw InputError("approach speed 0: a " + type +
                      " needs headway (only ACCELERATION may start from rest)");
@@ -125,20 +125,11 @@ RunPlan prepare(const Scenario& s, Resources& resources) {
   ctx.approach_speed = s.speed;
   ctx.approach_rps = p.approach.rps;
   ctx.initial_heading = heading;
+  // The spec as it reads on this ship (a file's CPP telegraph positions, the rows against the
+  // ship's propellers and rudders, with the file's lines), then the pilot's own checks.
   p.pilot = s.pilot;
-  if (p.pilot) {
-    p.pilot->make(ctx);  // the checks against the ship
-  } else {
-    // A private copy of the autopilot section: the reader marks what it read, and whatever is
-    // left is an unknown field (the scenario may be shared by several runs). The pilot is made
-    // inside the reading: a failed check against the ship may come from a misspelt field.
-    const io::XmlSection autopilot = s.autopilot;
-    io::reading(autopilot, [&] {
-      p.pilot = read_pilot_spec(autopilot, ctx);
-      p.pilot->make(ctx);
-    });
-    io::check_consumed(autopilot);
-  }
+  if (PilotSpecPtr on_ship = p.pilot->for_ship(m)) p.pilot = std::move(on_ship);
+  p.pilot->make(ctx);
   p.manoeuvre = p.pilot->type();
   return p;
 }

@@ -53,31 +53,53 @@ std::string list_ship(const autopilot::InputList& list) {
 }
 
 /// The list's untagged autopilot line as the run's autopilot file.
-void load_list_autopilot(Scenario& s, const autopilot::InputList& list) {
+void load_list_autopilot(Scenario& s, io::XmlSection& autopilot, const autopilot::InputList& list) {
   s.autopilot_file = list.autopilot->path;
   if (!paths::is_file(s.autopilot_file))
     throw InputError({list.file, list.autopilot->line, "autopilot path"},
                      "autopilot file '" + s.autopilot_file + "' does not exist");
-  s.autopilot = io::load_xml(s.autopilot_file);
-  io::expect_root(s.autopilot, {"autopilot"});
+  autopilot = io::load_xml(s.autopilot_file);
+  io::expect_root(autopilot, {"autopilot"});
+}
+
+/// The folder an autopilot's relative paths resolve against: its file's, or the scenario's.
+std::string autopilot_dir(const Scenario& s) {
+  return s.autopilot_file.empty() ? s.base_dir : fs::path(s.autopilot_file).parent_path().string();
 }
 
 /// The track of a TRACKCONTROL / VOLG_BAAN run: the ALG entry (an absolute path), unless the
 /// autopilot file names one itself (both: an error).
-void add_list_track(Scenario& s, const autopilot::InputList& list) {
+void add_list_track(io::XmlSection& autopilot, const autopilot::InputList& list) {
   if (!list.alg) return;
-  if (const auto* t = s.autopilot.find("track"))
-    throw InputError(s.autopilot.where(*t),
+  if (const auto* t = autopilot.find("track"))
+    throw InputError(autopilot.where(*t),
                      "the track is given both here and as ALG in the input list " + list.file);
   io::XmlCoeff c;
   c.name = "track";
   c.type = "string";
   c.value = fs::absolute(list.alg->path).lexically_normal().string();
   c.line = list.alg->line;
-  s.autopilot.coeffs.push_back(c);
+  autopilot.coeffs.push_back(c);
 }
 
 }  // namespace
+
+PilotSpecPtr read_autopilot(const io::XmlSection& file, const std::string& base_dir) {
+  // A private copy: the reader marks what it read, and whatever is left is an unknown field.
+  const io::XmlSection section = file;
+  PilotContext ctx;  // no ship yet: what needs it is checked by prepare (for_ship, make)
+  ctx.base_dir = base_dir;
+  PilotSpecPtr spec;
+  io::reading(section, [&] { spec = read_pilot_spec(section, ctx); });
+  io::check_consumed(section);
+  return spec;
+}
+
+PilotSpecPtr load_autopilot(const std::string& path) {
+  const io::XmlSection file = io::load_xml(path);
+  io::expect_root(file, {"autopilot"});
+  return read_autopilot(file, fs::path(path).parent_path().string());
+}
 
 bool is_input_list(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -113,11 +135,12 @@ Scenario scenario_from_input_list(const std::string& path, const InputListRun& r
     throw InputError({path, 0, "autopilot path"},
                      "the input list has no autopilot line: add the autopilot file's path as an "
                      "untagged line (thesis Table 10.1)");
-  load_list_autopilot(s, list);
-  add_list_track(s, list);
-  const auto& ta = s.autopilot.require("type_auto");
+  io::XmlSection autopilot;
+  load_list_autopilot(s, autopilot, list);
+  add_list_track(autopilot, list);
+  const auto& ta = autopilot.require("type_auto");
   const std::string type = text::upper(ta.value);
-  if ((type == "TRACKCONTROL" || type == "VOLG_BAAN") && !list.alg && !s.autopilot.find("track"))
+  if ((type == "TRACKCONTROL" || type == "VOLG_BAAN") && !list.alg && !autopilot.find("track"))
     throw InputError({path, list.autopilot->line, "autopilot path"},
                      type +
                          " needs a track: add an ALG line (ALG,<track file>) to the input "
@@ -129,6 +152,7 @@ Scenario scenario_from_input_list(const std::string& path, const InputListRun& r
   if (!std::isfinite(s.speed) || !(s.speed >= 0))
     throw InputError({path, 0, ""}, "the approach speed must be a finite number >= 0");
   s.duration = run.duration;
+  s.pilot = read_autopilot(autopilot, autopilot_dir(s));
   return s;
 }
 
@@ -192,24 +216,25 @@ Scenario read_scenario(const io::XmlSection& x, const std::string& path,
       throw InputError(ap ? x.where(*ap) : ap_sec->where(),
                        "the autopilot is given both here and in the input list (line " +
                            std::to_string(list->autopilot->line) + ")");
+    io::XmlSection autopilot;
     if (ap) {
       s.autopilot_file = resolve(s.base_dir, ap->value);
       if (!paths::is_file(s.autopilot_file))
         throw InputError(x.where(*ap), "autopilot file '" + s.autopilot_file + "' does not exist");
-      s.autopilot = io::load_xml(s.autopilot_file);
-      io::expect_root(s.autopilot, {"autopilot"});
+      autopilot = io::load_xml(s.autopilot_file);
+      io::expect_root(autopilot, {"autopilot"});
     } else if (list && list->autopilot) {
-      load_list_autopilot(s, *list);
+      load_list_autopilot(s, autopilot, *list);
     } else if (ap_sec) {
-      s.autopilot = *ap_sec;
+      autopilot = *ap_sec;
       s.autopilot_file = path;
-      ap_sec->mark_used();  // checked when the pilot is made from it (run_scenario)
+      ap_sec->mark_used();  // read on its own below (read_autopilot, strictly)
     } else {
       throw InputError(x.where(),
                        "missing required field 'autopilot' (file) or <autopilot> section");
     }
-    if (list) add_list_track(s, *list);
-    s.autopilot.require("type_auto");
+    if (list) add_list_track(autopilot, *list);
+    autopilot.require("type_auto");
 
     if (const auto* env = x.find_section("environment")) {
       s.environment = read_environment(*env, s.base_dir);
@@ -260,6 +285,8 @@ Scenario read_scenario(const io::XmlSection& x, const std::string& path,
       IntegratorRegistry::instance().get(s.integrator, "integrator",
                                          x.where(x.require("integrator")));  // throws
     io::check_consumed(x);
+    // The autopilot, read once into its typed spec (strict; the ship's checks come in prepare).
+    s.pilot = read_autopilot(autopilot, autopilot_dir(s));
     return s;
   });
 }

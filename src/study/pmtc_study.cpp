@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "ftsim/autopilot/pilots/heading_pilots.hpp"
 #include "ftsim/core/error.hpp"
 #include "ftsim/core/text.hpp"
 #include "ftsim/core/units.hpp"
@@ -59,10 +60,10 @@ StudyRun reduce_run(const Scenario& sc, const RunOutput& o, double cpu_s, double
   r.scenario = sc.file;
   r.name = sc.name;
   r.environment = strip_controller(sc.name);
-  const std::string type = sc.autopilot.string_or("type_auto", "");
-  r.is_pmtc = text::upper(type) == "VOLG_BAAN";
-  r.controller = r.is_pmtc ? "PMTC " + std::to_string(sc.autopilot.integer_or("PMTC_Setting", 0))
-                           : std::string("FuzzyTC");
+  const auto* cfg = sc.pilot ? autopilot::config_of(*sc.pilot) : nullptr;
+  r.is_pmtc = sc.pilot && sc.pilot->type() == "VOLG_BAAN";
+  r.controller =
+      r.is_pmtc && cfg ? "PMTC " + std::to_string(cfg->pmtc.setting) : std::string("FuzzyTC");
   r.cpu_s = cpu_s;
   r.wall_s = wall_s;
   r.beam = o.ship->particulars.beam;

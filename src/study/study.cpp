@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -21,6 +22,7 @@
 #include "ftsim/record/folder_sinks.hpp"
 #include "ftsim/record/output_folder.hpp"
 #include "ftsim/record/safe_output.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 #include "study_stats.hpp"
 
 namespace ftsim::study {
@@ -47,16 +49,14 @@ struct AxisKind {
 };
 using AxisKindRegistry = Registry<AxisKind>;
 
+/// A coeff axis edits a typed copy of the scenario's pilot spec (PilotSpec::with_field): the
+/// value in the unit the file dialect assumes for that field, at the 10 significant digits of
+/// the axis labels.
 void apply_coeff(const Axis& a, std::size_t k, Scenario& s) {
-  bool found = false;
-  for (auto& c : s.autopilot.coeffs)
-    if (text::lower(c.name) == text::lower(a.field)) {
-      c.value = fmt(a.numbers[k]);
-      found = true;
-    }
-  if (!found)
-    throw InputError({s.autopilot_file, 0, ""},
-                     "the autopilot has no coefficient '" + a.field + "' to sweep");
+  if (!s.pilot)
+    throw InputError({s.file, 0, ""},
+                     "the scenario has no autopilot for the coeff axis '" + a.field + "'");
+  s.pilot = s.pilot->with_field(a.field, std::strtod(fmt(a.numbers[k]).c_str(), nullptr));
 }
 
 const bool kAxisKindsRegistered = [] {
@@ -82,8 +82,7 @@ const bool kAxisKindsRegistered = [] {
                  }});
   r.add("autopilot", {V::file, "", "", {}, [](const Axis& a, std::size_t k, Scenario& s) {
                         s.autopilot_file = a.texts[k];
-                        s.autopilot = io::load_xml(a.texts[k]);
-                        s.autopilot.require("type_auto");
+                        s.pilot = load_autopilot(a.texts[k]);
                       }});
   // Lateral, > 0 to starboard of the initial heading.
   r.add("initial_offset", {V::number, "m", "m", [](double v) { return v; },

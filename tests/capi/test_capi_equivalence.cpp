@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "ftsim/autopilot/pilots/heading_pilots.hpp"
 #include "ftsim/c/ftsim.h"
 #include "ftsim/core/units.hpp"
 #include "ftsim/scenario/run_plan.hpp"
@@ -92,7 +93,7 @@ void expect_same_run(const std::string& path, std::optional<double> duration, bo
   if (duration) s.duration = duration;
   const RunOutput ref = run_scenario(s);
   std::string track;
-  if (const auto* t = s.autopilot.find("track")) track = t->value;
+  if (const auto* cfg = autopilot::config_of(*s.pilot)) track = cfg->track_written;
   if (!track.empty() && !s.autopilot_file.empty() && track.front() != '/')
     track = (std::filesystem::path(s.autopilot_file).parent_path() / track).string();
   const HostRun host =

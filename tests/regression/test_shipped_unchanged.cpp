@@ -13,6 +13,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 
 using namespace ftsim;
 
@@ -47,13 +48,15 @@ TEST(ShippedShipsUnchangedSlow, ZigzagKpisAndEndPositionsAsBeforeWithinHalfAPerc
   for (const Case& c : kCases) {
     Scenario s;
     s.ship = std::string(FTSIM_SOURCE_DIR) + "/config/ships/" + c.ship;
-    s.autopilot = io::parse_xml(
-        R"(<autopilot><coeff name="type_auto" type="string" value="ZIGZAG"/>
+    s.pilot =
+        read_autopilot(io::parse_xml(
+                           R"(<autopilot><coeff name="type_auto" type="string" value="ZIGZAG"/>
         <coeff name="roerstand" unit="deg" value=")" +
-            std::to_string(-c.side * c.rudder_deg) + R"("/>
+                               std::to_string(-c.side * c.rudder_deg) + R"("/>
         <coeff name="heading_change" unit="deg" value=")" +
-            std::to_string(c.heading_change_deg) + R"("/></autopilot>)",
-        "zigzag");
+                               std::to_string(c.heading_change_deg) + R"("/></autopilot>)",
+                           "zigzag"),
+                       ".");
     s.environment = uniform_environment(
         c.depth_m > 0 ? std::optional<double>(c.depth_m) : std::nullopt, std::nullopt);
     s.speed = units::kn(c.speed_kn);

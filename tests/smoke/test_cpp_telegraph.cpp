@@ -11,6 +11,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 
 using namespace ftsim;
 
@@ -45,7 +46,7 @@ struct Steady {
 Steady run_position(int position) {
   Scenario s;
   s.ship = kShip;
-  s.autopilot = io::parse_xml(course_control(position), "cpp_autopilot.xml");
+  s.pilot = read_autopilot(io::parse_xml(course_control(position), "cpp_autopilot.xml"), ".");
   s.speed = units::kn(12.0);
   s.output_period = 10.0;
   const RunOutput out = run_scenario(s);
@@ -81,17 +82,18 @@ TEST(CppTelegraph, SteadySpeedIncreasesWithThePitchOfThePosition) {
 TEST(CppTelegraph, AccelerationToAPositionAndAnUnknownPosition) {
   Scenario s;
   s.ship = kShip;
-  s.autopilot = io::parse_xml(R"(<autopilot>
+  s.pilot = read_autopilot(io::parse_xml(R"(<autopilot>
     <coeff name="type_auto" type="string" value="ACCELERATION"/>
     <col name="nr"/><col name="toeren" unit="omw/s"/><row>1; 1</row></autopilot>)",
-                              "acc.xml");
+                                         "acc.xml"),
+                           ".");
   s.speed = units::kn(10.0);
   const RunOutput out = run_scenario(s);
   EXPECT_NE(out.result.end_reason.find("steady speed reached"), std::string::npos)
       << out.result.end_reason;
   EXPECT_EQ(out.result.final_actuators.pitch[0], 0.721);
   EXPECT_GT(out.result.trajectory.series("speed").back(), 13.5);
-  s.autopilot = io::parse_xml(course_control(9), "cpp_autopilot.xml");
+  s.pilot = read_autopilot(io::parse_xml(course_control(9), "cpp_autopilot.xml"), ".");
   try {
     run_scenario(s);
     ADD_FAILURE() << "no error";

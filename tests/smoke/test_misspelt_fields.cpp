@@ -161,16 +161,16 @@ TEST(MisspeltFields, ScenariosAndTheirEnvironments) {
       std::string bad;
       const auto p = sb.write(f.filename().string(), misspell(text, pos, name, bad));
       expect_named(f.string(), bad, [&] {
-        Scenario s = load_scenario(p.string());
-        // An inline <autopilot> section is read when its pilot is made.
+        // An inline <autopilot> section is read with the scenario, strictly.
+        const Scenario s = load_scenario(p.string());
         const auto ship = load_ship(s.ship);
         PilotContext ctx;
         ctx.model = ship.get();
         ctx.base_dir = p.parent_path().string();
         ctx.approach_speed = s.speed;
         ctx.approach_rps = 1.0;
-        make_pilot(s.autopilot, ctx);
-        io::check_consumed(s.autopilot);
+        const PilotSpecPtr on_ship = s.pilot->for_ship(*ship);
+        (on_ship ? on_ship : s.pilot)->make(ctx);
       });
       ++checked;
     }

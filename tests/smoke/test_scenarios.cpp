@@ -11,6 +11,7 @@
 #include "ftsim/io/csv.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/shipfile/ship_loader.hpp"
 
 namespace fs = std::filesystem;
@@ -40,7 +41,8 @@ fs::path temp_dir(const std::string& name) {
 Scenario cli_like(const std::string& autopilot_body, double speed_kn) {
   Scenario s;
   s.ship = "config/ships/kvlcc2_mmg";
-  s.autopilot = io::parse_xml("<autopilot>" + autopilot_body + "</autopilot>", "test");
+  s.pilot =
+      read_autopilot(io::parse_xml("<autopilot>" + autopilot_body + "</autopilot>", "test"), ".");
   s.environment = uniform_environment(std::nullopt, std::nullopt);
   s.speed = units::kn(speed_kn);
   return s;

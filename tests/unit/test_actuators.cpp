@@ -11,6 +11,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/sim/actuators.hpp"
 
 using namespace ftsim;
@@ -93,7 +94,7 @@ TEST(ActuatorLimitFlag, HalfRateGearOvershootsLessWithTheFlag) {
                      std::to_string(feedback) + "\"/></autopilot>");
     Scenario s;
     s.ship = "config/ships/kvlcc2_mmg_l7";
-    s.autopilot = io::parse_xml(text, "half_rate.xml");
+    s.pilot = read_autopilot(io::parse_xml(text, "half_rate.xml"), "config/autopilots");
     s.autopilot_file = "config/autopilots/half_rate.xml";
     s.speed = 1.179;
     s.output_period = 0.1;

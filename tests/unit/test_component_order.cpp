@@ -11,6 +11,7 @@
 #include "ftsim/core/units.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/shipfile/ship_loader.hpp"
 
 namespace fs = std::filesystem;
@@ -35,7 +36,7 @@ TEST(ComponentOrder, RudderBeforeItsPropellerGivesTheSameTrajectory) {
   auto run = [&](const std::string& ship) {
     Scenario s;
     s.ship = ship;
-    s.autopilot = io::load_xml("config/autopilots/zigzag_20_20.xml");
+    s.pilot = load_autopilot("config/autopilots/zigzag_20_20.xml");
     s.autopilot_file = "config/autopilots/zigzag_20_20.xml";
     s.speed = units::kn(15.5);
     s.duration = 300.0;

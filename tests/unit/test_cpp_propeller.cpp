@@ -16,6 +16,7 @@
 #include "ftsim/manoeuvres/manoeuvre_spec.hpp"
 #include "ftsim/model/tabular_propeller.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/actuators.hpp"
 #include "ftsim/sim/steady_state.hpp"
@@ -412,7 +413,7 @@ TEST(CppPropeller, RateOrdersOnACppShipAreNamedErrors) {
     return error_of([&] {
       Scenario s;
       s.ship = kCppShip;
-      s.autopilot = io::parse_xml("<autopilot>" + body + "</autopilot>", "ap.xml");
+      s.pilot = read_autopilot(io::parse_xml("<autopilot>" + body + "</autopilot>", "ap.xml"), ".");
       s.speed = units::kn(10);
       s.duration = 5;
       run_scenario(s);
@@ -441,7 +442,7 @@ TEST(CppPropeller, RateOrdersOnACppShipAreNamedErrors) {
   const std::string r = error_of([&] {
     Scenario s;
     s.ship = kCppShip;
-    s.autopilot = io::parse_xml("<autopilot>" + course + "</autopilot>", "ap.xml");
+    s.pilot = read_autopilot(io::parse_xml("<autopilot>" + course + "</autopilot>", "ap.xml"), ".");
     s.speed = units::kn(10);
     s.rps = 1.5;
     run_scenario(s);
@@ -453,7 +454,7 @@ TEST(CppPropeller, RateOrdersOnACppShipAreNamedErrors) {
   std::string adaptive = course;
   adaptive.replace(adaptive.find("value=\"0\"/><coeff name=\"COURSECONTROL_P\""), 9,
                    "value=\"10\"");
-  s.autopilot = io::parse_xml("<autopilot>" + adaptive + "</autopilot>", "ap.xml");
+  s.pilot = read_autopilot(io::parse_xml("<autopilot>" + adaptive + "</autopilot>", "ap.xml"), ".");
   s.speed = units::kn(10);
   s.duration = 5;
   const RunOutput out = run_scenario(s);

@@ -37,7 +37,7 @@ struct PmtcCase {
   }
   std::unique_ptr<VolgBaanPilot> pilot(const std::vector<io::XmlCoeff>& extra = {},
                                        int jobs = 1) const {
-    io::XmlSection ap = sc.autopilot;
+    io::XmlSection ap = io::load_xml(sc.autopilot_file);
     for (const auto& c : extra) {
       bool replaced = false;
       for (auto& a : ap.coeffs)

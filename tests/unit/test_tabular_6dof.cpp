@@ -17,6 +17,7 @@
 #include "ftsim/model/tabular_propeller.hpp"
 #include "ftsim/model/tabular_rudder.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 #include "ftsim/shipfile/depth_table_reader.hpp"
 #include "ftsim/shipfile/ship_loader.hpp"
 #include "ftsim/sim/dynamics.hpp"
@@ -431,12 +432,13 @@ namespace {
 RunOutput synthetic_zigzag(double first_rudder_deg, double duration) {
   Scenario s;
   s.ship = kSynthetic;
-  s.autopilot = io::parse_xml(
-      R"(<autopilot><coeff name="type_auto" type="string" value="ZIGZAG"/>
+  s.pilot = read_autopilot(io::parse_xml(
+                               R"(<autopilot><coeff name="type_auto" type="string" value="ZIGZAG"/>
       <coeff name="roerstand" unit="deg" value=")" +
-          std::to_string(-first_rudder_deg) + R"("/>
+                                   std::to_string(-first_rudder_deg) + R"("/>
       <coeff name="heading_change" unit="deg" value="10"/></autopilot>)",
-      "zigzag");
+                               "zigzag"),
+                           ".");
   s.environment = uniform_environment(12.0, std::nullopt);  // T/h 0.5
   s.speed = units::kn(8);
   s.duration = duration;

@@ -17,7 +17,7 @@ std::unique_ptr<Environment> scenario_environment(const Scenario& s, const ShipM
 
 /// The control period `ftsim run` gives this autopilot on this ship when the scenario sets
 /// neither dt nor control_period: dt * control_every from RunFreq (or the default tick).
-double autopilot_period(const io::XmlSection& autopilot, const ShipModel& m);
+double autopilot_period(const PilotSpec& autopilot, const ShipModel& m);
 
 /// Replace the autopilot's speed table (auto_positie / auto_snelheid) by one constant speed
 /// (m/s). InputError if the autopilot has no speed control that reads it.

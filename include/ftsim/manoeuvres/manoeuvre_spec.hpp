@@ -35,6 +35,22 @@ struct CommonSpec {
   /// rudder rows (nr_roer; roerstand; status), if given.
   std::vector<double> initial_rudder;
   std::vector<int> rudder_status;
+
+  /// What a file's rows and fields mean only on a ship, kept by a reader that had no ship (a
+  /// scenario is read before its ship is loaded): PilotSpec::for_ship resolves them (a
+  /// controllable-pitch propeller's toeren cell is a telegraph position) and checks them against
+  /// the ship with these lines. Empty for a spec built by code or read with the ship.
+  struct FromFile {
+    bool toeren = false, roerstand = false;     // the tables are given
+    std::vector<double> toeren_cells;           // each toeren cell as written
+    std::vector<SourceLocation> toeren_where;   // ... and where
+    SourceLocation toeren_table, rudder_table;  // the tables
+    SourceLocation rudder_field;                // rudder_angle / roerstand (file empty: none)
+    SourceLocation section;                     // the <autopilot> root
+    std::optional<std::pair<double, SourceLocation>> rate;  // rps / rpm field: 1/s and where
+    std::string rate_name;
+  };
+  std::optional<FromFile> file;
 };
 
 struct ZigzagSpec final : PilotSpec {
@@ -46,6 +62,10 @@ struct ZigzagSpec final : PilotSpec {
   std::string type() const override { return "ZIGZAG"; }
   std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
   std::string to_xml() const override;
+  PilotSpecPtr for_ship(const ShipModel& ship) const override;
+  std::vector<std::string> field_names() const override;
+  PilotSpecPtr with_field(const std::string& name, double value,
+                          const std::string& unit = "") const override;
 };
 
 struct TurningCircleSpec final : PilotSpec {
@@ -56,6 +76,10 @@ struct TurningCircleSpec final : PilotSpec {
   std::string type() const override { return "TURNINGCIRCLE"; }
   std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
   std::string to_xml() const override;
+  PilotSpecPtr for_ship(const ShipModel& ship) const override;
+  std::vector<std::string> field_names() const override;
+  PilotSpecPtr with_field(const std::string& name, double value,
+                          const std::string& unit = "") const override;
 };
 
 struct RudderStepSpec final : PilotSpec {
@@ -65,6 +89,10 @@ struct RudderStepSpec final : PilotSpec {
   std::string type() const override { return "RUDDERSTEP"; }
   std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
   std::string to_xml() const override;
+  PilotSpecPtr for_ship(const ShipModel& ship) const override;
+  std::vector<std::string> field_names() const override;
+  PilotSpecPtr with_field(const std::string& name, double value,
+                          const std::string& unit = "") const override;
 };
 
 /// ACCELERATION: from the approach, set the propellers to `target_rps` and run to steady speed.
@@ -84,18 +112,30 @@ struct SpeedChangeSpec final : PilotSpec {
   std::string type() const override { return stop ? "STOP" : "ACCELERATION"; }
   std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
   std::string to_xml() const override;
+  PilotSpecPtr for_ship(const ShipModel& ship) const override;
+  std::vector<std::string> field_names() const override;
+  PilotSpecPtr with_field(const std::string& name, double value,
+                          const std::string& unit = "") const override;
 };
 
 /// The type_auto of a file, upper-case.
 std::string manoeuvre_type(const io::XmlSection& file);
 
 /// Readers: every field is validated (ranges, units, the rudder against the ship's limit);
-/// unknown field names are errors naming the field and the known ones.
+/// unknown field names are errors naming the field and the known ones. Without a ship (the
+/// registered readers, at a scenario's load) what needs the ship is kept in `common.file` and
+/// resolved by for_ship; with a ship it is resolved at once.
 ZigzagSpec read_zigzag(const io::XmlSection& file, const ShipModel* ship = nullptr);
 TurningCircleSpec read_turning_circle(const io::XmlSection& file, const ShipModel* ship = nullptr);
 RudderStepSpec read_rudder_step(const io::XmlSection& file, const ShipModel* ship = nullptr);
 SpeedChangeSpec read_acceleration(const io::XmlSection& file, const ShipModel* ship = nullptr);
 SpeedChangeSpec read_stop(const io::XmlSection& file, const ShipModel* ship = nullptr);
+
+/// A standard manoeuvre file read without the ship, what needs the ship kept for for_ship (the
+/// registered readers: a scenario's load).
+PilotSpecPtr read_manoeuvre_for_later(const io::XmlSection& file);
+/// A spec so read, resolved as a reader without a ship resolves it (nullptr: nothing kept).
+PilotSpecPtr as_read_without_ship(const PilotSpec& spec);
 
 /// The checks of a spec that need the ship (numbers of propeller orders and initial rudder angles,
 /// the rudder magnitude against every rudder's limit, a propeller rate against the main propellers'

@@ -11,10 +11,9 @@
 #include <vector>
 
 #include "ftsim/environment/environment_spec.hpp"
-#include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_model.hpp"
-#include "ftsim/pilotfile/pilot_registry.hpp"
 #include "ftsim/sim/dynamics.hpp"
+#include "ftsim/sim/pilot_spec.hpp"
 
 namespace ftsim {
 
@@ -22,12 +21,11 @@ struct Scenario {
   std::string name = "scenario";
   std::string file;  // scenario file (empty when built in memory)
   std::string ship;  // ship folder (absolute, or relative to the working directory)
-  /// The pilot: either a typed spec built by code (the manoeuvre commands, calibration, sweeps),
-  /// or an autopilot file's root section, read into its spec at the start of each run (the study
-  /// and autotune axes edit the file's fields by name before that). The spec wins when both are
-  /// set.
+  /// The pilot as a typed spec: built by code (the manoeuvre commands, calibration, sweeps) or
+  /// read from the autopilot file once, strictly, when the scenario is loaded (read_autopilot,
+  /// scenario/scenario_reader.hpp). Study and autotune axes edit a copy (PilotSpec::with_field);
+  /// what needs the ship is checked by prepare (PilotSpec::for_ship, make).
   PilotSpecPtr pilot;
-  io::XmlSection autopilot;
   std::string autopilot_file;   // where the file is (or, for a spec, where its XML is written)
   EnvironmentSpec environment;  // default: deep open water
   std::string base_dir = ".";   // folder of the scenario file

@@ -8,6 +8,14 @@
 
 namespace ftsim {
 
+/// An autopilot file's root section read into its typed spec, strictly (an unknown field is an
+/// InputError naming it, file:line). Relative paths (the track) resolve against base_dir. The
+/// section's own marks are left alone (a copy is read).
+PilotSpecPtr read_autopilot(const io::XmlSection& file, const std::string& base_dir);
+/// An autopilot file read (io::load_xml, root <autopilot>) into its spec; relative paths resolve
+/// against the file's folder.
+PilotSpecPtr load_autopilot(const std::string& path);
+
 /// A scenario from XML text (`name` names it in messages, e.g. "<dict>"); relative paths
 /// resolve against base_dir. Scenario::file stays empty.
 Scenario parse_scenario(const std::string& xml, const std::string& name,

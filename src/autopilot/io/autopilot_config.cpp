@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <set>
 
 #include "ftsim/core/text.hpp"
@@ -382,7 +384,11 @@ AutopilotConfig read_autopilot_config(const io::XmlSection& f, const std::string
 
   cfg.c_look_ahead = f.has("cLookAhead") ? positive(f, "cLookAhead", "-") : 1.5;
   cfg.waypoint_select = f.has("WaypointSelect") ? positive(f, "WaypointSelect", "-") : 0.5;
-  if (f.has("RunFreq")) cfg.run_frequency = positive(f, "RunFreq", "1/s", "1/s");
+  if (f.has("RunFreq")) {
+    cfg.run_frequency = positive(f, "RunFreq", "1/s", "1/s");
+    cfg.run_frequency_where = f.where(*f.find("RunFreq"));
+    cfg.run_frequency_written = f.find("RunFreq")->value;
+  }
 
   read_controller(f, cfg);
   read_speed(f, cfg);
@@ -393,6 +399,7 @@ AutopilotConfig read_autopilot_config(const io::XmlSection& f, const std::string
   if (const auto* t = f.find("track")) {
     cfg.track_where = f.where(*t);
     if (t->value.empty()) throw InputError(cfg.track_where, "empty track path");
+    cfg.track_written = t->value;
     std::filesystem::path p(t->value);
     std::string dir = base_dir;
     if (dir.empty() && !f.file.empty() && f.file.front() != '<')
@@ -401,6 +408,220 @@ AutopilotConfig read_autopilot_config(const io::XmlSection& f, const std::string
     cfg.track_file = p.lexically_normal().string();
   }
   return cfg;
+}
+
+namespace {
+
+using Field = SpecField<AutopilotConfig>;
+using Setter = std::function<void(AutopilotConfig&, double)>;
+
+void must_be_positive(double v, const std::string& written, const SourceLocation& w) {
+  if (!(v > 0)) throw InputError(w, "must be > 0, found " + written);
+}
+void must_be_non_negative(double v, const std::string& written, const SourceLocation& w) {
+  if (v < 0) throw InputError(w, "must be >= 0, found " + written);
+}
+long must_be_code(double v, const std::vector<long>& allowed, const SourceLocation& w) {
+  const long c = std::lround(v);
+  if (static_cast<double>(c) != v ||
+      std::find(allowed.begin(), allowed.end(), c) == allowed.end()) {
+    std::string list;
+    for (long a : allowed) list += (list.empty() ? "" : ", ") + std::to_string(a);
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    throw InputError(w, "unknown code " + std::string(buf) + " (expected one of " + list + ")");
+  }
+  return c;
+}
+
+Field positive_field(std::string name, std::string si, std::string unit, Setter set) {
+  return {{std::move(name)},
+          std::move(si),
+          std::move(unit),
+          [set](AutopilotConfig& c, double v, const std::string& w, const SourceLocation& at) {
+            must_be_positive(v, w, at);
+            set(c, v);
+          }};
+}
+Field non_negative_field(std::string name, std::string si, std::string unit, Setter set) {
+  return {{std::move(name)},
+          std::move(si),
+          std::move(unit),
+          [set](AutopilotConfig& c, double v, const std::string& w, const SourceLocation& at) {
+            must_be_non_negative(v, w, at);
+            set(c, v);
+          }};
+}
+Field code_field(std::string name, std::vector<long> allowed,
+                 std::function<void(AutopilotConfig&, long)> set) {
+  return {{std::move(name)},
+          "-",
+          "",
+          [allowed, set](AutopilotConfig& c, double v, const std::string&,
+                         const SourceLocation& at) { set(c, must_be_code(v, allowed, at)); }};
+}
+
+}  // namespace
+
+const SpecFields<AutopilotConfig>& autopilot_fields() {
+  // The names and rules of read_autopilot_config (keep the two in step: test
+  // AutopilotFields.EditEqualsReadingTheEditedFile reads each field both ways).
+  static const SpecFields<AutopilotConfig> table({
+      {{"Heading"},
+       "rad",
+       "deg",
+       [](AutopilotConfig& c, double v, const std::string&, const SourceLocation&) {
+         c.heading = v;
+       }},
+      positive_field("vaarlengte", "-", "", [](AutopilotConfig& c, double v) { c.vaarlengte = v; }),
+      positive_field("cLookAhead", "-", "",
+                     [](AutopilotConfig& c, double v) { c.c_look_ahead = v; }),
+      positive_field("WaypointSelect", "-", "",
+                     [](AutopilotConfig& c, double v) { c.waypoint_select = v; }),
+      {{"RunFreq"},
+       "1/s",
+       "1/s",
+       [](AutopilotConfig& c, double v, const std::string& w, const SourceLocation& at) {
+         must_be_positive(v, w, at);
+         c.run_frequency = v;
+         c.run_frequency_written = w;
+         if (c.run_frequency_where.file.empty()) c.run_frequency_where = at;
+       }},
+      code_field("ControllerType", {0, 10, 20, 30, 40},
+                 [](AutopilotConfig& c, long v) { c.controller = static_cast<ControllerCode>(v); }),
+      code_field("Strategy", {0, 10, 11, 12, 20, 21, 22},
+                 [](AutopilotConfig& c, long v) { c.strategy = static_cast<FilterCode>(v); }),
+      {{"TuningParameter"},
+       "-",
+       "",
+       [](AutopilotConfig& c, double v, const std::string& w, const SourceLocation& at) {
+         if (c.strategy != FilterCode::None) must_be_positive(v, w, at);
+         c.tuning_parameter = v;
+       }},
+      non_negative_field("COURSECONTROL_P", "-", "",
+                         [](AutopilotConfig& c, double v) { c.kp = v; }),
+      non_negative_field("COURSECONTROL_I", "1/s", "1/s",
+                         [](AutopilotConfig& c, double v) { c.ki = v; }),
+      non_negative_field("COURSECONTROL_D", "s", "s",
+                         [](AutopilotConfig& c, double v) { c.kd = v; }),
+      non_negative_field("AdaptiveMinRps", "1/s", "1/s",
+                         [](AutopilotConfig& c, double v) { c.adaptive_min_rps = v; }),
+      code_field(
+          "FuzzyMembership", {1, 2, 3},
+          [](AutopilotConfig& c, long v) { c.fuzzy.membership = static_cast<Membership>(v); }),
+      positive_field("MaxMainError", "rad", "rad",
+                     [](AutopilotConfig& c, double v) { c.fuzzy.max_main_error = v; }),
+      positive_field("MaxDerivedError", "rad/s", "rad/s",
+                     [](AutopilotConfig& c, double v) { c.fuzzy.max_derived_error = v; }),
+      positive_field("MaxPvariation", "-", "",
+                     [](AutopilotConfig& c, double v) { c.fuzzy.max_p_variation = v; }),
+      positive_field("MaxIvariation", "1/s", "1/s",
+                     [](AutopilotConfig& c, double v) { c.fuzzy.max_i_variation = v; }),
+      positive_field("MaxDvariation", "s", "s",
+                     [](AutopilotConfig& c, double v) { c.fuzzy.max_d_variation = v; }),
+      positive_field("NomotoK", "1/s", "1/s",
+                     [](AutopilotConfig& c, double v) { c.backstepping.K = v; }),
+      positive_field("NomotoT", "s", "s",
+                     [](AutopilotConfig& c, double v) { c.backstepping.T = v; }),
+      non_negative_field("NomotoAlpha", "-", "",
+                         [](AutopilotConfig& c, double v) { c.backstepping.alpha = v; }),
+      positive_field("BacksteppingK1", "1/s", "1/s",
+                     [](AutopilotConfig& c, double v) { c.backstepping.k1 = v; }),
+      positive_field("BacksteppingK2", "1/s", "1/s",
+                     [](AutopilotConfig& c, double v) { c.backstepping.k2 = v; }),
+      positive_field("BacksteppingOmega", "1/s", "1/s",
+                     [](AutopilotConfig& c, double v) { c.backstepping.omega = v; }),
+      non_negative_field("Psnelheid", "-", "",
+                         [](AutopilotConfig& c, double v) { c.speed.kp = v; }),
+      non_negative_field("Isnelheid", "-", "",
+                         [](AutopilotConfig& c, double v) { c.speed.ki = v; }),
+      positive_field("Zelfpropulsie", "-", "",
+                     [](AutopilotConfig& c, double v) { c.speed.alpha = v; }),
+      non_negative_field("Vtrigger", "m/s", "m/s",
+                         [](AutopilotConfig& c, double v) { c.speed.trigger = v; }),
+      positive_field("Nlimiter", "-", "",
+                     [](AutopilotConfig& c, double v) { c.speed.limiter_high = v; }),
+      non_negative_field("Nlimiterlow", "-", "",
+                         [](AutopilotConfig& c, double v) { c.speed.limiter_low = v; }),
+      code_field("PMTC_Setting", {1, 2, 3},
+                 [](AutopilotConfig& c, long v) {
+                   static const double kW[3][3] = {
+                       {1.0, 0.5, 0.0}, {1.0, 1.0, 0.5}, {0.0, 1.0, 0.0}};  // Table 7.8
+                   c.pmtc.setting = static_cast<int>(v);
+                   c.pmtc.c_fore = kW[v - 1][0];
+                   c.pmtc.c_mid = kW[v - 1][1];
+                   c.pmtc.c_aft = kW[v - 1][2];
+                 }),
+      non_negative_field("PMTC_cF", "-", "",
+                         [](AutopilotConfig& c, double v) { c.pmtc.c_fore = v; }),
+      non_negative_field("PMTC_cM", "-", "",
+                         [](AutopilotConfig& c, double v) { c.pmtc.c_mid = v; }),
+      non_negative_field("PMTC_cA", "-", "",
+                         [](AutopilotConfig& c, double v) { c.pmtc.c_aft = v; }),
+      positive_field("PMTC_Horizon", "s", "s",
+                     [](AutopilotConfig& c, double v) {
+                       c.pmtc.horizon = v;
+                       c.pmtc.look_ahead = 0;
+                     }),
+      positive_field("PMTC_LookAhead", "m", "m",
+                     [](AutopilotConfig& c, double v) { c.pmtc.look_ahead = v; }),
+      positive_field("PMTC_RudderStep", "rad", "deg",
+                     [](AutopilotConfig& c, double v) { c.pmtc.rudder_step = v; }),
+      positive_field("PMTC_RudderPeriod", "s", "s",
+                     [](AutopilotConfig& c, double v) { c.pmtc.rudder_period = v; }),
+      positive_field("PMTC_PropellerPeriod", "s", "s",
+                     [](AutopilotConfig& c, double v) { c.pmtc.propeller_period = v; }),
+      code_field("PMTC_Propeller", {0, 1},
+                 [](AutopilotConfig& c, long v) { c.pmtc.propeller_search = v == 1; }),
+      non_negative_field("PMTC_SpeedWeight", "-", "",
+                         [](AutopilotConfig& c, double v) { c.pmtc.speed_weight = v; }),
+      code_field("PMTC_IntegratedCost", {0, 1},
+                 [](AutopilotConfig& c, long v) { c.pmtc.integrated_cost = v == 1; }),
+      positive_field("PMTC_PredictionStep", "s", "s",
+                     [](AutopilotConfig& c, double v) { c.pmtc.prediction_step = v; }),
+  });
+  return table;
+}
+
+void check_config(const AutopilotConfig& cfg, const SourceLocation& where) {
+  auto need = [&](bool ok, const std::string& what) {
+    if (!ok) throw InputError(where, what);
+  };
+  const auto c = cfg.controller;
+  const std::string code = "ControllerType " + std::to_string(static_cast<int>(c));
+  if (cfg.strategy != FilterCode::None)
+    need(cfg.tuning_parameter > 0, "Strategy " + std::to_string(static_cast<int>(cfg.strategy)) +
+                                       " needs TuningParameter > 0");
+  if (c == ControllerCode::Fuzzy || c == ControllerCode::FuzzyPid)
+    need(cfg.fuzzy.max_main_error > 0 && cfg.fuzzy.max_derived_error > 0,
+         code + " needs MaxMainError and MaxDerivedError > 0");
+  if (c == ControllerCode::FuzzyPid)
+    need(cfg.fuzzy.max_p_variation > 0 && cfg.fuzzy.max_i_variation > 0 &&
+             cfg.fuzzy.max_d_variation > 0,
+         code + " needs MaxPvariation, MaxIvariation and MaxDvariation > 0");
+  if (c == ControllerCode::Backstepping)
+    need(cfg.backstepping.K > 0 && cfg.backstepping.T > 0 && cfg.backstepping.k1 > 0 &&
+             cfg.backstepping.k2 > 0,
+         code + " needs NomotoK, NomotoT, BacksteppingK1 and BacksteppingK2 > 0");
+  if (cfg.speed.enabled)
+    need(cfg.speed.limiter_low <= 1.0 && cfg.speed.limiter_high >= 1.0 &&
+             cfg.speed.limiter_low < cfg.speed.limiter_high,
+         "need Nlimiterlow <= 1 <= Nlimiter and Nlimiterlow < Nlimiter");
+  if (cfg.type_auto == "VOLG_BAAN") {
+    need(cfg.pmtc.c_fore + cfg.pmtc.c_mid + cfg.pmtc.c_aft > 0,
+         "PMTC_cF + PMTC_cM + PMTC_cA must be > 0");
+    need(!(cfg.pmtc.speed_weight > 0 && cfg.speed.table.empty()),
+         "PMTC_SpeedWeight needs the auto_positie / auto_snelheid speed table");
+  }
+}
+
+AutopilotConfig with_field(const AutopilotConfig& cfg, const std::string& name, double value,
+                           const std::string& unit) {
+  AutopilotConfig c = cfg;
+  const SourceLocation where{cfg.type_where.file, 0, "edited field '" + name + "'"};
+  autopilot_fields().set(c, cfg.type_auto, name, value, unit, where);
+  check_config(c, where);
+  return c;
 }
 
 void check_against_ship(const AutopilotConfig& cfg, const ShipModel& ship) {

@@ -351,6 +351,13 @@ std::vector<Event> VolgBaanPilot::take_events() {
   return out;
 }
 
+const AutopilotConfig* config_of(const PilotSpec& spec) {
+  if (const auto* c = dynamic_cast<const CourseControlSpec*>(&spec)) return &c->config;
+  if (const auto* t = dynamic_cast<const TrackControlSpec*>(&spec)) return &t->config;
+  if (const auto* v = dynamic_cast<const VolgBaanSpec*>(&spec)) return &v->config;
+  return nullptr;
+}
+
 std::unique_ptr<Pilot> VolgBaanSpec::make(const PilotContext& ctx) const {
   return std::make_unique<VolgBaanPilot>(config, ctx, track);
 }

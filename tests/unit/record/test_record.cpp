@@ -22,6 +22,7 @@
 #include "ftsim/record/output_folder.hpp"
 #include "ftsim/record/safe_output.hpp"
 #include "ftsim/scenario/run_plan.hpp"
+#include "ftsim/scenario/scenario_reader.hpp"
 
 using namespace ftsim;
 using ftsim::manoeuvres::turning_kpis;
@@ -189,11 +190,12 @@ Scenario turn_scenario(double duration, double dt) {
   s.dt = dt;
   s.output_period = dt;
   s.duration = duration;
-  s.autopilot = io::parse_xml(
-      "<autopilot><coeff name=\"type_auto\" type=\"string\" value=\"TURNINGCIRCLE\"/>"
-      "<coeff name=\"rudder_angle\" unit=\"deg\" value=\"35\"/>"
-      "<coeff name=\"end_heading_change\" unit=\"deg\" value=\"1e9\"/></autopilot>",
-      "<test>");
+  s.pilot = read_autopilot(
+      io::parse_xml("<autopilot><coeff name=\"type_auto\" type=\"string\" value=\"TURNINGCIRCLE\"/>"
+                    "<coeff name=\"rudder_angle\" unit=\"deg\" value=\"35\"/>"
+                    "<coeff name=\"end_heading_change\" unit=\"deg\" value=\"1e9\"/></autopilot>",
+                    "<test>"),
+      ".");
   return s;
 }
 }  // namespace

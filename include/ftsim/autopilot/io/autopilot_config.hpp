@@ -15,6 +15,7 @@
 #include "ftsim/core/error.hpp"
 #include "ftsim/io/xml_dialect.hpp"
 #include "ftsim/model/ship_model.hpp"
+#include "ftsim/pilotfile/spec_fields.hpp"
 
 namespace ftsim::autopilot {
 
@@ -129,6 +130,8 @@ struct AutopilotConfig {
   double c_look_ahead = 1.5;            // cLookAhead (4.15)
   double waypoint_select = 0.5;         // WaypointSelect omega_los: R_k = omega_los L (4.3.3)
   std::optional<double> run_frequency;  // RunFreq (Hz): the control rate (thesis Table 7.8)
+  SourceLocation run_frequency_where;   // the RunFreq field
+  std::string run_frequency_written;    // its value as written
 
   ControllerCode controller = ControllerCode::Pid;
   FilterCode strategy = FilterCode::None;
@@ -145,6 +148,7 @@ struct AutopilotConfig {
 
   std::string track_file;  // resolved against the autopilot file's folder; empty if none
   SourceLocation track_where;
+  std::string track_written;  // the track field as written (relative to the file's folder)
 
   /// Run length in seconds for a time-limited run (vaarlengte x 0.1 s), or nullopt.
   std::optional<double> duration() const;
@@ -155,6 +159,19 @@ struct AutopilotConfig {
 /// Read the autopilot fields of an autopilot file (parsed by io::load_xml / parse_xml).
 /// base_dir: folder relative track paths resolve against ("" = the file's own folder).
 AutopilotConfig read_autopilot_config(const io::XmlSection& file, const std::string& base_dir = "");
+
+/// The editable scalar fields (names as in the file: Heading, vaarlengte, cLookAhead, RunFreq,
+/// ControllerType, COURSECONTROL_P, ..., PMTC_Horizon, ...), each with the reader's unit and
+/// range rule. After an edit, check_config applies the rules between fields.
+const SpecFields<AutopilotConfig>& autopilot_fields();
+
+/// The rules between fields the reader applies (a controller code's settings must be > 0, the
+/// speed limiter's order, the PMTC weights), for a config edited by code; errors at `where`.
+void check_config(const AutopilotConfig& cfg, const SourceLocation& where);
+
+/// A copy of `cfg` with field `name` set (autopilot_fields) and check_config passed.
+AutopilotConfig with_field(const AutopilotConfig& cfg, const std::string& name, double value,
+                           const std::string& unit);
 
 /// Check the settings against the ship: rows must name existing rudders/propellers, counts must
 /// match. InputError naming the field otherwise.

@@ -90,17 +90,36 @@ class TrackControlPilot : public HeadingPilot {
 };
 
 /// Typed specs of the two (read once from the file by their registered readers).
-struct CourseControlSpec final : PilotSpec {
+/// Their editable fields are those of autopilot_fields() (autopilot/io/autopilot_config.hpp).
+template <class Self>
+struct ConfigSpec : PilotSpec {
   AutopilotConfig config;
+  std::optional<RunFrequency> run_frequency() const override {
+    if (!config.run_frequency) return std::nullopt;
+    return RunFrequency{*config.run_frequency, config.run_frequency_where,
+                        config.run_frequency_written};
+  }
+  std::vector<std::string> field_names() const override { return autopilot_fields().names(); }
+  PilotSpecPtr with_field(const std::string& name, double value,
+                          const std::string& unit = "") const override {
+    auto copy = std::make_shared<Self>(static_cast<const Self&>(*this));
+    copy->config = autopilot::with_field(config, name, value, unit);
+    return copy;
+  }
+};
+struct CourseControlSpec final : ConfigSpec<CourseControlSpec> {
   std::string type() const override { return "COURSECONTROL"; }
   std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
 };
-struct TrackControlSpec final : PilotSpec {
-  AutopilotConfig config;
+struct TrackControlSpec final : ConfigSpec<TrackControlSpec> {
   Track track;
   std::string type() const override { return "TRACKCONTROL"; }
   std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
 };
+
+/// The autopilot settings of a COURSECONTROL, TRACKCONTROL or VOLG_BAAN spec; nullptr for the
+/// standard manoeuvres.
+const AutopilotConfig* config_of(const PilotSpec& spec);
 
 /// The output columns every autopilot pilot writes (see the header comment), in order.
 std::vector<Column> autopilot_columns();

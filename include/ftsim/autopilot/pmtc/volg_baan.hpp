@@ -34,8 +34,7 @@
 namespace ftsim::autopilot {
 
 /// The typed spec of a VOLG_BAAN file (read once by its registered reader).
-struct VolgBaanSpec final : PilotSpec {
-  AutopilotConfig config;
+struct VolgBaanSpec final : ConfigSpec<VolgBaanSpec> {
   Track track;
   std::string type() const override { return "VOLG_BAAN"; }
   std::unique_ptr<Pilot> make(const PilotContext& ctx) const override;
