@@ -76,7 +76,7 @@ void BM_PmtcPredictionError(benchmark::State& state) {
   const auto app = steady_approach(*ship, *env, sc.speed, sc.rps, sc.heading, sc.x0, sc.y0);
   const std::string dir = std::filesystem::path(sc.autopilot_file).parent_path().string();
   auto make = [&](bool full, double step) {
-    io::XmlSection ap = sc.autopilot;
+    io::XmlSection ap = io::load_xml(sc.autopilot_file);  // the file, edited as text below
     auto add = [&](const std::string& n, const std::string& v, const std::string& type) {
       io::XmlCoeff c;
       c.name = n;
