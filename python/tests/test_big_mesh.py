@@ -10,8 +10,7 @@ The current the ship meets is checked against the field written: per frame k the
 U_k (1 + (l - 9.5) / 50) east and V_k (1 - (l - 9.5) / 50) north, so the depth mean of the 20
 equal layers is exactly U_k, V_k, and between two frames the current is linear in time."""
 import csv
-import math
-import resource
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -104,25 +103,31 @@ def peak_rss_mb(cmd):
     return int(out[0]), int(out[1]) / 1024.0
 
 
-def test_a_2gb_fvcom_output_is_read_for_the_runs_window_in_bounded_memory(big_file, tmp_path):
-    assert big_file.stat().st_size >= 2.0e9
-    scenario = tmp_path / "big_current.xml"
-    scenario.write_text(f"""<?xml version="1.0" encoding="UTF-8"?>
-<scenario name="big_current">
+def write_scenario(folder, mesh_file, name, start):
+    """A 10 min run of the L7 KVLCC2 model on a course, the big file's current (depth mean)."""
+    path = folder / f"{name}.xml"
+    path.write_text(f"""<?xml version="1.0" encoding="UTF-8"?>
+<scenario name="{name}">
   <coeff name="ship" type="string" value="{ROOT}/config/ships/kvlcc2_mmg_l7"/>
   <coeff name="autopilot" type="string" value="{ROOT}/config/autopilots/l7_course_pid.xml"/>
   <coeff name="speed" unit="m/s" type="real" value="1.179"/>
-  <coeff name="start_time" type="string" value="2024-01-03T12:00:00Z"/>
+  <coeff name="start_time" type="string" value="{start}"/>
   <coeff name="duration" unit="s" type="real" value="600"/>
   <environment>
-    <current type="mesh" file="{big_file}" current_depth="depth_mean">
+    <current type="mesh" file="{mesh_file}" current_depth="depth_mean">
       <coeff name="origin_lat" unit="deg" value="{LAT0}"/>
       <coeff name="origin_lon" unit="deg" value="{LON0}"/>
     </current>
   </environment>
 </scenario>
 """)
-    exe = Path(__import__("os").environ.get("FTSIM_CLI", ROOT / "build" / "ftsim"))
+    return path
+
+
+def test_a_2gb_fvcom_output_is_read_for_the_runs_window_in_bounded_memory(big_file, tmp_path):
+    assert big_file.stat().st_size >= 2.0e9
+    scenario = write_scenario(tmp_path, big_file, "big_current", "2024-01-03T12:00:00Z")
+    exe = Path(os.environ.get("FTSIM_CLI", ROOT / "build" / "ftsim"))
     out = tmp_path / "run"
     rc, mb = peak_rss_mb([exe, "run", scenario, "--out", out])
     assert rc == 0
@@ -146,23 +151,8 @@ def test_a_2gb_fvcom_output_is_read_for_the_runs_window_in_bounded_memory(big_fi
 def test_a_run_outside_the_window_read_names_the_file_and_its_frames(big_file, tmp_path):
     # The window is the run's own: a run that reaches past the file's last frame is refused with
     # the file's record named (not a silent hold of the last frame).
-    scenario = tmp_path / "late.xml"
-    scenario.write_text(f"""<?xml version="1.0" encoding="UTF-8"?>
-<scenario name="late">
-  <coeff name="ship" type="string" value="{ROOT}/config/ships/kvlcc2_mmg_l7"/>
-  <coeff name="autopilot" type="string" value="{ROOT}/config/autopilots/l7_course_pid.xml"/>
-  <coeff name="speed" unit="m/s" type="real" value="1.179"/>
-  <coeff name="start_time" type="string" value="2024-01-06T05:00:00Z"/>
-  <coeff name="duration" unit="s" type="real" value="600"/>
-  <environment>
-    <current type="mesh" file="{big_file}" current_depth="depth_mean">
-      <coeff name="origin_lat" unit="deg" value="{LAT0}"/>
-      <coeff name="origin_lon" unit="deg" value="{LON0}"/>
-    </current>
-  </environment>
-</scenario>
-""")
-    exe = Path(__import__("os").environ.get("FTSIM_CLI", ROOT / "build" / "ftsim"))
+    scenario = write_scenario(tmp_path, big_file, "late", "2024-01-06T05:00:00Z")
+    exe = Path(os.environ.get("FTSIM_CLI", ROOT / "build" / "ftsim"))
     p = subprocess.run([str(exe), "run", str(scenario), "--out", str(tmp_path / "late")],
                        capture_output=True, text=True, cwd=ROOT)
     assert p.returncode != 0
