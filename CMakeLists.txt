@@ -196,6 +196,12 @@ endif()
 # GIS layers and the study report (docs/gis.md): ogrinfo, pyproj and headless Chromium.
 add_test(NAME Gis.ExportAndStudyReport COMMAND ${PROJECT_SOURCE_DIR}/tools/test_gis.sh
   ${PROJECT_BINARY_DIR} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The run results the docs quote (docs/studies.md, ...) are this build's: tools/doc_results.py
+# reruns them (a subset of the Western Scheldt study against its committed digest) and diffs.
+add_test(NAME Docs.ResultsAreCurrent
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/tools/doc_results.py --check --ftsim $<TARGET_FILE:ftsim>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(Docs.ResultsAreCurrent PROPERTIES PROCESSORS 2)
 # Style: every C++ source is clang-formatted (.clang-format); fails when clang-format is missing.
 add_test(NAME Style.ClangFormat COMMAND ${PROJECT_SOURCE_DIR}/tools/format_check.sh)
 
