@@ -34,10 +34,11 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WS_MANIFEST = "config/studies/western_scheldt_tidal.xml"
 WS_SCENARIO = "config/scenarios/western_scheldt_inbound.xml"
 WS_DIGEST = "tests/data/doc_results/western_scheldt_tidal.json"
-# The Western Scheldt departures --check reruns: the study's minimum UKC and the edges of its
-# windows (the last admissible departure of the first window, the two after it, the first of
-# the second window and the one before it). About 12 s CPU each.
-WS_CHECK = ["05:40", "02:10", "02:20", "09:00", "09:10"]
+# The Western Scheldt departures --check reruns: the study's minimum UKC (06:00), the last
+# admissible departure of the first window and the one after it, the first of the second window
+# (about 12 s CPU each; the other departures' rows are trusted to the digest: a change of results
+# shows in these four, the shipped scenario's digests (ShippedOutputs) and --full-study).
+WS_CHECK = ["06:00", "02:40", "02:50", "09:30"]
 WS_DAY = "2018-01-03"
 NOT_EVENTS = {"waypoint", "track_end"}
 GLUE = "\x00"  # a space the wrapping must not break at
@@ -168,7 +169,7 @@ def block_ws(runs):
                  f"{hm(best_ok['departure'])}, {hms(best_ok['min_ukc_time'])} UTC, "
                  f"{best_ok['min_ukc_where']}, {km(best_ok['min_ukc_distance [m]'])}). ")
     if wins:
-        w = " and ".join(f"{hm(x['from'])}-{hm(x['to'])} UTC ({x['departures']})" for x in wins)
+        w = " and ".join(f"{hm(x['from'])}-{hm(x['to'])} UTC ({x['cases']})" for x in wins)
         s.append(f"**Windows for {rule:g} %: departures {w}**")
     else:
         s.append(f"**No window for {rule:g} %**")
@@ -182,7 +183,7 @@ def block_ws(runs):
                 how = "reaches the end" if c["end_reason"] == "end of track" else c["end_reason"]
                 edges.append(f"{hm(c['departure'])} {how} with {pct(c['min_ukc [%]'], 1)}")
     s.append(f" ({'; '.join(edges)})." if edges else ".")
-    s.append(f" Max |cross-track| {max(xte):.0f} m (departure {hm(worst['departure'])}), mean "
+    s.append(f" Max{GLUE}|cross-track| {max(xte):.0f} m (departure {hm(worst['departure'])}), mean "
              f"{min(mean):.0f}-{max(mean):.0f} m per run. From {WS_DIGEST}, the full run of "
              f"`{d['command']}`; `tools/doc_results.py --check` (ctest Docs.ResultsAreCurrent) "
              f"reruns departures {', '.join(WS_CHECK)} and requires their rows of the digest.")
@@ -197,8 +198,8 @@ def block_sf(runs):
     mean = [float(c["mean_abs_xte [m]"]) for c in cases]
     m = st["min_ukc_pct"]
     return (f"`ftsim study config/studies/sf_bay_currents.xml` (rerun whole by --check): "
-            f"{len(ended)} of {len(cases)} reach "
-            f"the end of the track; max |cross-track| {float(xte[0]['max_abs_xte [m]']):.0f} m "
+            f"{len(ended)} of {len(cases)} reach the end of the track; "
+            f"max{GLUE}|cross-track| {float(xte[0]['max_abs_xte [m]']):.0f} m "
             f"({hm(xte[0]['departure'])}) to {float(xte[-1]['max_abs_xte [m]']):.0f} m "
             f"({hm(xte[-1]['departure'])}), mean {min(mean):.0f}-{max(mean):.0f} m; minimum "
             f"gross UKC {pct(m['value'], 1)} ({m['case']}, {hms(m['time'])} UTC, {m['where']}, "
@@ -231,6 +232,7 @@ def block_atfms(runs):
 
 
 BLOCKS = {  # name: (page, render)
+    "western_scheldt_tidal": ("docs/studies.md", block_ws),
     "sf_bay_currents": ("docs/studies.md", block_sf),
     "panama_canal_run": ("docs/design_workflow.md", block_panama),
     "tank_atfms_obstacles_run": ("docs/path_planning.md", block_atfms),
