@@ -19,6 +19,21 @@
 
 namespace ftsim::manoeuvres {
 
+/// What a file's rows and fields mean only on a ship, kept by a reader that had no ship (a
+/// scenario is read before its ship is loaded): PilotSpec::for_ship resolves them (a
+/// controllable-pitch propeller's toeren cell is a telegraph position) and checks them against
+/// the ship with these lines. Empty for a spec built by code or read with the ship.
+struct CommonSpecFromFile {
+  bool toeren = false, roerstand = false;     // the tables are given
+  std::vector<double> toeren_cells;           // each toeren cell as written
+  std::vector<SourceLocation> toeren_where;   // ... and where
+  SourceLocation toeren_table, rudder_table;  // the tables
+  SourceLocation rudder_field;                // rudder_angle / roerstand (file empty: none)
+  SourceLocation section;                     // the <autopilot> root
+  std::optional<std::pair<double, SourceLocation>> rate;  // rps / rpm field: 1/s and where
+  std::string rate_name;
+};
+
 /// Settings every manoeuvre file may carry (thesis 10.2.2.2 / 10.2.2.3 and the time limit).
 struct CommonSpec {
   double start_time = 0.0;  // time of the rudder / engine order (s); straight approach before
@@ -36,20 +51,8 @@ struct CommonSpec {
   std::vector<double> initial_rudder;
   std::vector<int> rudder_status;
 
-  /// What a file's rows and fields mean only on a ship, kept by a reader that had no ship (a
-  /// scenario is read before its ship is loaded): PilotSpec::for_ship resolves them (a
-  /// controllable-pitch propeller's toeren cell is a telegraph position) and checks them against
-  /// the ship with these lines. Empty for a spec built by code or read with the ship.
-  struct FromFile {
-    bool toeren = false, roerstand = false;     // the tables are given
-    std::vector<double> toeren_cells;           // each toeren cell as written
-    std::vector<SourceLocation> toeren_where;   // ... and where
-    SourceLocation toeren_table, rudder_table;  // the tables
-    SourceLocation rudder_field;                // rudder_angle / roerstand (file empty: none)
-    SourceLocation section;                     // the <autopilot> root
-    std::optional<std::pair<double, SourceLocation>> rate;  // rps / rpm field: 1/s and where
-    std::string rate_name;
-  };
+  /// What a file's rows and fields mean only on a ship (CommonSpecFromFile, above).
+  using FromFile = CommonSpecFromFile;
   std::optional<FromFile> file;
 };
 
