@@ -93,10 +93,14 @@ TEST(SpecFields, UnknownNamesAndBadValuesAreNamedErrors) {
 
 TEST(SpecFields, ManoeuvreFieldsInTheFileUnits) {
   const PilotSpecPtr z = load_autopilot(kDir + "zigzag_20_20.xml");
-  const auto* e = manoeuvres::as<manoeuvres::ZigzagSpec>(*z->with_field("heading_change", 10.0));
+  // The edited copies are kept alive while their fields are read.
+  const PilotSpecPtr edited = z->with_field("heading_change", 10.0);
+  const auto* e = manoeuvres::as<manoeuvres::ZigzagSpec>(*edited);
   ASSERT_TRUE(e);
   EXPECT_DOUBLE_EQ(e->heading_change, units::deg(10.0));
-  const auto* r = manoeuvres::as<manoeuvres::ZigzagSpec>(*z->with_field("roerhoek", 0.1, "rad"));
+  const PilotSpecPtr rudder = z->with_field("roerhoek", 0.1, "rad");
+  const auto* r = manoeuvres::as<manoeuvres::ZigzagSpec>(*rudder);
+  ASSERT_TRUE(r);
   EXPECT_DOUBLE_EQ(r->rudder, 0.1);
   EXPECT_THROW(z->with_field("heading_change", 200.0), InputError);
   EXPECT_THROW(z->with_field("end_heading_change", 200.0), InputError);
